@@ -1,0 +1,340 @@
+//! Entity recognition by fuzzy gazetteer matching: value synonyms are stemmed per language and
+//! matched against the utterance's token n-grams, tolerating inflection ("den roten Würfel"),
+//! small recognition/spelling errors (edit distance) and partial names ("the EdelGold" when only
+//! one value has that distinctive word). Deictic references and numbers are recognised here too.
+
+use std::collections::{BTreeSet, HashMap};
+
+use serde::{Deserialize, Serialize};
+
+use crate::builtin;
+use crate::lang::Lang;
+use crate::spec::{CorpusSpec, NUMBER_ENTITY, REFERENCE_ENTITY};
+use crate::text::{self, Tok};
+
+/// A synonym of a value, as stemmed key tokens.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Entry {
+    value: String,
+    entity_key: String,
+    lang: Lang,
+    keys: Vec<String>,
+    /// References and very short names must match completely.
+    full_only: bool,
+}
+
+/// The value lexicon built from a corpus spec.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct Gazetteer {
+    entries: Vec<Entry>,
+    /// key token → entries containing it.
+    index: HashMap<String, Vec<u32>>,
+    /// deletion variant → key tokens (for fuzzy lookup).
+    deletions: HashMap<String, Vec<String>>,
+    /// key token → number of distinct values whose synonyms contain it.
+    df: HashMap<String, u32>,
+    /// value id → entity types it belongs to.
+    value_types: HashMap<String, BTreeSet<String>>,
+}
+
+/// One recognised stretch of the utterance with the values it may denote (best first, all with
+/// the same score when ambiguous).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Mention {
+    /// Token range [first, last).
+    pub tok_start: usize,
+    pub tok_end: usize,
+    /// Character range into the original text.
+    pub start: usize,
+    pub end: usize,
+    pub candidates: Vec<Candidate>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Candidate {
+    pub value: String,
+    /// Placeholder key (entity types joined), what the classifier sees instead of the words.
+    pub entity_key: String,
+    /// Match quality in (0, 1]: 1 = exact full synonym.
+    pub score: f64,
+}
+
+fn max_distance(len: usize) -> usize {
+    match len {
+        0..=3 => 0,
+        4..=7 => 1,
+        _ => 2,
+    }
+}
+
+fn deletion_variants(s: &str, depth: usize, out: &mut BTreeSet<String>) {
+    out.insert(s.to_string());
+    if depth == 0 {
+        return;
+    }
+    let chars: Vec<char> = s.chars().collect();
+    for i in 0..chars.len() {
+        let v: String = chars.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, c)| *c).collect();
+        if !out.contains(&v) {
+            deletion_variants(&v, depth - 1, out);
+        }
+    }
+}
+
+/// Key of a normalised token in a language.
+pub fn key(lang: Lang, norm: &str) -> String {
+    text::stem(lang, norm)
+}
+
+impl Gazetteer {
+    /// Builds the lexicon from all slot values (each synonym in its own language) plus the
+    /// built-in reference phrases.
+    pub fn build(spec: &CorpusSpec) -> Gazetteer {
+        let mut value_types: HashMap<String, BTreeSet<String>> = HashMap::new();
+        for intent in &spec.intents {
+            for slot in &intent.slots {
+                for v in &slot.values {
+                    value_types.entry(v.id.clone()).or_default().insert(slot.entity.clone());
+                }
+            }
+        }
+        let mut g = Gazetteer { value_types, ..Default::default() };
+        let mut seen: BTreeSet<(String, Lang, Vec<String>)> = BTreeSet::new();
+        for intent in &spec.intents {
+            for slot in &intent.slots {
+                for v in &slot.values {
+                    for (&lang, syns) in &v.synonyms {
+                        for s in syns {
+                            let keys: Vec<String> = text::tokenize(s).iter().map(|t| key(lang, &t.norm)).collect();
+                            if keys.is_empty() || !seen.insert((v.id.clone(), lang, keys.clone())) {
+                                continue;
+                            }
+                            let entity_key = g.entity_key(&v.id);
+                            let full_only = keys.len() == 1;
+                            g.entries.push(Entry { value: v.id.clone(), entity_key, lang, keys, full_only });
+                        }
+                    }
+                }
+            }
+        }
+        for lang in Lang::ALL {
+            for (phrase, value) in builtin::reference_phrases(lang) {
+                let keys: Vec<String> = text::tokenize(phrase).iter().map(|t| key(lang, &t.norm)).collect();
+                g.entries.push(Entry {
+                    value: value.to_string(),
+                    entity_key: REFERENCE_ENTITY.to_string(),
+                    lang,
+                    keys,
+                    full_only: true,
+                });
+            }
+        }
+        let mut df_sets: HashMap<String, BTreeSet<String>> = HashMap::new();
+        for (i, e) in g.entries.iter().enumerate() {
+            for k in &e.keys {
+                let list = g.index.entry(k.clone()).or_default();
+                if list.last() != Some(&(i as u32)) {
+                    list.push(i as u32);
+                }
+                df_sets.entry(k.clone()).or_default().insert(e.value.clone());
+            }
+        }
+        g.df = df_sets.into_iter().map(|(k, s)| (k, s.len() as u32)).collect();
+        let keys: Vec<String> = g.index.keys().cloned().collect();
+        for k in keys {
+            let len = k.chars().count();
+            let d = max_distance(len);
+            if d == 0 || k.chars().any(|c| c.is_ascii_digit()) {
+                continue;
+            }
+            let mut vars = BTreeSet::new();
+            deletion_variants(&k, d, &mut vars);
+            for v in vars {
+                g.deletions.entry(v).or_default().push(k.clone());
+            }
+        }
+        g
+    }
+
+    /// Entity types of a value joined with '|' (the classifier's placeholder key).
+    pub fn entity_key(&self, value: &str) -> String {
+        match self.value_types.get(value) {
+            Some(t) => t.iter().cloned().collect::<Vec<_>>().join("|"),
+            None => String::new(),
+        }
+    }
+
+    /// Entity types a value belongs to.
+    pub fn entity_types(&self, value: &str) -> Vec<String> {
+        self.value_types.get(value).map(|t| t.iter().cloned().collect()).unwrap_or_default()
+    }
+
+    /// Key tokens similar to `k` (including itself) with their match quality.
+    fn similar_keys(&self, k: &str) -> Vec<(String, f64)> {
+        let mut out: Vec<(String, f64)> = vec![];
+        if self.index.contains_key(k) {
+            out.push((k.to_string(), 1.0));
+        }
+        let len = k.chars().count();
+        let d = max_distance(len);
+        if d == 0 || k.chars().any(|c| c.is_ascii_digit()) {
+            return out;
+        }
+        let mut vars = BTreeSet::new();
+        deletion_variants(k, d, &mut vars);
+        for v in vars {
+            if let Some(keys) = self.deletions.get(&v) {
+                for cand in keys {
+                    if out.iter().any(|(c, _)| c == cand) {
+                        continue;
+                    }
+                    let dist = strsim::levenshtein(k, cand);
+                    let allowed = max_distance(len.max(cand.chars().count())).min(d);
+                    if dist > 0 && dist <= allowed {
+                        out.push((cand.clone(), 1.0 - 0.2 * dist as f64));
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// Finds the mentions in a tokenised utterance: references, values and numbers, without
+    /// overlaps (longer and better matches win).
+    pub fn find(&self, toks: &[Tok]) -> Vec<Mention> {
+        let n = toks.len();
+        // Per token and language: matching keys with quality.
+        let mut matches: Vec<[Vec<(String, f64)>; 2]> = Vec::with_capacity(n);
+        for t in toks {
+            let en = self.similar_keys(&key(Lang::En, &t.norm));
+            let de = self.similar_keys(&key(Lang::De, &t.norm));
+            matches.push([en, de]);
+        }
+        let li = |l: Lang| if l == Lang::En { 0 } else { 1 };
+        let q = |i: usize, lang: Lang, k: &str| -> f64 {
+            matches[i][li(lang)].iter().filter(|(c, _)| c == k).map(|(_, q)| *q).fold(0.0, f64::max)
+        };
+
+        // Candidate entries: those containing a key any token matches.
+        let mut touched: BTreeSet<u32> = BTreeSet::new();
+        for m in &matches {
+            for lm in m {
+                for (k, _) in lm {
+                    if let Some(list) = self.index.get(k) {
+                        touched.extend(list.iter().copied());
+                    }
+                }
+            }
+        }
+
+        struct Cand {
+            s: usize,
+            e: usize,
+            value: String,
+            entity_key: String,
+            score: f64,
+        }
+        let mut cands: Vec<Cand> = vec![];
+        for &ei in &touched {
+            let entry = &self.entries[ei as usize];
+            let m = entry.keys.len();
+            for a in 0..n {
+                // Align input tokens a.. to entry keys in order (a subsequence of the keys).
+                let mut j = 0;
+                let mut b = a;
+                let mut total = 0.0;
+                let mut distinctive = false;
+                let mut first_key = None;
+                while b < n && j < m {
+                    let found = (j..m).map(|jj| (jj, q(b, entry.lang, &entry.keys[jj]))).find(|(_, qq)| *qq > 0.0);
+                    match found {
+                        Some((jj, qq)) => {
+                            if first_key.is_none() {
+                                first_key = Some(jj);
+                            }
+                            if entry.full_only && (jj != j) {
+                                break;
+                            }
+                            total += qq;
+                            if self.df.get(&entry.keys[jj]).copied().unwrap_or(0) == 1 && entry.keys[jj].chars().count() >= 2 {
+                                distinctive = true;
+                            }
+                            j = jj + 1;
+                            b += 1;
+                        }
+                        None => break,
+                    }
+                }
+                if b == a {
+                    continue;
+                }
+                let len = b - a;
+                let full = len == m;
+                if entry.full_only && !full {
+                    continue;
+                }
+                if !full && !distinctive {
+                    continue;
+                }
+                let mut score = total / m as f64;
+                if !full {
+                    // Partial names are plausible but weaker than complete ones.
+                    score = score.max(0.5) * 0.9;
+                }
+                if score < 0.45 {
+                    continue;
+                }
+                if entry.value == "@it" && entry.lang == Lang::De && toks[a].norm == "sie" {
+                    let formal = a == 0 || builtin::SIE_FORMAL_AFTER.contains(&toks[a - 1].norm.as_str());
+                    if formal {
+                        continue;
+                    }
+                }
+                cands.push(Cand { s: a, e: b, value: entry.value.clone(), entity_key: entry.entity_key.clone(), score });
+            }
+        }
+        // Numbers on their own tokens.
+        for (i, t) in toks.iter().enumerate() {
+            if let Some(v) = text::number_value(&t.norm) {
+                cands.push(Cand { s: i, e: i + 1, value: v.to_string(), entity_key: NUMBER_ENTITY.to_string(), score: 0.7 });
+            }
+        }
+
+        // Greedy selection: more covered tokens × quality first.
+        cands.sort_by(|x, y| {
+            let kx = (x.e - x.s) as f64 * x.score;
+            let ky = (y.e - y.s) as f64 * y.score;
+            ky.partial_cmp(&kx).unwrap().then(y.score.partial_cmp(&x.score).unwrap()).then(x.s.cmp(&y.s)).then(x.value.cmp(&y.value))
+        });
+        let mut taken = vec![false; n];
+        let mut out: Vec<Mention> = vec![];
+        let mut i = 0;
+        while i < cands.len() {
+            let c = &cands[i];
+            if (c.s..c.e).any(|t| taken[t]) {
+                i += 1;
+                continue;
+            }
+            // Gather equally good alternatives for the same span.
+            let mut m = Mention {
+                tok_start: c.s,
+                tok_end: c.e,
+                start: toks[c.s].start,
+                end: toks[c.e - 1].end,
+                candidates: vec![],
+            };
+            for d in &cands[i..] {
+                if d.s == c.s && d.e == c.e && (d.score - c.score).abs() < 1e-9 && !m.candidates.iter().any(|x| x.value == d.value) {
+                    m.candidates.push(Candidate { value: d.value.clone(), entity_key: d.entity_key.clone(), score: d.score });
+                }
+            }
+            for t in c.s..c.e {
+                taken[t] = true;
+            }
+            out.push(m);
+            i += 1;
+        }
+        out.sort_by_key(|m| m.tok_start);
+        out
+    }
+}
