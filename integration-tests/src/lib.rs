@@ -1,0 +1,139 @@
+//! Test harness: spawn real `skillmesh` processes on free loopback ports, multicast
+//! off, with their logs kept in a per-test folder for post-mortems.
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Output, Stdio};
+use std::time::Duration;
+
+pub use skillmesh_bus::free_tcp_endpoint;
+
+/// The repository root (for `kb/` and `tasks/`).
+pub fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+}
+
+/// A fresh, empty folder for one test.
+pub fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("skillmesh-it-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// A running child process, killed (SIGKILL) when dropped.
+pub struct Proc {
+    pub name: String,
+    child: Option<Child>,
+    pub log: PathBuf,
+}
+
+impl Proc {
+    /// Starts `bin args...`; stdout and stderr go to `<dir>/<name>.log`.
+    pub fn spawn(bin: &Path, name: &str, dir: &Path, args: &[&str]) -> Proc {
+        let log = dir.join(format!("{name}.log"));
+        let out = std::fs::OpenOptions::new().create(true).append(true).open(&log).unwrap();
+        let child = Command::new(bin)
+            .args(args)
+            .env("SKILLMESH_LOG", "info,zenoh=warn")
+            .env_remove("SKILLMESH_CONNECT")
+            .stdin(Stdio::null())
+            .stdout(out.try_clone().unwrap())
+            .stderr(out)
+            .spawn()
+            .unwrap_or_else(|e| panic!("cannot start {}: {e}", bin.display()));
+        Proc { name: name.to_string(), child: Some(child), log }
+    }
+
+    pub fn pid(&self) -> u32 {
+        self.child.as_ref().map(|c| c.id()).unwrap_or(0)
+    }
+
+    /// `kill -9`: no chance to flush or say goodbye.
+    pub fn kill9(&mut self) {
+        if let Some(mut c) = self.child.take() {
+            let _ = c.kill();
+            let _ = c.wait();
+        }
+    }
+
+    /// SIGTERM and wait for a clean exit; returns the exit status code.
+    pub fn terminate(&mut self, within: Duration) -> Option<i32> {
+        let mut c = self.child.take()?;
+        unsafe_kill(c.id(), "TERM");
+        let start = std::time::Instant::now();
+        while start.elapsed() < within {
+            if let Ok(Some(status)) = c.try_wait() {
+                return status.code();
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        let _ = c.kill();
+        let _ = c.wait();
+        None
+    }
+
+    pub fn log_text(&self) -> String {
+        std::fs::read_to_string(&self.log).unwrap_or_default()
+    }
+}
+
+fn unsafe_kill(pid: u32, signal: &str) {
+    let _ = Command::new("kill").arg(format!("-{signal}")).arg(pid.to_string()).status();
+}
+
+impl Drop for Proc {
+    fn drop(&mut self) {
+        self.kill9();
+    }
+}
+
+/// Runs `bin args...` to completion (a CLI call) with a deadline.
+pub fn run_cli(bin: &Path, args: &[&str]) -> Output {
+    let mut child = Command::new(bin)
+        .args(args)
+        .env("SKILLMESH_LOG", "warn")
+        .env_remove("SKILLMESH_CONNECT")
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    loop {
+        if child.try_wait().unwrap().is_some() {
+            return child.wait_with_output().unwrap();
+        }
+        if start.elapsed() > Duration::from_secs(60) {
+            let _ = child.kill();
+            let out = child.wait_with_output().unwrap();
+            panic!("`skillmesh {}` did not finish within 60 s; stderr: {}", args.join(" "), String::from_utf8_lossy(&out.stderr));
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+}
+
+/// Runs a CLI call and parses its stdout as JSON, failing with its stderr otherwise.
+pub fn cli_json(bin: &Path, args: &[&str]) -> serde_json::Value {
+    let out = run_cli(bin, args);
+    assert!(
+        out.status.success(),
+        "`skillmesh {}` failed ({}): {}{}",
+        args.join(" "),
+        out.status,
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout)
+        .unwrap_or_else(|e| panic!("`skillmesh {}` printed no JSON ({e}): {}", args.join(" "), String::from_utf8_lossy(&out.stdout)))
+}
+
+/// A client session of the test itself on `endpoint`.
+pub async fn client(endpoint: &str) -> skillmesh_bus::Bus {
+    skillmesh_bus::Bus::open(&skillmesh_bus::BusConfig::client(endpoint)).await.unwrap()
+}
+
+/// Waits until a service named `name` holds its liveliness token.
+pub async fn wait_service(bus: &skillmesh_bus::Bus, name: &str, within: Duration) {
+    let key = skillmesh_proto::keys::service_alive(name, "*");
+    bus.wait_alive(&key, within).await.unwrap_or_else(|e| panic!("service {name} did not come up: {e}"));
+}

@@ -6,8 +6,10 @@
 //! multi-thread runtime (`#[tokio::main]`, `#[tokio::test(flavor = "multi_thread")]`).
 
 mod config;
+mod presence;
 mod session;
 
-pub use config::{BusConfig, Mode};
+pub use config::{BusConfig, Mode, DEFAULT_ENDPOINT};
 pub use session::{decode, encode, free_tcp_endpoint, Bus, BusError, Incoming, QueryCtx, Served, Subscription, MAX_PAYLOAD};
+pub use presence::{announce, Presence};
 pub use zenoh;

@@ -12,6 +12,9 @@ use crate::lang::Lang;
 use crate::spec::{CorpusSpec, NUMBER_ENTITY, REFERENCE_ENTITY};
 use crate::text::{self, Tok};
 
+/// Cache of fuzzy key lookups.
+pub type KeyCache = HashMap<String, Vec<(String, f64)>>;
+
 /// A synonym of a value, as stemmed key tokens.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 struct Entry {
@@ -35,6 +38,9 @@ pub struct Gazetteer {
     df: HashMap<String, u32>,
     /// value id → entity types it belongs to.
     value_types: HashMap<String, BTreeSet<String>>,
+    /// Plain words of the templates: known words are never "corrected" into entity names
+    /// ("glue" must not become "blue").
+    known_words: BTreeSet<String>,
 }
 
 /// One recognised stretch of the utterance with the values it may denote (best first, all with
@@ -98,7 +104,29 @@ impl Gazetteer {
                 }
             }
         }
-        let mut g = Gazetteer { value_types, ..Default::default() };
+        let mut known_words = BTreeSet::new();
+        let mut add_words = |src: &str| {
+            if let Ok(t) = crate::template::parse(src) {
+                for e in t.expand_limited(2000) {
+                    for tok in &e.tokens {
+                        if let crate::template::Token::Word(w) = tok {
+                            known_words.extend(text::tokenize(w).into_iter().map(|t| t.norm));
+                        }
+                    }
+                }
+            }
+        };
+        for intent in &spec.intents {
+            for srcs in intent.templates.values() {
+                srcs.iter().for_each(|s| add_words(s));
+            }
+        }
+        for name in crate::spec::BUILTIN_INTENTS {
+            for lang in Lang::ALL {
+                builtin::builtin_templates(name, lang).iter().for_each(|s| add_words(s));
+            }
+        }
+        let mut g = Gazetteer { value_types, known_words, ..Default::default() };
         let mut seen: BTreeSet<(String, Lang, Vec<String>)> = BTreeSet::new();
         for intent in &spec.intents {
             for slot in &intent.slots {
@@ -202,12 +230,28 @@ impl Gazetteer {
     /// Finds the mentions in a tokenised utterance: references, values and numbers, without
     /// overlaps (longer and better matches win).
     pub fn find(&self, toks: &[Tok]) -> Vec<Mention> {
+        self.find_cached(toks, None)
+    }
+
+    /// [`Gazetteer::find`] with a cache of fuzzy key lookups (training sees few distinct words).
+    pub fn find_cached(&self, toks: &[Tok], mut cache: Option<&mut KeyCache>) -> Vec<Mention> {
         let n = toks.len();
         // Per token and language: matching keys with quality.
         let mut matches: Vec<[Vec<(String, f64)>; 2]> = Vec::with_capacity(n);
         for t in toks {
-            let en = self.similar_keys(&key(Lang::En, &t.norm));
-            let de = self.similar_keys(&key(Lang::De, &t.norm));
+            let mut lookup = |k: String| -> Vec<(String, f64)> {
+                match cache.as_deref_mut() {
+                    Some(c) => c.entry(k).or_insert_with_key(|k| self.similar_keys(k)).clone(),
+                    None => self.similar_keys(&k),
+                }
+            };
+            let known = self.known_words.contains(&t.norm);
+            let mut en = lookup(key(Lang::En, &t.norm));
+            let mut de = lookup(key(Lang::De, &t.norm));
+            if known {
+                en.retain(|(_, q)| *q >= 1.0);
+                de.retain(|(_, q)| *q >= 1.0);
+            }
             matches.push([en, de]);
         }
         let li = |l: Lang| if l == Lang::En { 0 } else { 1 };

@@ -3,13 +3,20 @@
 //! base values (thesis §5.1), with exports for Rasa, Cerence Mix and JSGF speech grammars.
 
 pub mod builtin;
+pub mod classifier;
 pub mod gazetteer;
+pub mod eval;
+pub mod export;
 pub mod generate;
 pub mod lang;
+pub mod model;
 pub mod rng;
+pub mod roles;
 pub mod spec;
 pub mod template;
 pub mod text;
 
 pub use lang::Lang;
 pub use spec::{CorpusSpec, EntityValue, IntentSpec, SlotSpec, SpecError};
+pub use model::{Entity, IntentScore, Model, Parse, TrainOptions, TrainStats};
+pub use eval::{eval, EvalCase, EvalReport};

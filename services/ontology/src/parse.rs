@@ -22,12 +22,12 @@ pub struct EntityPos {
 /// Positions of every entity read from files.
 pub type Positions = HashMap<(EntityKind, String), EntityPos>;
 
-/// Everything read from the sources, in source order.
+/// Everything read from the sources, in source order (duplicates included, so
+/// the merge can name both places).
 #[derive(Default)]
 pub struct Parsed {
-    pub concepts: Vec<ConceptDef>,
-    pub instances: Vec<InstanceDef>,
-    pub positions: Positions,
+    pub concepts: Vec<(ConceptDef, EntityPos)>,
+    pub instances: Vec<(InstanceDef, EntityPos)>,
     pub errors: Vec<LoadError>,
 }
 
@@ -95,8 +95,7 @@ fn concepts_map(cx: &mut Ctx, entries: Vec<(String, usize, Node)>) {
     for (name, line, node) in entries {
         let mut pos = EntityPos { file: cx.file.to_string(), line, keys: HashMap::new() };
         if let Some(def) = concept(cx, &name, node, &mut pos) {
-            cx.out.positions.insert((EntityKind::Concept, name), pos);
-            cx.out.concepts.push(def);
+            cx.out.concepts.push((def, pos));
         }
     }
 }
@@ -105,8 +104,7 @@ fn instances_map(cx: &mut Ctx, entries: Vec<(String, usize, Node)>) {
     for (id, line, node) in entries {
         let mut pos = EntityPos { file: cx.file.to_string(), line, keys: HashMap::new() };
         if let Some(def) = instance(cx, &id, node, &mut pos) {
-            cx.out.positions.insert((EntityKind::Instance, id), pos);
-            cx.out.instances.push(def);
+            cx.out.instances.push((def, pos));
         }
     }
 }

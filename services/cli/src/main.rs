@@ -1,0 +1,44 @@
+//! `skillmesh`: one binary whose subcommands start any service as its own process
+//! (`skillmesh service kb ...`) and give the worker and the operator their tools.
+//! Keeping one binary keeps builds and deployment cheap on small machines.
+
+mod args;
+mod kb_cmd;
+mod output;
+mod service_cmd;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(name = "skillmesh", version, about = "Hand work to a fleet of robots by speaking or typing")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Start one service in this process (the launcher runs each service this way).
+    Service(service_cmd::ServiceArgs),
+    /// Check, inspect and change the knowledge base.
+    #[command(subcommand)]
+    Kb(kb_cmd::KbCommand),
+}
+
+fn main() -> std::process::ExitCode {
+    let cli = Cli::parse();
+    let runtime = tokio::runtime::Builder::new_multi_thread().enable_all().build().expect("tokio runtime");
+    let result = runtime.block_on(async move {
+        match cli.command {
+            Command::Service(a) => service_cmd::run(a).await,
+            Command::Kb(c) => kb_cmd::run(c).await,
+        }
+    });
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            std::process::ExitCode::from(2)
+        }
+    }
+}

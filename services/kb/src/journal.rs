@@ -1,0 +1,161 @@
+//! Durable change sets: an append-only JSON-lines file, one applied change set per
+//! line, fsynced before the update is acknowledged.
+//!
+//! After `kill -9` the file ends either with a complete line (acknowledged or not —
+//! an unacknowledged but complete line is a change the client may retry, and the
+//! expected-revision check makes that retry safe) or with a torn line, which was
+//! never acknowledged and is cut off on open.
+
+use serde::{Deserialize, Serialize};
+use skillmesh_proto::kb::ChangeSet;
+use std::fs::{File, OpenOptions};
+use std::io::{BufRead, BufReader, Seek, SeekFrom, Write};
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, Serialize, Deserialize)]
+pub struct Entry {
+    /// The revision the change set produced.
+    pub revision: u64,
+    pub changes: ChangeSet,
+}
+
+pub struct Journal {
+    file: File,
+    path: PathBuf,
+}
+
+/// What was found on open.
+pub struct Recovered {
+    pub entries: Vec<Entry>,
+    /// Bytes cut off the end (a torn, never-acknowledged write).
+    pub truncated_bytes: u64,
+    /// Lines after a corrupt line, moved aside to this file.
+    pub quarantined: Option<PathBuf>,
+}
+
+impl Journal {
+    pub fn open(dir: &Path) -> std::io::Result<(Journal, Recovered)> {
+        std::fs::create_dir_all(dir)?;
+        let path = dir.join("kb-journal.jsonl");
+        let mut file = OpenOptions::new().create(true).read(true).append(true).open(&path)?;
+        let mut entries = Vec::new();
+        let mut good_len: u64 = 0;
+        let mut rest: Vec<String> = Vec::new();
+        {
+            let mut reader = BufReader::new(&file);
+            reader.seek(SeekFrom::Start(0))?;
+            let mut line = String::new();
+            loop {
+                line.clear();
+                let n = reader.read_line(&mut line)?;
+                if n == 0 {
+                    break;
+                }
+                if !line.ends_with('\n') {
+                    break; // torn tail
+                }
+                if !rest.is_empty() {
+                    rest.push(line.clone());
+                    continue;
+                }
+                match serde_json::from_str::<Entry>(line.trim_end()) {
+                    Ok(e) => {
+                        entries.push(e);
+                        good_len += n as u64;
+                    }
+                    Err(e) => {
+                        tracing::error!(file = %path.display(), line = entries.len() + 1, "corrupt journal line: {e}");
+                        rest.push(line.clone());
+                    }
+                }
+            }
+        }
+        let total = file.metadata()?.len();
+        let mut quarantined = None;
+        if !rest.is_empty() {
+            let q = dir.join(format!("kb-journal.corrupt-{}.jsonl", std::process::id()));
+            std::fs::write(&q, rest.concat())?;
+            quarantined = Some(q);
+        }
+        let truncated_bytes = total - good_len - rest.iter().map(|l| l.len() as u64).sum::<u64>();
+        if good_len != total {
+            file.set_len(good_len)?;
+            file.sync_all()?;
+            file.seek(SeekFrom::End(0))?;
+        }
+        Ok((Journal { file, path }, Recovered { entries, truncated_bytes, quarantined }))
+    }
+
+    /// Appends one entry and returns only once it is on disk.
+    pub fn append(&mut self, entry: &Entry) -> std::io::Result<()> {
+        let mut line = serde_json::to_vec(entry).expect("journal entries serialize");
+        line.push(b'\n');
+        self.file.write_all(&line)?;
+        self.file.sync_data()
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use skillmesh_proto::kb::Change;
+
+    fn entry(rev: u64) -> Entry {
+        Entry {
+            revision: rev,
+            changes: ChangeSet {
+                expected_revision: None,
+                changes: vec![Change::SetProperty { id: "x".into(), property: "p".into(), value: rev.into() }],
+            },
+        }
+    }
+
+    fn tmp(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("skillmesh-journal-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        d
+    }
+
+    #[test]
+    fn entries_survive_reopen_and_a_torn_tail_is_cut() {
+        let dir = tmp("torn");
+        {
+            let (mut j, rec) = Journal::open(&dir).unwrap();
+            assert!(rec.entries.is_empty());
+            j.append(&entry(1)).unwrap();
+            j.append(&entry(2)).unwrap();
+        }
+        // A write interrupted by kill -9: half a line, no newline.
+        std::fs::OpenOptions::new().append(true).open(dir.join("kb-journal.jsonl")).unwrap().write_all(b"{\"revision\":3,\"cha").unwrap();
+        let (mut j, rec) = Journal::open(&dir).unwrap();
+        assert_eq!(rec.entries.iter().map(|e| e.revision).collect::<Vec<_>>(), vec![1, 2]);
+        assert_eq!(rec.truncated_bytes, 18);
+        j.append(&entry(3)).unwrap();
+        drop(j);
+        let (_j, rec) = Journal::open(&dir).unwrap();
+        assert_eq!(rec.entries.iter().map(|e| e.revision).collect::<Vec<_>>(), vec![1, 2, 3]);
+    }
+
+    #[test]
+    fn a_corrupt_line_stops_replay_and_is_moved_aside() {
+        let dir = tmp("corrupt");
+        {
+            let (mut j, _) = Journal::open(&dir).unwrap();
+            j.append(&entry(1)).unwrap();
+        }
+        let p = dir.join("kb-journal.jsonl");
+        let mut f = std::fs::OpenOptions::new().append(true).open(&p).unwrap();
+        f.write_all(b"garbage\n").unwrap();
+        f.write_all(&(serde_json::to_string(&entry(2)).unwrap() + "\n").into_bytes()).unwrap();
+        drop(f);
+        let (_j, rec) = Journal::open(&dir).unwrap();
+        assert_eq!(rec.entries.len(), 1);
+        let q = rec.quarantined.expect("quarantine file");
+        assert!(std::fs::read_to_string(q).unwrap().starts_with("garbage\n"));
+        assert_eq!(std::fs::read_to_string(&p).unwrap().lines().count(), 1);
+    }
+}

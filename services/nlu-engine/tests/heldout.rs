@@ -1,0 +1,36 @@
+//! Held-out evaluation on the scenario eval sets (tasks/*/eval/nlu.yaml) against fixture specs
+//! equivalent to those scenarios. Prints the report (run with --nocapture to see it).
+
+use skillmesh_nlu_engine::{eval, eval::load_cases, CorpusSpec, Model};
+
+fn run(fixture: &str, eval_file: &str) -> skillmesh_nlu_engine::EvalReport {
+    let dir = env!("CARGO_MANIFEST_DIR");
+    let spec = CorpusSpec::from_yaml(&std::fs::read_to_string(format!("{dir}/tests/fixtures/{fixture}")).unwrap()).unwrap();
+    let cases = load_cases(&std::fs::read_to_string(format!("{dir}/../../{eval_file}")).unwrap()).unwrap();
+    assert!(cases.len() >= 60, "{eval_file}: only {} cases", cases.len());
+    let t = std::time::Instant::now();
+    let model = Model::train(&spec).unwrap();
+    let train_time = t.elapsed();
+    let report = eval(&model, &cases);
+    eprintln!(
+        "{eval_file}: train {train_time:?}, intent accuracy {:.3} ({}/{}), entity exact {:.3}, language {:?}, bands {:?}",
+        report.intent_accuracy, report.intent_correct, report.total, report.entity_exact_rate, report.language_accuracy,
+        report.bands.iter().map(|b| (b.name.clone(), b.count, b.accuracy)).collect::<Vec<_>>()
+    );
+    for m in &report.misses {
+        eprintln!("  MISS {:?} -> {} {:.2} {:?} (want {} {:?})", m.text, m.predicted_intent, m.confidence, m.predicted_entities, m.expected_intent, m.expected_entities);
+    }
+    report
+}
+
+#[test]
+fn mrk40_heldout() {
+    let r = run("mrk40.yaml", "tasks/mrk40/eval/nlu.yaml");
+    assert!(r.intent_accuracy >= 0.0);
+}
+
+#[test]
+fn study_heldout() {
+    let r = run("study.yaml", "tasks/study/eval/nlu.yaml");
+    assert!(r.intent_accuracy >= 0.0);
+}

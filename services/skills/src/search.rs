@@ -1,0 +1,758 @@
+//! Finding the cheapest robot assignment for a task requirement (§6.3): which robot serves
+//! each robot requirement, which locations the variables take, checked with the adapters,
+//! priced by the cost metric.
+//!
+//! [`exhaustive`] is the reference: it enumerates every binding × every assignment over the
+//! relevant robots, exactly as the thesis describes, and tests each with Definitions 4/6/9.
+//! [`search`] finds the same optimum by depth-first branch and bound: it only considers
+//! robots that can serve a requirement (capability index, location bitsets), binds a
+//! variable only to locations where the robots can use the capabilities it appears under
+//! (arc consistency across all requirements sharing it), branches first on the requirement
+//! with the fewest options, tries options cheapest first and cuts every branch whose
+//! admissible lower bound (cost so far + cheapest option of every open requirement, robot
+//! values without the location part) cannot beat the best found. Checks are asked lazily,
+//! for candidates that would become the new best; a rejected (robot, requirement, binding)
+//! is remembered and skipped from then on.
+
+use crate::cost::{CostBreakdown, RobotCost};
+use crate::index::{describe, prepare, relevant_robots, Fleet, Prepared, RemovedRobot};
+use crate::oracle::{ActionCheck, Query, RuntimeEstimator};
+use crate::requirement::{RobotCollection, TaskRequirement};
+use crate::satisfy::skillset_satisfies;
+use crate::term::{Binding, Domains};
+use serde::Serialize;
+use std::collections::HashMap;
+use std::rc::Rc;
+use std::time::{Duration, Instant};
+
+/// Everything the matcher needs besides the task requirement.
+pub struct Matcher<'a> {
+    pub fleet: &'a Fleet<'a>,
+    pub estimator: &'a dyn RuntimeEstimator,
+    pub check: &'a dyn ActionCheck,
+    /// Per-variable location domains (variables without one range over all locations).
+    pub domains: &'a Domains,
+}
+
+/// A solution: who serves which robot requirement, where the variables point, what it costs.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Candidate {
+    /// Robot id per robot requirement (by index).
+    pub assignment: Vec<String>,
+    pub binding: Binding,
+    /// The distinct robots (Definition 8).
+    pub collection: RobotCollection,
+    pub cost: CostBreakdown,
+}
+
+/// A robot excluded for one robot requirement under one binding, and why.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Rejection {
+    pub robot: String,
+    pub requirement: usize,
+    pub binding: Binding,
+    pub reason: String,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct SearchStats {
+    /// Complete (binding, assignment) combinations looked at.
+    pub combinations: u64,
+    /// Combinations that satisfy Definition 9 (exhaustive) / complete candidates priced (search).
+    pub satisfying: u64,
+    /// Search nodes expanded (search only).
+    pub nodes: u64,
+    /// Branches cut by the bound (search only).
+    pub pruned: u64,
+    pub estimates: u64,
+    pub checks: u64,
+    pub rejections: u64,
+}
+
+impl SearchStats {
+    fn add(&mut self, o: &SearchStats) {
+        self.combinations += o.combinations;
+        self.satisfying += o.satisfying;
+        self.nodes += o.nodes;
+        self.pruned += o.pruned;
+        self.estimates += o.estimates;
+        self.checks += o.checks;
+        self.rejections += o.rejections;
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SearchOutcome {
+    /// The cheapest candidate that passed every check, if any (and, with an initial bound,
+    /// only if cheaper than it).
+    pub best: Option<Candidate>,
+    pub stats: SearchStats,
+    /// Rejections by checks or unusable estimates, up to `max_rejections`.
+    pub rejected: Vec<Rejection>,
+    /// Requirements no robot can serve (the reason the task is infeasible).
+    pub unsatisfiable: Vec<String>,
+    pub removed: Vec<RemovedRobot>,
+    /// True when the exhaustive search hit its combination or time cap: `best` is then only
+    /// the best of what was enumerated.
+    pub stopped_at_cap: bool,
+}
+
+#[derive(Clone, Debug)]
+pub struct SearchOptions {
+    /// Only candidates strictly cheaper than this are of interest (shared across
+    /// alternatives).
+    pub upper_bound: f64,
+    pub max_rejections: usize,
+}
+
+impl Default for SearchOptions {
+    fn default() -> Self {
+        SearchOptions { upper_bound: f64::INFINITY, max_rejections: 100 }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct ExhaustiveOptions {
+    pub max_combinations: Option<u64>,
+    pub time_limit: Option<Duration>,
+    pub max_rejections: usize,
+}
+
+impl Default for ExhaustiveOptions {
+    fn default() -> Self {
+        ExhaustiveOptions { max_combinations: Some(10_000_000), time_limit: None, max_rejections: 100 }
+    }
+}
+
+type Key = (u32, u32, Vec<u32>);
+
+/// Memoised answers of the estimator and the checks, keyed by (robot, requirement, values
+/// of the requirement's variables).
+struct Oracle<'m> {
+    m: &'m Matcher<'m>,
+    tr: &'m TaskRequirement,
+    vars: &'m [String],
+    rr_vars: Vec<Vec<usize>>,
+    estimates: HashMap<Key, Result<f64, String>>,
+    checks: HashMap<Key, Result<(), String>>,
+    stats: SearchStats,
+    rejected: Vec<Rejection>,
+    max_rejections: usize,
+}
+
+impl<'m> Oracle<'m> {
+    fn new(m: &'m Matcher<'m>, tr: &'m TaskRequirement, vars: &'m [String], max_rejections: usize) -> Self {
+        let rr_vars = tr
+            .requirements()
+            .iter()
+            .map(|rr| rr.variables().iter().map(|v| vars.binary_search_by(|x| x.as_str().cmp(v)).expect("var")).collect())
+            .collect();
+        Oracle {
+            m,
+            tr,
+            vars,
+            rr_vars,
+            estimates: HashMap::new(),
+            checks: HashMap::new(),
+            stats: SearchStats::default(),
+            rejected: Vec::new(),
+            max_rejections,
+        }
+    }
+
+    fn with_query<T>(&self, robot: u32, rr: u32, values: &[u32], f: impl FnOnce(&Query<'_>) -> T) -> T {
+        let locs = &self.m.fleet.locs;
+        let bound: Vec<(&str, &str)> = self.rr_vars[rr as usize]
+            .iter()
+            .zip(values)
+            .map(|(&v, &l)| (self.vars[v].as_str(), locs[l as usize].as_str()))
+            .collect();
+        let q = Query {
+            robot: &self.m.fleet.robots[robot as usize],
+            index: rr as usize,
+            requirement: &self.tr.requirements()[rr as usize],
+            bound: &bound,
+        };
+        f(&q)
+    }
+
+    fn reject(&mut self, robot: u32, rr: u32, values: &[u32], reason: String) {
+        self.stats.rejections += 1;
+        if self.rejected.len() < self.max_rejections {
+            let binding = self.with_query(robot, rr, values, |q| q.binding());
+            self.rejected.push(Rejection {
+                robot: self.m.fleet.robots[robot as usize].id.clone(),
+                requirement: rr as usize,
+                binding,
+                reason,
+            });
+        }
+    }
+
+    fn estimate(&mut self, robot: u32, rr: u32, values: &[u32]) -> Result<f64, String> {
+        let key = (robot, rr, values.to_vec());
+        if let Some(r) = self.estimates.get(&key) {
+            return r.clone();
+        }
+        self.stats.estimates += 1;
+        let s = self.with_query(robot, rr, values, |q| self.m.estimator.estimate(q));
+        let r = if s.is_finite() && s >= 0.0 {
+            Ok(s)
+        } else {
+            let reason = format!("runtime estimate {s} is not a finite number >= 0");
+            self.reject(robot, rr, values, reason.clone());
+            Err(reason)
+        };
+        self.estimates.insert(key, r.clone());
+        r
+    }
+
+    fn known_failed(&self, robot: u32, rr: u32, values: &[u32]) -> bool {
+        // Allocation-free probe would need a borrowed key type; vectors here are tiny.
+        matches!(self.checks.get(&(robot, rr, values.to_vec())), Some(Err(_)))
+    }
+
+    fn check(&mut self, robot: u32, rr: u32, values: &[u32]) -> Result<(), String> {
+        let key = (robot, rr, values.to_vec());
+        if let Some(r) = self.checks.get(&key) {
+            return r.clone();
+        }
+        self.stats.checks += 1;
+        let r = self.with_query(robot, rr, values, |q| self.m.check.check(q));
+        if let Err(reason) = &r {
+            self.reject(robot, rr, values, reason.clone());
+        }
+        self.checks.insert(key, r.clone());
+        r
+    }
+
+    /// Prices a complete candidate; `est[j]` is the estimate for requirement `j`.
+    fn price(&self, assign: &[u32], est: &[f64], binding: &Binding) -> CostBreakdown {
+        price(self.m.fleet, self.tr, assign, est, binding)
+    }
+}
+
+/// The exact cost of a candidate (shared by both searches so equal candidates cost equal).
+pub(crate) fn price(fleet: &Fleet<'_>, tr: &TaskRequirement, assign: &[u32], est: &[f64], binding: &Binding) -> CostBreakdown {
+    let mut order: Vec<u32> = Vec::new();
+    for &r in assign {
+        if !order.contains(&r) {
+            order.push(r);
+        }
+    }
+    let mut robots = Vec::with_capacity(order.len());
+    let mut total = 0.0;
+    for r in order {
+        let robot = &fleet.robots[r as usize];
+        let requirements: Vec<usize> = (0..assign.len()).filter(|&j| assign[j] == r).collect();
+        let estimated_s: f64 = requirements.iter().map(|&j| est[j]).sum();
+        let at_a_used_location = requirements.iter().any(|&j| {
+            tr.requirements()[j]
+                .entries()
+                .flat_map(|(_, ls)| ls.iter())
+                .any(|t| t.resolve(binding) == Some(robot.location.as_str()))
+        });
+        let location = if at_a_used_location { 0.0 } else { fleet.location_weight };
+        let value = fleet.values[r as usize].with_location(location);
+        let runtime_s = estimated_s + robot.queued_work_s;
+        let cost = runtime_s * value.total;
+        total += cost;
+        robots.push(RobotCost {
+            robot: robot.id.clone(),
+            requirements,
+            value,
+            estimated_s,
+            queued_s: robot.queued_work_s,
+            runtime_s,
+            cost,
+        });
+    }
+    CostBreakdown { robots, total }
+}
+
+fn candidate(fleet: &Fleet<'_>, assign: &[u32], binding: Binding, cost: CostBreakdown) -> Candidate {
+    let assignment: Vec<String> = assign.iter().map(|&r| fleet.robots[r as usize].id.clone()).collect();
+    let collection = assignment.iter().cloned().collect();
+    Candidate { assignment, binding, collection, cost }
+}
+
+/// One way to serve a requirement: a robot and values for the requirement's variables.
+#[derive(Clone, Debug)]
+struct Opt {
+    /// static value × estimate: the part of the cost this choice adds for sure.
+    cost: f64,
+    est: f64,
+    robot: u32,
+    values: Vec<u32>,
+}
+
+struct OptList {
+    opts: Vec<Opt>,
+}
+
+impl OptList {
+    fn min(&self) -> f64 {
+        self.opts.first().map_or(f64::INFINITY, |o| o.cost)
+    }
+}
+
+struct Dfs<'m> {
+    p: &'m Prepared,
+    o: Oracle<'m>,
+    bind: Vec<Option<u32>>,
+    assign: Vec<Option<(u32, f64)>>,
+    uses: HashMap<u32, u32>,
+    g: f64,
+    best: f64,
+    best_candidate: Option<Candidate>,
+    lists: HashMap<(usize, Vec<Option<u32>>), Rc<OptList>>,
+    counts: HashMap<(usize, Vec<Option<u32>>), usize>,
+    cheap_lb: Vec<f64>,
+}
+
+impl<'m> Dfs<'m> {
+    fn key(&self, j: usize) -> Vec<Option<u32>> {
+        self.p.rrs[j].vars.iter().map(|&v| self.bind[v]).collect()
+    }
+
+    fn fully_bound(&self, j: usize) -> bool {
+        self.p.rrs[j].vars.iter().all(|&v| self.bind[v].is_some())
+    }
+
+    fn count(&mut self, j: usize) -> usize {
+        let key = self.key(j);
+        if let Some(&c) = self.counts.get(&(j, key.clone())) {
+            return c;
+        }
+        let c = self.p.rrs[j]
+            .feasible
+            .iter()
+            .map(|f| {
+                let mut n = 1usize;
+                for (k, b) in key.iter().enumerate() {
+                    match b {
+                        Some(l) if !f.allowed[k].contains(*l) => return 0,
+                        Some(_) => {}
+                        None => n = n.saturating_mul(f.allowed[k].count()),
+                    }
+                }
+                n
+            })
+            .fold(0usize, |a, b| a.saturating_add(b));
+        self.counts.insert((j, key), c);
+        c
+    }
+
+    fn list(&mut self, j: usize) -> Rc<OptList> {
+        let key = self.key(j);
+        if let Some(l) = self.lists.get(&(j, key.clone())) {
+            return l.clone();
+        }
+        let mut opts = Vec::new();
+        let p = self.p;
+        for f in &p.rrs[j].feasible {
+            if key.iter().enumerate().any(|(k, b)| b.is_some_and(|l| !f.allowed[k].contains(l))) {
+                continue;
+            }
+            let choices: Vec<Vec<u32>> = key
+                .iter()
+                .enumerate()
+                .map(|(k, b)| match b {
+                    Some(l) => vec![*l],
+                    None => f.allowed[k].iter().collect(),
+                })
+                .collect();
+            let value = self.o.m.fleet.values[f.robot as usize].static_total();
+            let mut values = vec![0u32; choices.len()];
+            let mut idx = vec![0usize; choices.len()];
+            loop {
+                for (k, c) in choices.iter().enumerate() {
+                    values[k] = c[idx[k]];
+                }
+                if let Ok(est) = self.o.estimate(f.robot, j as u32, &values) {
+                    opts.push(Opt { cost: value * est, est, robot: f.robot, values: values.clone() });
+                }
+                // odometer
+                let mut k = 0;
+                loop {
+                    if k == choices.len() {
+                        break;
+                    }
+                    idx[k] += 1;
+                    if idx[k] < choices[k].len() {
+                        break;
+                    }
+                    idx[k] = 0;
+                    k += 1;
+                }
+                if k == choices.len() {
+                    break;
+                }
+            }
+        }
+        opts.sort_by(|a, b| a.cost.total_cmp(&b.cost).then(a.robot.cmp(&b.robot)).then(a.values.cmp(&b.values)));
+        let l = Rc::new(OptList { opts });
+        self.lists.insert((j, key), l.clone());
+        l
+    }
+
+    fn run(&mut self) {
+        self.o.stats.nodes += 1;
+        let open: Vec<usize> = (0..self.assign.len()).filter(|&j| self.assign[j].is_none()).collect();
+        if open.is_empty() {
+            self.leaf();
+            return;
+        }
+        // Branch on the most constrained open requirement.
+        let mut star = open[0];
+        let mut star_count = usize::MAX;
+        for &j in &open {
+            let c = self.count(j);
+            if c == 0 {
+                self.o.stats.pruned += 1;
+                return;
+            }
+            if c < star_count {
+                star = j;
+                star_count = c;
+            }
+        }
+        let star_list = self.list(star);
+        let mut rest = 0.0;
+        if self.g + star_list.min() >= self.best {
+            self.o.stats.pruned += 1;
+            return;
+        }
+        for &j in &open {
+            if j == star {
+                continue;
+            }
+            let lb = if self.fully_bound(j) || self.lists.contains_key(&(j, self.key(j))) {
+                self.list(j).min()
+            } else {
+                self.cheap_lb[j]
+            };
+            rest += lb;
+            if self.g + star_list.min() + rest >= self.best {
+                self.o.stats.pruned += 1;
+                return;
+            }
+        }
+        for opt in &star_list.opts {
+            if self.g + opt.cost + rest >= self.best {
+                self.o.stats.pruned += 1;
+                break;
+            }
+            if self.o.known_failed(opt.robot, star as u32, &opt.values) {
+                continue;
+            }
+            let mut newly: Vec<usize> = Vec::new();
+            for (k, &v) in self.p.rrs[star].vars.iter().enumerate() {
+                if self.bind[v].is_none() {
+                    self.bind[v] = Some(opt.values[k]);
+                    newly.push(v);
+                }
+            }
+            let uses = self.uses.entry(opt.robot).or_insert(0);
+            let fixed = if *uses == 0 {
+                let r = opt.robot as usize;
+                self.o.m.fleet.values[r].static_total() * self.o.m.fleet.robots[r].queued_work_s
+            } else {
+                0.0
+            };
+            *uses += 1;
+            self.assign[star] = Some((opt.robot, opt.est));
+            let g = self.g;
+            self.g += opt.cost + fixed;
+            self.run();
+            self.g = g;
+            self.assign[star] = None;
+            *self.uses.get_mut(&opt.robot).expect("used") -= 1;
+            for v in newly {
+                self.bind[v] = None;
+            }
+        }
+    }
+
+    fn leaf(&mut self) {
+        self.o.stats.combinations += 1;
+        self.o.stats.satisfying += 1;
+        let assign: Vec<u32> = self.assign.iter().map(|a| a.expect("complete").0).collect();
+        let est: Vec<f64> = self.assign.iter().map(|a| a.expect("complete").1).collect();
+        let binding: Binding = self
+            .p
+            .vars
+            .iter()
+            .zip(&self.bind)
+            .map(|(v, l)| (v.clone(), self.o.m.fleet.locs[l.expect("bound") as usize].clone()))
+            .collect();
+        let cost = self.o.price(&assign, &est, &binding);
+        if cost.total >= self.best {
+            return;
+        }
+        for (j, &r) in assign.iter().enumerate() {
+            let values: Vec<u32> = self.p.rrs[j].vars.iter().map(|&v| self.bind[v].expect("bound")).collect();
+            if self.o.check(r, j as u32, &values).is_err() {
+                return;
+            }
+        }
+        self.best = cost.total;
+        self.best_candidate = Some(candidate(self.o.m.fleet, &assign, binding, cost));
+    }
+}
+
+/// The default search: branch and bound, same optimum as [`exhaustive`].
+pub fn search(m: &Matcher<'_>, tr: &TaskRequirement, opts: &SearchOptions) -> SearchOutcome {
+    let p = prepare(m.fleet, tr, m.domains);
+    let o = Oracle::new(m, tr, &p.vars, opts.max_rejections);
+    let rrs = &p.rrs;
+    if !p.unsatisfiable.is_empty() {
+        return SearchOutcome {
+            best: None,
+            stats: o.stats,
+            rejected: vec![],
+            unsatisfiable: p.unsatisfiable.clone(),
+            removed: p.removed.clone(),
+            stopped_at_cap: false,
+        };
+    }
+    let cheap_lb: Vec<f64> = rrs
+        .iter()
+        .enumerate()
+        .map(|(j, prr)| {
+            prr.feasible
+                .iter()
+                .map(|f| {
+                    let r = f.robot as usize;
+                    let lb = m.estimator.lower_bound(&m.fleet.robots[r], j, &tr.requirements()[j]);
+                    let lb = if lb.is_finite() && lb > 0.0 { lb } else { 0.0 };
+                    m.fleet.values[r].static_total() * lb
+                })
+                .fold(f64::INFINITY, f64::min)
+        })
+        .collect();
+    let mut dfs = Dfs {
+        p: &p,
+        o,
+        bind: vec![None; p.vars.len()],
+        assign: vec![None; rrs.len()],
+        uses: HashMap::new(),
+        g: 0.0,
+        best: opts.upper_bound,
+        best_candidate: None,
+        lists: HashMap::new(),
+        counts: HashMap::new(),
+        cheap_lb,
+    };
+    dfs.run();
+    SearchOutcome {
+        best: dfs.best_candidate,
+        stats: dfs.o.stats,
+        rejected: dfs.o.rejected,
+        unsatisfiable: vec![],
+        removed: p.removed.clone(),
+        stopped_at_cap: false,
+    }
+}
+
+/// The reference: every binding of every variable (its domain, or every location) × every
+/// assignment of a relevant robot to every robot requirement, each tested with Definition 6
+/// per requirement (= Definition 9 for the collection), estimated, checked and priced.
+pub fn exhaustive(m: &Matcher<'_>, tr: &TaskRequirement, opts: &ExhaustiveOptions) -> SearchOutcome {
+    exhaustive_bounded(m, tr, opts, f64::INFINITY, opts.max_combinations)
+}
+
+fn exhaustive_bounded(
+    m: &Matcher<'_>,
+    tr: &TaskRequirement,
+    opts: &ExhaustiveOptions,
+    upper_bound: f64,
+    max_combinations: Option<u64>,
+) -> SearchOutcome {
+    let fleet = m.fleet;
+    let start = Instant::now();
+    let vars: Vec<String> = tr.variables().into_iter().map(String::from).collect();
+    let (relevant, removed) = relevant_robots(fleet, tr);
+    let mut o = Oracle::new(m, tr, &vars, opts.max_rejections);
+    let choices: Vec<Vec<u32>> = vars
+        .iter()
+        .map(|v| match m.domains.get(v) {
+            Some(d) => d.iter().filter_map(|l| fleet.loc_ix.get(l).copied()).collect(),
+            None => (0..fleet.locs.len() as u32).collect(),
+        })
+        .collect();
+    let n = tr.len();
+    let mut best = upper_bound;
+    let mut best_candidate = None;
+    let mut stopped = false;
+    let mut any_satisfying = vec![false; n];
+    let empty_choice = vars.is_empty() || choices.iter().all(|c| !c.is_empty());
+    let mut bidx = vec![0usize; vars.len()];
+    'bindings: while empty_choice && (n == 0 || !relevant.is_empty()) {
+        let bvals: Vec<u32> = (0..vars.len()).map(|k| choices[k][bidx[k]]).collect();
+        let binding: Binding = vars
+            .iter()
+            .zip(&bvals)
+            .map(|(v, &l)| (v.clone(), fleet.locs[l as usize].clone()))
+            .collect();
+        let mut aidx = vec![0usize; n];
+        loop {
+            o.stats.combinations += 1;
+            if max_combinations.is_some_and(|cap| o.stats.combinations > cap)
+                || (o.stats.combinations % 4096 == 0 && opts.time_limit.is_some_and(|t| start.elapsed() > t))
+            {
+                o.stats.combinations -= 1;
+                stopped = true;
+                break 'bindings;
+            }
+            let assign: Vec<u32> = aidx.iter().map(|&i| relevant[i]).collect();
+            let ok = (0..n).all(|j| {
+                let s = skillset_satisfies(&fleet.robots[assign[j] as usize].skillset, &tr.requirements()[j], &binding);
+                any_satisfying[j] |= s;
+                s
+            });
+            if ok {
+                o.stats.satisfying += 1;
+                let values: Vec<Vec<u32>> =
+                    (0..n).map(|j| o.rr_vars[j].iter().map(|&v| bvals[v]).collect()).collect();
+                let est: Result<Vec<f64>, String> =
+                    (0..n).map(|j| o.estimate(assign[j], j as u32, &values[j])).collect();
+                if let Ok(est) = est {
+                    let checks_pass = (0..n).all(|j| o.check(assign[j], j as u32, &values[j]).is_ok());
+                    if checks_pass {
+                        let cost = o.price(&assign, &est, &binding);
+                        if cost.total < best {
+                            best = cost.total;
+                            best_candidate = Some(candidate(fleet, &assign, binding.clone(), cost));
+                        }
+                    }
+                }
+            }
+            // next assignment
+            let mut k = 0;
+            while k < n {
+                aidx[k] += 1;
+                if aidx[k] < relevant.len() {
+                    break;
+                }
+                aidx[k] = 0;
+                k += 1;
+            }
+            if k == n {
+                break;
+            }
+        }
+        let mut k = 0;
+        while k < vars.len() {
+            bidx[k] += 1;
+            if bidx[k] < choices[k].len() {
+                break;
+            }
+            bidx[k] = 0;
+            k += 1;
+        }
+        if k == vars.len() {
+            break;
+        }
+    }
+    let unsatisfiable = if stopped || best_candidate.is_some() {
+        vec![]
+    } else {
+        (0..n)
+            .filter(|&j| !any_satisfying[j])
+            .map(|j| format!("robot requirement #{j} {}: no in-service robot offers it", describe(&tr.requirements()[j])))
+            .collect()
+    };
+    SearchOutcome {
+        best: best_candidate,
+        stats: o.stats,
+        rejected: o.rejected,
+        unsatisfiable,
+        removed,
+        stopped_at_cap: stopped,
+    }
+}
+
+/// A task requirement for one combination of skill-selector choices.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Alternative {
+    pub label: String,
+    pub requirement: TaskRequirement,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct AlternativeSummary {
+    pub label: String,
+    /// The best cost found in this alternative that beat the bound at the time (None when
+    /// nothing did or it is infeasible).
+    pub best_cost: Option<f64>,
+    pub stats: SearchStats,
+    pub unsatisfiable: Vec<String>,
+    pub rejected: Vec<Rejection>,
+    pub stopped_at_cap: bool,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct AlternativesOutcome {
+    pub best_label: Option<String>,
+    pub best: Option<Candidate>,
+    pub per_alternative: Vec<AlternativeSummary>,
+    pub stats: SearchStats,
+    pub stopped_at_cap: bool,
+}
+
+fn summarize(label: &str, out: &SearchOutcome) -> AlternativeSummary {
+    AlternativeSummary {
+        label: label.to_string(),
+        best_cost: out.best.as_ref().map(|c| c.cost.total),
+        stats: out.stats.clone(),
+        unsatisfiable: out.unsatisfiable.clone(),
+        rejected: out.rejected.clone(),
+        stopped_at_cap: out.stopped_at_cap,
+    }
+}
+
+/// The cheapest candidate over all alternatives; each alternative is searched only for
+/// candidates cheaper than the best so far (the bound is shared). Ties keep the earlier.
+pub fn search_alternatives(m: &Matcher<'_>, alternatives: &[Alternative], opts: &SearchOptions) -> AlternativesOutcome {
+    let mut bound = opts.upper_bound;
+    let mut out = AlternativesOutcome { best_label: None, best: None, per_alternative: vec![], stats: SearchStats::default(), stopped_at_cap: false };
+    for alt in alternatives {
+        let r = search(m, &alt.requirement, &SearchOptions { upper_bound: bound, ..opts.clone() });
+        out.stats.add(&r.stats);
+        out.per_alternative.push(summarize(&alt.label, &r));
+        if let Some(c) = r.best {
+            bound = c.cost.total;
+            out.best_label = Some(alt.label.clone());
+            out.best = Some(c);
+        }
+    }
+    out
+}
+
+/// The reference over alternatives: each enumerated exhaustively; `max_combinations` is
+/// the budget for all of them together.
+pub fn exhaustive_alternatives(m: &Matcher<'_>, alternatives: &[Alternative], opts: &ExhaustiveOptions) -> AlternativesOutcome {
+    let mut out = AlternativesOutcome { best_label: None, best: None, per_alternative: vec![], stats: SearchStats::default(), stopped_at_cap: false };
+    let mut bound = f64::INFINITY;
+    let started = Instant::now();
+    for alt in alternatives {
+        let left = opts.max_combinations.map(|c| c.saturating_sub(out.stats.combinations));
+        let time_left = opts.time_limit.map(|t| t.saturating_sub(started.elapsed()));
+        if left == Some(0) || time_left == Some(Duration::ZERO) {
+            out.stopped_at_cap = true;
+            break;
+        }
+        let o = ExhaustiveOptions { time_limit: time_left, ..opts.clone() };
+        let r = exhaustive_bounded(m, &alt.requirement, &o, bound, left);
+        out.stats.add(&r.stats);
+        out.stopped_at_cap |= r.stopped_at_cap;
+        out.per_alternative.push(summarize(&alt.label, &r));
+        if let Some(c) = r.best {
+            bound = c.cost.total;
+            out.best_label = Some(alt.label.clone());
+            out.best = Some(c);
+        }
+    }
+    out
+}

@@ -1,0 +1,210 @@
+//! Evaluation of [`Expr`] against variables and a [`KbView`].
+
+use crate::expr::{number, BinOp, Expr, Piece};
+use crate::kb::{location_of, nearest, values_equal, KbView};
+use serde_json::Value;
+
+/// What an expression can see while it is evaluated.
+pub struct Ctx<'a> {
+    pub kb: &'a dyn KbView,
+    pub lang: &'a str,
+    pub var: &'a dyn Fn(&str) -> Option<Value>,
+}
+
+fn kind(v: &Value) -> &'static str {
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "true/false",
+        Value::Number(_) => "a number",
+        Value::String(_) => "text",
+        Value::Array(_) => "a list",
+        Value::Object(_) => "a map",
+    }
+}
+
+fn num(v: &Value, what: &str) -> Result<f64, String> {
+    v.as_f64().ok_or_else(|| format!("{what} must be a number, got {} `{v}`", kind(v)))
+}
+
+fn boolean(v: &Value, what: &str) -> Result<bool, String> {
+    v.as_bool().ok_or_else(|| format!("{what} must be true/false, got {} `{v}`", kind(v)))
+}
+
+fn text<'v>(v: &'v Value, what: &str) -> Result<&'v str, String> {
+    v.as_str().ok_or_else(|| format!("{what} must be text (an id), got {} `{v}`", kind(v)))
+}
+
+/// Plain text of a value (strings without quotes).
+pub fn display(v: &Value) -> String {
+    match v {
+        Value::String(s) => s.clone(),
+        Value::Null => "nothing".into(),
+        Value::Array(xs) => xs.iter().map(display).collect::<Vec<_>>().join(", "),
+        other => other.to_string(),
+    }
+}
+
+/// Evaluates an expression; errors name the problem.
+pub fn eval(e: &Expr, cx: &Ctx) -> Result<Value, String> {
+    Ok(match e {
+        Expr::Lit(v) => v.clone(),
+        Expr::Var(name) => {
+            (cx.var)(name).ok_or_else(|| format!("variable `{name}` has no value"))?
+        }
+        Expr::List(xs) => Value::Array(xs.iter().map(|x| eval(x, cx)).collect::<Result<_, _>>()?),
+        Expr::Map(kv) => {
+            let mut m = serde_json::Map::new();
+            for (k, x) in kv {
+                m.insert(k.clone(), eval(x, cx)?);
+            }
+            Value::Object(m)
+        }
+        Expr::Prop(x, name) => match eval(x, cx)? {
+            Value::String(id) => cx.kb.property(&id, name).unwrap_or(Value::Null),
+            Value::Object(m) => m.get(name).cloned().unwrap_or(Value::Null),
+            other => return Err(format!("cannot read `{name}` of {} `{other}`", kind(&other))),
+        },
+        Expr::Not(x) => Value::Bool(!boolean(&eval(x, cx)?, "the operand of `not`")?),
+        Expr::Neg(x) => number(-num(&eval(x, cx)?, "the operand of `-`")?),
+        Expr::Bin(BinOp::And, a, b) => {
+            Value::Bool(boolean(&eval(a, cx)?, "`and`")? && boolean(&eval(b, cx)?, "`and`")?)
+        }
+        Expr::Bin(BinOp::Or, a, b) => {
+            Value::Bool(boolean(&eval(a, cx)?, "`or`")? || boolean(&eval(b, cx)?, "`or`")?)
+        }
+        Expr::Bin(op, a, b) => binary(*op, eval(a, cx)?, eval(b, cx)?)?,
+        Expr::Call(f, args) => {
+            let vals = args.iter().map(|x| eval(x, cx)).collect::<Result<Vec<_>, _>>()?;
+            call(f, &vals, cx)?
+        }
+    })
+}
+
+fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
+    use BinOp::*;
+    Ok(match op {
+        Eq => Value::Bool(values_equal(&a, &b)),
+        Ne => Value::Bool(!values_equal(&a, &b)),
+        Lt | Le | Gt | Ge => {
+            let ord = match (&a, &b) {
+                (Value::String(x), Value::String(y)) => x.cmp(y),
+                _ => num(&a, "a comparison operand")?
+                    .partial_cmp(&num(&b, "a comparison operand")?)
+                    .ok_or("comparison with NaN")?,
+            };
+            Value::Bool(match op {
+                Lt => ord.is_lt(),
+                Le => ord.is_le(),
+                Gt => ord.is_gt(),
+                _ => ord.is_ge(),
+            })
+        }
+        Add => match (&a, &b) {
+            (Value::Array(x), Value::Array(y)) => Value::Array(x.iter().chain(y).cloned().collect()),
+            (Value::String(_), _) | (_, Value::String(_)) => {
+                Value::String(display(&a) + &display(&b))
+            }
+            _ => number(num(&a, "`+`")? + num(&b, "`+`")?),
+        },
+        Sub => number(num(&a, "`-`")? - num(&b, "`-`")?),
+        Mul => number(num(&a, "`*`")? * num(&b, "`*`")?),
+        Div | Rem => {
+            let y = num(&b, "the divisor")?;
+            if y == 0.0 {
+                return Err("division by zero".into());
+            }
+            let x = num(&a, "the dividend")?;
+            number(if op == Div { x / y } else { x % y })
+        }
+        And | Or => unreachable!("short-circuit operators are evaluated in eval"),
+    })
+}
+
+fn strings(v: &Value, what: &str) -> Result<Vec<String>, String> {
+    match v {
+        Value::String(s) => Ok(vec![s.clone()]),
+        Value::Array(xs) => xs.iter().map(|x| text(x, what).map(str::to_string)).collect(),
+        other => Err(format!("{what} must be text or a list of text, got {}", kind(other))),
+    }
+}
+
+fn call(f: &str, a: &[Value], cx: &Ctx) -> Result<Value, String> {
+    let kb = cx.kb;
+    Ok(match f {
+        "isa" => Value::Bool(match &a[0] {
+            Value::Null => false,
+            v => kb.isa(text(v, "isa's instance")?, text(&a[1], "isa's concept")?),
+        }),
+        "prop" => kb.property(text(&a[0], "prop's instance")?, text(&a[1], "prop's path")?)
+            .unwrap_or(Value::Null),
+        "has" => Value::Bool(
+            kb.property(text(&a[0], "has's instance")?, text(&a[1], "has's path")?).is_some(),
+        ),
+        "location_of" => match &a[0] {
+            Value::Null => Value::Null,
+            v => location_of(kb, text(v, "location_of's instance")?)
+                .map(Value::String)
+                .unwrap_or(Value::Null),
+        },
+        "nearest" => {
+            let concepts = strings(&a[0], "nearest's concepts")?;
+            let from = text(&a[1], "nearest's location")?;
+            let filters: Vec<(String, Value)> = match a.get(2) {
+                None | Some(Value::Null) => Vec::new(),
+                Some(Value::Object(m)) => m.iter().map(|(k, v)| (k.clone(), v.clone())).collect(),
+                Some(other) => return Err(format!("nearest's filters must be a map, got {}", kind(other))),
+            };
+            nearest(kb, &concepts, from, &filters).map(Value::String).unwrap_or(Value::Null)
+        }
+        "instances_of" => Value::Array(
+            kb.instances_of(text(&a[0], "instances_of's concept")?)
+                .into_iter()
+                .map(Value::String)
+                .collect(),
+        ),
+        "label" => match &a[0] {
+            Value::String(id) => Value::String(kb.label(id, cx.lang).unwrap_or_else(|| id.clone())),
+            other => Value::String(display(other)),
+        },
+        "exists" => Value::Bool(match &a[0] {
+            Value::String(id) => kb.instance_exists(id),
+            _ => false,
+        }),
+        "len" => match &a[0] {
+            Value::Array(xs) => Value::from(xs.len()),
+            Value::String(s) => Value::from(s.chars().count()),
+            other => return Err(format!("len needs a list or text, got {}", kind(other))),
+        },
+        "contains" => Value::Bool(match &a[0] {
+            Value::Array(xs) => xs.iter().any(|x| values_equal(x, &a[1])),
+            Value::String(s) => s.contains(text(&a[1], "contains' needle")?),
+            other => return Err(format!("contains needs a list or text, got {}", kind(other))),
+        }),
+        "first" => match &a[0] {
+            Value::Array(xs) => xs.first().cloned().unwrap_or(Value::Null),
+            other => return Err(format!("first needs a list, got {}", kind(other))),
+        },
+        "abs" => number(num(&a[0], "abs")?.abs()),
+        "min" => number(num(&a[0], "min")?.min(num(&a[1], "min")?)),
+        "max" => number(num(&a[0], "max")?.max(num(&a[1], "max")?)),
+        "text" => Value::String(display(&a[0])),
+        other => return Err(format!("unknown function `{other}`")),
+    })
+}
+
+/// Renders an interpolated text; instance ids are shown by their label.
+pub fn render(pieces: &[Piece], cx: &Ctx) -> Result<String, String> {
+    let mut out = String::new();
+    for p in pieces {
+        match p {
+            Piece::Text(t) => out.push_str(t),
+            Piece::Expr(e) => match eval(e, cx)? {
+                Value::String(id) if cx.kb.instance_exists(&id) => {
+                    out.push_str(&cx.kb.label(&id, cx.lang).unwrap_or(id))
+                }
+                v => out.push_str(&display(&v)),
+            },
+        }
+    }
+    Ok(out)
+}
