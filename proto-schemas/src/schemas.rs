@@ -4,7 +4,7 @@
 //! the `committed_schemas_match_the_types` test fails when they drift apart.
 
 use crate::envelope::{Empty, Envelope, ErrorReply};
-use crate::{kb, robot, service};
+use crate::{dialogue, executor, kb, nlu, planner, robot, service};
 use schemars::schema::RootSchema;
 use schemars::JsonSchema;
 
@@ -43,6 +43,27 @@ pub fn all() -> Vec<(String, RootSchema)> {
         enveloped::<robot::InjectFailure>("InjectFailure"),
         enveloped::<robot::InjectReply>("InjectReply"),
         enveloped::<robot::CommandLog>("CommandLog"),
+        // NLU
+        enveloped::<nlu::ParseRequest>("ParseRequest"),
+        enveloped::<nlu::ParseReply>("ParseReply"),
+        enveloped::<nlu::ExportRequest>("ExportRequest"),
+        enveloped::<nlu::ExportReply>("ExportReply"),
+        enveloped::<nlu::ModelEvent>("ModelEvent"),
+        // dialogue
+        enveloped::<dialogue::UserUtterance>("UserUtterance"),
+        enveloped::<dialogue::SystemUtterance>("SystemUtterance"),
+        // planner
+        enveloped::<planner::PlanRequest>("PlanRequest"),
+        enveloped::<planner::PlanReply>("PlanReply"),
+        // executor
+        enveloped::<executor::SubmitRequest>("SubmitRequest"),
+        enveloped::<executor::SubmitReply>("SubmitReply"),
+        enveloped::<executor::JobEvent>("JobEvent"),
+        enveloped::<executor::JobException>("JobException"),
+        enveloped::<executor::JobView>("JobView"),
+        enveloped::<executor::JobList>("JobList"),
+        enveloped::<executor::JobControl>("JobControl"),
+        enveloped::<executor::QueueReply>("QueueReply"),
         // services
         enveloped::<service::ServiceInfo>("ServiceInfo"),
     ]

@@ -257,6 +257,10 @@ pub struct ParallelNode {
     pub branches: Vec<BranchDef>,
     #[serde(default)]
     pub continues: Option<String>,
+    /// The branch run by the robot that was working before the parallel node (its segment
+    /// goes on); the other branches open new segments.
+    #[serde(default)]
+    pub inherits: Option<String>,
     pub next: Option<String>,
 }
 
@@ -269,6 +273,12 @@ pub struct CallNode {
     #[serde(default)]
     pub args: BTreeMap<String, String>,
     pub next: Option<String>,
+    /// Where to continue when the subtask raises an exception (otherwise the exception ends
+    /// the whole task); the exception's text goes into `exception_var` when given.
+    #[serde(default)]
+    pub on_exception: Option<String>,
+    #[serde(default)]
+    pub exception_var: Option<String>,
 }
 
 /// Exception: the task cannot go on; the worker is warned (text per language, interpolated).

@@ -383,14 +383,16 @@ impl<D: RobotDriver> Inner<D> {
             let Some(locations) = skills.locations(&action.skill) else {
                 return Err(format!("{} has no `{}` skill", r.id, action.skill));
             };
-            if !ctx.site.covers(locations, &action.location) {
+            // A skill granted without locations is usable where the robot stands (KB rule).
+            let here = locations.is_empty() && action.location == r.location;
+            if !here && !ctx.site.covers(locations, &action.location) {
                 let at: Vec<&str> = locations.iter().map(String::as_str).collect();
                 return Err(format!(
                     "{} cannot {} at `{}`, only at {}",
                     r.id,
                     action.skill,
                     action.location,
-                    if at.is_empty() { "no location".to_string() } else { at.join(", ") }
+                    if at.is_empty() { format!("`{}` where it stands", r.location) } else { at.join(", ") }
                 ));
             }
         }
@@ -501,17 +503,13 @@ impl<D: RobotDriver> Inner<D> {
         let result = loop {
             tokio::select! {
                 r = &mut task => break r,
-                Some(p) = rx.recv() => {
-                    if p > last {
-                        last = p;
-                        if let Some(s) = lock(&entry.data).commands.get_mut(&cmd.command_id) {
-                            *s = CommandState::Running { progress: p };
-                        }
-                        self.publish_event(&cmd, CommandState::Running { progress: p }).await;
-                    }
-                }
+                Some(p) = rx.recv() => self.progressed(&entry, &cmd, &mut last, p).await,
             }
         };
+        // Progress the driver reported just before it returned still goes out, in order.
+        while let Ok(p) = rx.try_recv() {
+            self.progressed(&entry, &cmd, &mut last, p).await;
+        }
         let outcome = match result {
             Ok(o) => o,
             Err(e) if e.is_cancelled() => Outcome::failed(outcomes::ERROR, "aborted: the adapter shut down"),
@@ -532,6 +530,18 @@ impl<D: RobotDriver> Inner<D> {
         // The robot is free before anyone hears it is done, so a next command is accepted.
         self.publish_event(&cmd, done).await;
         self.publish_state(&entry).await;
+    }
+
+    /// Records and publishes rising progress (a driver's repeated or falling values are dropped).
+    async fn progressed(&self, entry: &RobotEntry, cmd: &CommandRequest, last: &mut f64, p: f64) {
+        if p <= *last {
+            return;
+        }
+        *last = p;
+        if let Some(s) = lock(&entry.data).commands.get_mut(&cmd.command_id) {
+            *s = CommandState::Running { progress: p };
+        }
+        self.publish_event(cmd, CommandState::Running { progress: p }).await;
     }
 
     async fn publish_event(&self, cmd: &CommandRequest, state: CommandState) {

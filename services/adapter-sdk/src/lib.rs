@@ -12,6 +12,7 @@
 mod adapter;
 mod driver;
 mod failure;
+pub mod fake_kb;
 pub mod kb;
 mod robot;
 

@@ -149,7 +149,11 @@ async fn a_command_runs_reports_progress_and_its_outcome_moves_the_robot() {
     assert!(progress.windows(2).all(|w| w[0] < w[1]), "progress rises: {progress:?}");
 
     // Published state: busy at storage, then free at the workbench.
-    let first = next(&states).await;
+    // (The state published when the robot was added may still arrive first.)
+    let mut first = next(&states).await;
+    if !first.busy && first.commands_executed == 0 {
+        first = next(&states).await;
+    }
     assert!(first.busy && first.location == "storage" && first.current_command == Some(cmd.command_id), "{first:?}");
     let last = next(&states).await;
     assert_eq!(

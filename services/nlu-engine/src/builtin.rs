@@ -157,8 +157,26 @@ pub fn generated_references(lang: Lang) -> &'static [&'static str] {
 }
 
 /// Words after which German "sie" is the formal "you", not a reference ("können Sie …").
-pub const SIE_FORMAL_AFTER: [&str; 12] =
-    ["konnen", "konnten", "wurden", "wurde", "wollen", "mochten", "sollen", "haben", "bitte", "wurden", "danke", "fur"];
+const SIE_FORMAL_AFTER: [&str; 11] =
+    ["konnen", "konnten", "wurden", "wurde", "wollen", "mochten", "sollen", "haben", "bitte", "danke", "fur"];
+/// Words around which "es"/"it" is an expletive ("wäre es möglich", "gibt es", "is it possible").
+const EXPLETIVE_BEFORE: [&str; 9] = ["ware", "ist", "gibt", "geht", "war", "wird", "is", "was", "make"];
+const EXPLETIVE_AFTER: [&str; 4] = ["moglich", "possible", "gibt", "okay"];
+
+/// Whether the pronoun at token `i` refers to an object (rather than being the formal "Sie"
+/// or an expletive "es"/"it").
+pub fn is_reference_use(toks: &[crate::text::Tok], i: usize) -> bool {
+    let w = toks[i].norm.as_str();
+    let prev = i.checked_sub(1).map(|p| toks[p].norm.as_str());
+    let next = toks.get(i + 1).map(|t| t.norm.as_str());
+    match w {
+        "sie" => prev.is_some_and(|p| !SIE_FORMAL_AFTER.contains(&p)),
+        "es" | "it" => {
+            !prev.is_some_and(|p| EXPLETIVE_BEFORE.contains(&p)) && !next.is_some_and(|n| EXPLETIVE_AFTER.contains(&n))
+        }
+        _ => true,
+    }
+}
 
 /// Frequent function words for language identification.
 pub fn function_words(lang: Lang) -> &'static [&'static str] {

@@ -65,6 +65,9 @@ pub struct Candidate {
     pub score: f64,
 }
 
+/// Match quality of a reference phrase relative to a named value.
+const REFERENCE_SCORE: f64 = 0.6;
+
 fn max_distance(len: usize) -> usize {
     match len {
         0..=3 => 0,
@@ -216,7 +219,7 @@ impl Gazetteer {
                     if out.iter().any(|(c, _)| c == cand) {
                         continue;
                     }
-                    let dist = strsim::levenshtein(k, cand);
+                    let dist = strsim::osa_distance(k, cand);
                     let allowed = max_distance(len.max(cand.chars().count())).min(d);
                     if dist > 0 && dist <= allowed {
                         out.push((cand.clone(), 1.0 - 0.2 * dist as f64));
@@ -328,11 +331,12 @@ impl Gazetteer {
                 if score < 0.45 {
                     continue;
                 }
-                if entry.value == "@it" && entry.lang == Lang::De && toks[a].norm == "sie" {
-                    let formal = a == 0 || builtin::SIE_FORMAL_AFTER.contains(&toks[a - 1].norm.as_str());
-                    if formal {
+                if entry.entity_key == REFERENCE_ENTITY {
+                    if !builtin::is_reference_use(toks, a) {
                         continue;
                     }
+                    // A named value beats a pronoun when both could fill a slot.
+                    score *= REFERENCE_SCORE;
                 }
                 cands.push(Cand { s: a, e: b, value: entry.value.clone(), entity_key: entry.entity_key.clone(), score });
             }

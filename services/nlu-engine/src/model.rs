@@ -239,7 +239,9 @@ impl Model {
                         }
                         // Template words that look like entities ("the right screws"): learn
                         // that such contexts fill no slot.
-                        None => rm.observe(roles::NO_SLOT, &ctx),
+                        // References are exempt: "paint it {colour}" means the object.
+                        None if masked.tokens[*pos] != placeholder(REFERENCE_ENTITY) => rm.observe(roles::NO_SLOT, &ctx),
+                        None => {}
                     }
                 }
             }

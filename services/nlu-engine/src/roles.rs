@@ -10,6 +10,9 @@ use serde::{Deserialize, Serialize};
 /// Pseudo-slot for mentions that fill no slot.
 pub const NO_SLOT: &str = "_none";
 
+/// Likelihood floor for context features in [`RoleModel::score`].
+const UNSEEN_FLOOR: f64 = 0.02;
+
 /// Context counts for one intent.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct RoleModel {
@@ -37,6 +40,7 @@ pub fn context(tokens: &[String], s: usize, e: usize, ordinal: usize) -> Vec<Str
         format!("n1:{}", at(e)),
         format!("n2:{}", at(e + 1)),
         format!("ord:{ordinal}"),
+        format!("key:{}", at(s)),
     ]
 }
 
@@ -63,7 +67,9 @@ impl RoleModel {
         let mut s = prior;
         for f in ctx {
             let c = counts.and_then(|m| m.get(f)).copied().unwrap_or(0) as f64;
-            s += ((c + 0.1) / (total + 1.0)).ln();
+            // Unseen context costs every slot the same, so that rarely observed slots (and
+            // the no-slot class) do not win merely by having seen little.
+            s += ((c + 0.1) / (total + 1.0)).max(UNSEEN_FLOOR).ln();
         }
         s
     }

@@ -1,7 +1,8 @@
 //! Interface checks (§7.3.1, Fig. 76): parts that share an interface concept fit
-//! when the interface's properties compare as required: its own properties are
-//! equal unless a rule says otherwise; rules compare properties across the two
-//! parts (`ThreadedScrew.screw_length_mm <= ScrewHole.hole_depth_mm`).
+//! when the interface's properties compare as required: its own properties must
+//! be equal, unless a fit rule of a shared interface mentions them; rules compare
+//! properties across the two parts (`WatchScrew.screw_length_mm <= ScrewHole.hole_depth_mm`)
+//! and apply only when one part has the left and the other the right property.
 
 use crate::builtin::INTERFACE;
 use crate::kb::KnowledgeBase;
@@ -68,12 +69,19 @@ impl KnowledgeBase {
         if interfaces.is_empty() {
             return Err(FitError::NoSharedInterface { a: a.into(), b: b.into() });
         }
+        // A property that some rule compares is decided by that rule only.
+        let plain = |k: &str| k.rsplit('.').next().unwrap_or(k).to_string();
+        let ruled: std::collections::BTreeSet<String> = interfaces
+            .iter()
+            .filter_map(|i| self.concept(i))
+            .flat_map(|d| d.fit.iter().flat_map(|r| [plain(&r.left), plain(&r.right)]))
+            .collect();
         let mut checks = Vec::new();
         for iface in &interfaces {
             let def = self.concept(iface).expect("interface is a concept");
             let mut rules = def.fit.clone();
             for p in def.properties.keys() {
-                if !rules.iter().any(|r| r.left == *p && r.right == *p) {
+                if !ruled.contains(p) {
                     rules.push(skillmesh_proto::kb::FitRule { left: p.clone(), op: CompareOp::Equal, right: p.clone() });
                 }
             }

@@ -59,7 +59,7 @@ pub fn parse(text: &str) -> Result<Option<Node>, Vec<YamlError>> {
     if let Err(e) = parser.load(&mut builder, false) {
         return Err(vec![YamlError {
             line: e.marker().line(),
-            key: String::new(),
+            key: "yaml".into(),
             message: format!("YAML syntax error: {}", e.info()),
         }]);
     }

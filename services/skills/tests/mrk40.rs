@@ -100,8 +100,11 @@ fn the_drones_check_discards_its_assignments() {
     let reference = exhaustive(&m, &tr1(), &ExhaustiveOptions::default());
     assert!(!reference.stopped_at_cap);
     assert!((reference.best.unwrap().cost.total - c.cost.total).abs() < 1e-9);
-    // Without the check the drone (fewer skills than MobiPick? no: same three) may win; with
-    // it the search must never return a rejected robot.
+    // Without the check the drone wins: same skills as MobiPick, but already at the workbench.
+    let m = Matcher { fleet: &fleet, estimator: &est, check: &accept_all, domains: &domains };
+    let unchecked = search(&m, &tr1(), &SearchOptions::default()).best.unwrap();
+    assert!(unchecked.collection.contains("mavic_1"), "{:?}", unchecked.collection);
+    assert!(unchecked.cost.total < c.cost.total);
 }
 
 #[test]

@@ -188,6 +188,22 @@ fn call(f: &str, a: &[Value], cx: &Ctx) -> Result<Value, String> {
         "min" => number(num(&a[0], "min")?.min(num(&a[1], "min")?)),
         "max" => number(num(&a[0], "max")?.max(num(&a[1], "max")?)),
         "text" => Value::String(display(&a[0])),
+        "fits" => {
+            let (x, y) = (text(&a[0], "fits' first part")?, text(&a[1], "fits' second part")?);
+            Value::Bool(kb.fits(x, y).ok_or_else(|| format!("the knowledge base cannot tell whether `{x}` fits `{y}`"))?)
+        }
+        "fitting" => {
+            let concepts = strings(&a[0], "fitting's concepts")?;
+            let other = text(&a[1], "fitting's counterpart")?;
+            let Some(first) = concepts.first() else { return Ok(Value::Array(vec![])) };
+            Value::Array(
+                kb.instances_of(first)
+                    .into_iter()
+                    .filter(|i| concepts.iter().all(|c| kb.isa(i, c)) && kb.fits(i, other) == Some(true))
+                    .map(Value::String)
+                    .collect(),
+            )
+        }
         other => return Err(format!("unknown function `{other}`")),
     })
 }

@@ -37,6 +37,8 @@ pub const FUNCTIONS: &[(&str, usize, usize)] = &[
     ("min", 2, 2),
     ("max", 2, 2),
     ("text", 1, 1),
+    ("fits", 2, 2),
+    ("fitting", 2, 2),
 ];
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

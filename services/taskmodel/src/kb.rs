@@ -33,6 +33,11 @@ pub trait KbView {
     fn distance(&self, _from: &str, _to: &str) -> Option<f64> {
         None
     }
+    /// Whether two parts fit together through their shared interface concepts (Fig. 76);
+    /// `None` when the KB cannot tell.
+    fn fits(&self, _a: &str, _b: &str) -> Option<bool> {
+        None
+    }
 }
 
 /// A change to the KB caused by a skill (convertible 1:1 into a KB change set).
@@ -50,15 +55,16 @@ pub trait KbWorld: KbView {
 }
 
 /// The effective location of an instance: its `location`, followed through carriers
-/// (`location` naming a robot → that robot's location). `None` when unknown.
+/// (`location` naming a robot, or a workpiece a part is joined to → that one's location) until
+/// an instance without a `location` (a place). `None` when unknown or cyclic.
 pub fn location_of(kb: &dyn KbView, id: &str) -> Option<String> {
     let mut cur = kb.property(id, "location")?.as_str()?.to_string();
     let mut seen = BTreeSet::from([id.to_string()]);
-    while kb.isa(&cur, CARRIER_CONCEPT) {
+    while let Some(next) = kb.property(&cur, "location").and_then(|v| v.as_str().map(str::to_string)) {
         if !seen.insert(cur.clone()) {
             return None;
         }
-        cur = kb.property(&cur, "location")?.as_str()?.to_string();
+        cur = next;
     }
     Some(cur)
 }
@@ -163,6 +169,9 @@ impl KbView for Overlay<'_> {
     }
     fn distance(&self, from: &str, to: &str) -> Option<f64> {
         self.base.distance(from, to)
+    }
+    fn fits(&self, a: &str, b: &str) -> Option<bool> {
+        self.base.fits(a, b)
     }
 }
 

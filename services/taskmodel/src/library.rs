@@ -269,14 +269,20 @@ fn compile(
             NodeDef::Parallel(s) => Kind::Parallel {
                 branches: compile_branches(file, &id, &s.branches, p),
                 continues: s.continues.clone(),
+                inherits: s.inherits.clone(),
                 next: target(file, &id, "next", &s.next, p),
             },
             NodeDef::Call(c) => Kind::Call {
                 task: c.task.clone(),
                 args: c.args.clone(),
                 next: target(file, &id, "next", &c.next, p),
+                on_exception: c.on_exception.as_ref().map(|t| crate::model::Handler {
+                    target: t.clone(),
+                    depth: 0,
+                    var: c.exception_var.clone(),
+                }),
             },
-            NodeDef::Exception(e) => Kind::Exception { text: e.text.clone() },
+            NodeDef::Exception(e) => Kind::Exception { text: e.text.clone(), handler: None },
             NodeDef::Log(l) => Kind::Log { message: l.message.clone(), next: target(file, &id, "next", &l.next, p) },
         };
         if g.nodes.contains_key(&id) {

@@ -97,6 +97,15 @@ pub struct Branch {
     pub graph: Graph,
 }
 
+/// Where an exception raised inside a call continues: `target` in the graph at nesting
+/// `depth` (number of branch levels from the root) with the text stored in `var` (scoped).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Handler {
+    pub target: String,
+    pub depth: usize,
+    pub var: Option<String>,
+}
+
 /// Node kinds. Transition targets are node ids of the same graph; `""` marks a missing one
 /// (already reported when the task was loaded).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -110,9 +119,14 @@ pub enum Kind {
     Compute { assign: Vec<Assignment>, next: String },
     If { condition: String, then: String, otherwise: String },
     Selector { branches: Vec<Branch>, next: String },
-    Parallel { branches: Vec<Branch>, continues: Option<String>, next: String },
-    Call { task: String, args: BTreeMap<String, String>, next: String },
-    Exception { text: Texts },
+    Parallel { branches: Vec<Branch>, continues: Option<String>, inherits: Option<String>, next: String },
+    Call { task: String, args: BTreeMap<String, String>, next: String, on_exception: Option<Handler> },
+    Exception {
+        text: Texts,
+        /// Set by unfolding when an enclosing call handles exceptions.
+        #[serde(default)]
+        handler: Option<Handler>,
+    },
     Log { message: String, next: String },
     /// Start of an inlined call: clears the callee scope, evaluates `args` in this node's scope
     /// into the callee scope, applies defaults of absent optional parameters and the bindings of
@@ -124,6 +138,7 @@ pub enum Kind {
         parameters: Vec<ParameterDef>,
         free: Vec<String>,
         next: String,
+        on_exception: Option<Handler>,
     },
     /// No-op (an inlined subtask's end, continuing after the call).
     Pass { next: String },
@@ -163,10 +178,15 @@ impl Kind {
             | Kind::Compute { next, .. }
             | Kind::Selector { next, .. }
             | Kind::Parallel { next, .. }
-            | Kind::Call { next, .. }
             | Kind::Log { next, .. }
-            | Kind::Enter { next, .. }
             | Kind::Pass { next } => one(next),
+            Kind::Call { next, on_exception, .. } | Kind::Enter { next, on_exception, .. } => {
+                let mut v = one(next);
+                if let Some(h) = on_exception {
+                    v.push(("exception".into(), h.target.clone()));
+                }
+                v
+            }
             Kind::Robot(r) => r.on.iter().map(|(k, v)| (k.clone(), v.clone())).collect(),
             Kind::If { then, otherwise, .. } => {
                 vec![("then".into(), then.clone()), ("else".into(), otherwise.clone())]
@@ -184,10 +204,15 @@ impl Kind {
             | Kind::Compute { next, .. }
             | Kind::Selector { next, .. }
             | Kind::Parallel { next, .. }
-            | Kind::Call { next, .. }
             | Kind::Log { next, .. }
-            | Kind::Enter { next, .. }
             | Kind::Pass { next } => vec![next],
+            Kind::Call { next, on_exception, .. } | Kind::Enter { next, on_exception, .. } => {
+                let mut v = vec![next];
+                if let Some(h) = on_exception {
+                    v.push(&mut h.target);
+                }
+                v
+            }
             Kind::Robot(r) => r.on.values_mut().collect(),
             Kind::If { then, otherwise, .. } => vec![then, otherwise],
             Kind::End | Kind::Exception { .. } | Kind::Fail { .. } => vec![],

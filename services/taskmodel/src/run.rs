@@ -554,10 +554,14 @@ impl Run {
                 self.node_status.insert(start.clone(), NodeStatus::Running);
                 self.threads[ti].node = start;
             }
-            Kind::Parallel { branches, .. } => {
+            Kind::Parallel { branches, inherits, .. } => {
                 let mut children = Vec::new();
                 for (i, b) in branches.iter().enumerate() {
-                    let seg = self.new_segment(SegmentStart::ParallelBranch { node: node.id.clone(), branch: b.name.clone() });
+                    let seg = if inherits.as_deref() == Some(b.name.as_str()) {
+                        t.segment
+                    } else {
+                        self.new_segment(SegmentStart::ParallelBranch { node: node.id.clone(), branch: b.name.clone() })
+                    };
                     let mut path = t.path.clone();
                     path.push((node.id.clone(), i));
                     self.node_status.insert(b.graph.start.clone(), NodeStatus::Running);
@@ -573,7 +577,7 @@ impl Run {
                 }
                 self.threads[ti].state = ThreadState::Join { children };
             }
-            Kind::Enter { task, callee_scope, args, parameters, free, next } => {
+            Kind::Enter { task, callee_scope, args, parameters, free, next, .. } => {
                 self.vars.retain(|k, _| !k.starts_with(callee_scope.as_str()));
                 let mut given = BTreeMap::new();
                 for (k, src) in args {
@@ -594,9 +598,13 @@ impl Run {
                 self.goto(ti, next)?;
             }
             Kind::End => self.end(ti)?,
-            Kind::Exception { text } => {
+            Kind::Exception { text, handler } => {
                 let message = self.render(scope, text, kb)?;
                 self.node_status.insert(node.id.clone(), NodeStatus::Failed);
+                if let Some(h) = handler {
+                    self.unwind(ti, h, message)?;
+                    return Ok(None);
+                }
                 let ctx = ExceptionContext { node_id: node.id.clone(), message, pending: self.pending() };
                 self.status = RunStatus::Exception(ctx.clone());
                 return Ok(Some(Step::Exception(ctx)));
@@ -605,6 +613,43 @@ impl Run {
             Kind::Call { task, .. } => return Err(format!("call of `{task}` was not unfolded")),
         }
         Ok(None)
+    }
+
+    /// An exception handled by an enclosing call: cancels the threads started inside the call
+    /// and continues at the handler in the caller's graph.
+    fn unwind(&mut self, ti: usize, h: &crate::model::Handler, message: String) -> Result<(), String> {
+        let mut owner = ti;
+        while let Some(p) = self.threads[owner].parent {
+            if self.threads[p].path.len() >= h.depth {
+                owner = p;
+            } else {
+                break;
+            }
+        }
+        let descends = |threads: &[Thread], mut t: usize| loop {
+            match threads[t].parent {
+                Some(p) if p == owner => return true,
+                Some(p) => t = p,
+                None => return false,
+            }
+        };
+        let cancelled: Vec<usize> = (0..self.threads.len()).filter(|t| descends(&self.threads, *t)).collect();
+        for t in &cancelled {
+            self.threads[*t].state = ThreadState::Finished;
+        }
+        self.pending.retain(|_, p| !cancelled.contains(&p.thread));
+        let pending = &self.pending;
+        self.unreported.retain(|i| pending.contains_key(i));
+        if let Some(v) = &h.var {
+            self.set_var(v.clone(), Value::String(message), None);
+        }
+        let th = &mut self.threads[owner];
+        th.path.truncate(h.depth);
+        th.node = h.target.clone();
+        th.state = ThreadState::Ready;
+        self.node(&self.threads[owner].path, &h.target)?;
+        self.node_status.insert(h.target.clone(), NodeStatus::Running);
+        Ok(())
     }
 
     /// An end node: the task's end, a selector branch's end (continue after the selector) or a

@@ -68,7 +68,7 @@ impl Trace {
         let segs: Vec<String> = self
             .requirements()
             .iter()
-            .map(|(s, acts)| {
+            .map(|(_, acts)| {
                 let skills: Vec<String> = acts.iter().map(|a| format!("{}@{}", a.skill, crate::eval::display(&a.location.value))).collect();
                 format!("[{}]", skills.join(" "))
             })

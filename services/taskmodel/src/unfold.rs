@@ -7,7 +7,7 @@
 //! that actually recurses that deep stops with a clear error.
 
 use crate::library::TaskLibrary;
-use crate::model::{FreeVariable, Graph, Kind, Node, Problem, TaskGraph};
+use crate::model::{FreeVariable, Graph, Handler, Kind, Node, Problem, TaskGraph};
 
 /// Nesting depth of calls that unfolding inlines.
 pub const MAX_CALL_DEPTH: usize = 8;
@@ -26,7 +26,7 @@ pub fn unfold_task(task: &TaskGraph, lib: &TaskLibrary) -> Result<TaskGraph, Pro
     let mut out = task.clone();
     let mut free = out.free_variables.clone();
     let mut problems = Vec::new();
-    expand(&mut out.root, 0, lib, &mut free, &mut problems, &task.source);
+    expand(&mut out.root, 0, 0, lib, &mut free, &mut problems, &task.source);
     if let Some(p) = problems.into_iter().next() {
         return Err(p);
     }
@@ -67,9 +67,24 @@ fn rename(g: &Graph, prefix: &str) -> Graph {
     out
 }
 
+fn set_handlers(g: &mut Graph, h: &Handler) {
+    for n in g.nodes.values_mut() {
+        if let Kind::Exception { handler: handler @ None, .. } = &mut n.kind {
+            *handler = Some(h.clone());
+        }
+        if let Kind::Selector { branches, .. } | Kind::Parallel { branches, .. } = &mut n.kind {
+            for b in branches.iter_mut() {
+                set_handlers(&mut b.graph, h);
+            }
+        }
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
 fn expand(
     g: &mut Graph,
     depth: usize,
+    level: usize,
     lib: &TaskLibrary,
     free: &mut Vec<FreeVariable>,
     problems: &mut Vec<Problem>,
@@ -78,7 +93,7 @@ fn expand(
     for n in g.nodes.values_mut() {
         if let Kind::Selector { branches, .. } | Kind::Parallel { branches, .. } = &mut n.kind {
             for b in branches.iter_mut() {
-                expand(&mut b.graph, depth, lib, free, problems, file);
+                expand(&mut b.graph, depth, level + 1, lib, free, problems, file);
             }
         }
     }
@@ -90,7 +105,12 @@ fn expand(
         .collect();
     for cid in calls {
         let Some(node) = g.nodes.remove(&cid) else { continue };
-        let Kind::Call { task, args, next } = node.kind else { continue };
+        let Kind::Call { task, args, next, on_exception } = node.kind else { continue };
+        let on_exception = on_exception.map(|h| Handler {
+            target: h.target,
+            depth: level,
+            var: h.var.map(|v| format!("{}{v}", node.scope)),
+        });
         let fail = |message: String| Node { id: cid.clone(), scope: node.scope.clone(), kind: Kind::Fail { message } };
         if depth >= MAX_CALL_DEPTH {
             g.nodes.insert(cid.clone(), fail(format!(
@@ -105,7 +125,10 @@ fn expand(
         };
         let prefix = format!("{cid}/");
         let mut sub = rename(&callee.root, &prefix);
-        expand(&mut sub, depth + 1, lib, free, problems, &callee.source);
+        expand(&mut sub, depth + 1, level, lib, free, problems, &callee.source);
+        if let Some(h) = &on_exception {
+            set_handlers(&mut sub, h);
+        }
         let entry_next = match sub.nodes.remove(&sub.start).map(|n| n.kind) {
             Some(Kind::Entry { next }) => next,
             _ => {
@@ -137,6 +160,7 @@ fn expand(
                     parameters: callee.parameters.clone(),
                     free: callee_free,
                     next: entry_next,
+                    on_exception,
                 },
             },
         );

@@ -237,7 +237,7 @@ fn check_concept_literals(cx: &mut Cx, node: &str, e: &Expr) {
             Expr::Call(f, args) => {
                 let concept_arg = match f.as_str() {
                     "isa" => Some(1),
-                    "nearest" | "instances_of" => Some(0),
+                    "nearest" | "instances_of" | "fitting" => Some(0),
                     _ => None,
                 };
                 if let Some(i) = concept_arg {
@@ -315,7 +315,7 @@ fn check_graph(cx: &mut Cx, g: &Graph, path: &[(String, String)]) {
         match &n.kind {
             Kind::Robot(r) => check_robot(cx, id, r),
             Kind::Say { text, .. } => check_texts(cx, id, "text", text, cx.task.callable),
-            Kind::Exception { text } => check_texts(cx, id, "text", text, false),
+            Kind::Exception { text, .. } => check_texts(cx, id, "text", text, false),
             Kind::Log { message, .. } => {
                 if let Err(e) = expr::parse_interpolated(message) {
                     cx.err(Some(id), format!("message: {e}"));
@@ -349,9 +349,13 @@ fn check_graph(cx: &mut Cx, g: &Graph, path: &[(String, String)]) {
                         cx.err(Some(id), format!("branch `{}` has no end node", b.name));
                     }
                 }
-                if let Kind::Parallel { continues: Some(c), .. } = &n.kind {
-                    if !names.contains(c) {
-                        cx.err(Some(id), format!("`continues` names unknown branch `{c}`"));
+                if let Kind::Parallel { continues, inherits, .. } = &n.kind {
+                    for (field, v) in [("continues", continues), ("inherits", inherits)] {
+                        if let Some(c) = v {
+                            if !names.contains(c) {
+                                cx.err(Some(id), format!("`{field}` names unknown branch `{c}`"));
+                            }
+                        }
                     }
                 }
             }
@@ -497,6 +501,7 @@ fn writes(kind: &Kind) -> Vec<String> {
     match kind {
         Kind::Compute { assign, .. } => assign.iter().map(|a| a.var.clone()).collect(),
         Kind::Robot(r) => r.outputs.values().cloned().collect(),
+        Kind::Call { on_exception: Some(h), .. } => h.var.iter().cloned().collect(),
         _ => vec![],
     }
 }
@@ -577,7 +582,7 @@ fn check_reads(cx: &mut Cx, g: &Graph, ins: &BTreeMap<String, BTreeSet<String>>)
                 reads.extend(reads_of(&r.location));
                 r.inputs.values().for_each(|v| reads.extend(reads_of(v)));
             }
-            Kind::Say { text, .. } | Kind::Exception { text } => {
+            Kind::Say { text, .. } | Kind::Exception { text, .. } => {
                 text.values().for_each(|t| reads.extend(text_reads(t)))
             }
             Kind::Log { message, .. } => reads.extend(text_reads(message)),

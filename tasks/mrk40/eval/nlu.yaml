@@ -32,7 +32,7 @@
 - { text: "Bring es bitte zur Kuka Station", lang: de, intent: move_object, entities: { object: "@it", destination: kuka_cell } }
 - { text: "Inspect the EdelGold B- for scratches", lang: en, intent: inspect_object, entities: { object: edelgold_b_minus, aspect: scratches } }
 - { text: "Check my current workpiece for dents", lang: en, intent: inspect_object, entities: { object: "@workpiece", aspect: dents } }
-- { text: "Have a look at the SilverLine C2 housing, is it damaged?", lang: en, intent: inspect_object, entities: { object: silverline_c2 } }
+- { text: "Have a look at the SilverLine C2 housing, is it damaged?", lang: en, intent: inspect_object, entities: { object: silverline_c2, aspect: defects } }
 - { text: "Examine the Crystalclear 45mm cover glass for flaws", lang: en, intent: inspect_object, entities: { object: crystalclear_45mm, aspect: defects } }
 - { text: "Please verify that the steel bracelet has no scratches", lang: en, intent: inspect_object, entities: { object: steel_band, aspect: scratches } }
 - { text: "can you inspect it", lang: en, intent: inspect_object, entities: { object: "@it" } }

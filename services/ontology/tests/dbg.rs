@@ -1,6 +1,0 @@
-mod common;
-#[test]
-fn dbg() {
-    let kb = common::load("mrk40");
-    println!("{:#?}", kb.fit_report("precise_clock_a3", "edelgold_b_minus"));
-}
