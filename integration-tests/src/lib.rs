@@ -9,7 +9,10 @@ pub use skillmesh_bus::free_tcp_endpoint;
 
 /// The repository root (for `kb/` and `tasks/`).
 pub fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
 }
 
 /// A fresh, empty folder for one test.
@@ -31,7 +34,11 @@ impl Proc {
     /// Starts `bin args...`; stdout and stderr go to `<dir>/<name>.log`.
     pub fn spawn(bin: &Path, name: &str, dir: &Path, args: &[&str]) -> Proc {
         let log = dir.join(format!("{name}.log"));
-        let out = std::fs::OpenOptions::new().create(true).append(true).open(&log).unwrap();
+        let out = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&log)
+            .unwrap();
         let child = Command::new(bin)
             .args(args)
             .env("SKILLMESH_LOG", "info,zenoh=warn")
@@ -41,7 +48,11 @@ impl Proc {
             .stderr(out)
             .spawn()
             .unwrap_or_else(|e| panic!("cannot start {}: {e}", bin.display()));
-        Proc { name: name.to_string(), child: Some(child), log }
+        Proc {
+            name: name.to_string(),
+            child: Some(child),
+            log,
+        }
     }
 
     pub fn pid(&self) -> u32 {
@@ -78,7 +89,10 @@ impl Proc {
 }
 
 fn unsafe_kill(pid: u32, signal: &str) {
-    let _ = Command::new("kill").arg(format!("-{signal}")).arg(pid.to_string()).status();
+    let _ = Command::new("kill")
+        .arg(format!("-{signal}"))
+        .arg(pid.to_string())
+        .status();
 }
 
 impl Drop for Proc {
@@ -106,7 +120,11 @@ pub fn run_cli(bin: &Path, args: &[&str]) -> Output {
         if start.elapsed() > Duration::from_secs(60) {
             let _ = child.kill();
             let out = child.wait_with_output().unwrap();
-            panic!("`skillmesh {}` did not finish within 60 s; stderr: {}", args.join(" "), String::from_utf8_lossy(&out.stderr));
+            panic!(
+                "`skillmesh {}` did not finish within 60 s; stderr: {}",
+                args.join(" "),
+                String::from_utf8_lossy(&out.stderr)
+            );
         }
         std::thread::sleep(Duration::from_millis(10));
     }
@@ -123,17 +141,26 @@ pub fn cli_json(bin: &Path, args: &[&str]) -> serde_json::Value {
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr)
     );
-    serde_json::from_slice(&out.stdout)
-        .unwrap_or_else(|e| panic!("`skillmesh {}` printed no JSON ({e}): {}", args.join(" "), String::from_utf8_lossy(&out.stdout)))
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
+        panic!(
+            "`skillmesh {}` printed no JSON ({e}): {}",
+            args.join(" "),
+            String::from_utf8_lossy(&out.stdout)
+        )
+    })
 }
 
 /// A client session of the test itself on `endpoint`.
 pub async fn client(endpoint: &str) -> skillmesh_bus::Bus {
-    skillmesh_bus::Bus::open(&skillmesh_bus::BusConfig::client(endpoint)).await.unwrap()
+    skillmesh_bus::Bus::open(&skillmesh_bus::BusConfig::client(endpoint))
+        .await
+        .unwrap()
 }
 
 /// Waits until a service named `name` holds its liveliness token.
 pub async fn wait_service(bus: &skillmesh_bus::Bus, name: &str, within: Duration) {
     let key = skillmesh_proto::keys::service_alive(name, "*");
-    bus.wait_alive(&key, within).await.unwrap_or_else(|e| panic!("service {name} did not come up: {e}"));
+    bus.wait_alive(&key, within)
+        .await
+        .unwrap_or_else(|e| panic!("service {name} did not come up: {e}"));
 }

@@ -17,7 +17,16 @@ fn start_kb(dir: &Path, ep: &str) -> Proc {
         Path::new(BIN),
         "kb",
         dir,
-        &["service", "kb", "--kb", kb.to_str().unwrap(), "--state-dir", state.to_str().unwrap(), "--listen", ep],
+        &[
+            "service",
+            "kb",
+            "--kb",
+            kb.to_str().unwrap(),
+            "--state-dir",
+            state.to_str().unwrap(),
+            "--listen",
+            ep,
+        ],
     )
 }
 
@@ -40,20 +49,43 @@ async fn kb_service_serves_updates_and_keeps_acknowledged_changes_across_kill_9(
     wait_service(&bus, "kb", Duration::from_secs(20)).await;
 
     // A second process reads an instance.
-    let shown = cli_json(Path::new(BIN), &["kb", "show", "edelgold_b_minus", "--json", "--connect", &ep]);
+    let shown = cli_json(
+        Path::new(BIN),
+        &["kb", "show", "edelgold_b_minus", "--json", "--connect", &ep],
+    );
     assert_eq!(shown["id"], "edelgold_b_minus");
-    assert_eq!(location_of(&shown), "storage", "components start in the storage");
+    assert_eq!(
+        location_of(&shown),
+        "storage",
+        "components start in the storage"
+    );
     let base_revision = shown["revision"].as_u64().unwrap();
 
     // Updates from another process and from this one.
-    let set = cli_json(Path::new(BIN), &["kb", "set", "edelgold_b_minus", "location", "workbench", "--json", "--connect", &ep]);
+    let set = cli_json(
+        Path::new(BIN),
+        &[
+            "kb",
+            "set",
+            "edelgold_b_minus",
+            "location",
+            "workbench",
+            "--json",
+            "--connect",
+            &ep,
+        ],
+    );
     assert_eq!(set["revision"].as_u64().unwrap(), base_revision + 1);
     let second: UpdateReply = bus
         .query(
             keys::KB_UPDATE,
             &ChangeSet {
                 expected_revision: Some(base_revision + 1),
-                changes: vec![Change::SetProperty { id: "crystalclear_45mm".into(), property: "location".into(), value: "yumi_cell".into() }],
+                changes: vec![Change::SetProperty {
+                    id: "crystalclear_45mm".into(),
+                    property: "location".into(),
+                    value: "yumi_cell".into(),
+                }],
             },
             Duration::from_secs(5),
         )
@@ -67,7 +99,11 @@ async fn kb_service_serves_updates_and_keeps_acknowledged_changes_across_kill_9(
             keys::KB_UPDATE,
             &ChangeSet {
                 expected_revision: Some(base_revision),
-                changes: vec![Change::SetProperty { id: "edelgold_b_minus".into(), property: "location".into(), value: "shipping".into() }],
+                changes: vec![Change::SetProperty {
+                    id: "edelgold_b_minus".into(),
+                    property: "location".into(),
+                    value: "shipping".into(),
+                }],
             },
             Duration::from_secs(5),
         )
@@ -79,20 +115,48 @@ async fn kb_service_serves_updates_and_keeps_acknowledged_changes_across_kill_9(
             keys::KB_UPDATE,
             &ChangeSet {
                 expected_revision: None,
-                changes: vec![Change::SetProperty { id: "no_such_thing".into(), property: "location".into(), value: "shipping".into() }],
+                changes: vec![Change::SetProperty {
+                    id: "no_such_thing".into(),
+                    property: "location".into(),
+                    value: "shipping".into(),
+                }],
             },
             Duration::from_secs(5),
         )
         .await
         .unwrap_err();
-    assert!(unknown.remote().unwrap().message.contains("no_such_thing"), "{unknown}");
-    let garbage = bus.query::<_, UpdateReply>(keys::KB_UPDATE, &serde_json::json!({"changes": 7}), Duration::from_secs(5)).await.unwrap_err();
+    assert!(
+        unknown.remote().unwrap().message.contains("no_such_thing"),
+        "{unknown}"
+    );
+    let garbage = bus
+        .query::<_, UpdateReply>(
+            keys::KB_UPDATE,
+            &serde_json::json!({"changes": 7}),
+            Duration::from_secs(5),
+        )
+        .await
+        .unwrap_err();
     assert_eq!(garbage.remote().unwrap().code, ErrorCode::BadRequest);
-    let missing = bus.query::<_, InstanceView>(&keys::kb_instance("no_such_thing"), &Empty {}, Duration::from_secs(5)).await.unwrap_err();
+    let missing = bus
+        .query::<_, InstanceView>(
+            &keys::kb_instance("no_such_thing"),
+            &Empty {},
+            Duration::from_secs(5),
+        )
+        .await
+        .unwrap_err();
     assert_eq!(missing.remote().unwrap().code, ErrorCode::NotFound);
 
     // ...and changed nothing.
-    let view: InstanceView = bus.query(&keys::kb_instance("edelgold_b_minus"), &Empty {}, Duration::from_secs(5)).await.unwrap();
+    let view: InstanceView = bus
+        .query(
+            &keys::kb_instance("edelgold_b_minus"),
+            &Empty {},
+            Duration::from_secs(5),
+        )
+        .await
+        .unwrap();
     assert_eq!(view.revision, base_revision + 2);
 
     // kill -9 and restart: every acknowledged change is there.
@@ -101,32 +165,71 @@ async fn kb_service_serves_updates_and_keeps_acknowledged_changes_across_kill_9(
     bus.close().await;
     let bus = client(&ep).await;
     wait_service(&bus, "kb", Duration::from_secs(20)).await;
-    let shown = cli_json(Path::new(BIN), &["kb", "show", "edelgold_b_minus", "--json", "--connect", &ep]);
+    let shown = cli_json(
+        Path::new(BIN),
+        &["kb", "show", "edelgold_b_minus", "--json", "--connect", &ep],
+    );
     assert_eq!(location_of(&shown), "workbench");
     assert_eq!(shown["revision"].as_u64().unwrap(), base_revision + 2);
-    let glass = cli_json(Path::new(BIN), &["kb", "show", "crystalclear_45mm", "--json", "--connect", &ep]);
+    let glass = cli_json(
+        Path::new(BIN),
+        &[
+            "kb",
+            "show",
+            "crystalclear_45mm",
+            "--json",
+            "--connect",
+            &ep,
+        ],
+    );
     assert_eq!(location_of(&glass), "yumi_cell");
     bus.close().await;
 }
 
 #[test]
 fn kb_check_reports_every_problem_with_file_and_line() {
-    let ok = run_cli(Path::new(BIN), &["kb", "check", repo().join("kb/examples/screws").to_str().unwrap()]);
-    assert!(ok.status.success(), "{}", String::from_utf8_lossy(&ok.stderr));
+    let ok = run_cli(
+        Path::new(BIN),
+        &[
+            "kb",
+            "check",
+            repo().join("kb/examples/screws").to_str().unwrap(),
+        ],
+    );
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
     let fixtures = repo().join("kb/fixtures/broken");
     let mut checked = 0;
     for entry in std::fs::read_dir(&fixtures).unwrap().flatten() {
-        let out = run_cli(Path::new(BIN), &["kb", "check", entry.path().to_str().unwrap(), "--json"]);
-        assert!(!out.status.success(), "{} must fail the check", entry.path().display());
+        let out = run_cli(
+            Path::new(BIN),
+            &["kb", "check", entry.path().to_str().unwrap(), "--json"],
+        );
+        assert!(
+            !out.status.success(),
+            "{} must fail the check",
+            entry.path().display()
+        );
         let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         let first = report["errors"][0].as_str().unwrap();
         // file:line: key: message
         let mut parts = first.splitn(3, ':');
         let file = parts.next().unwrap();
-        let line: usize = parts.next().unwrap().trim().parse().unwrap_or_else(|_| panic!("no line number in `{first}`"));
+        let line: usize = parts
+            .next()
+            .unwrap()
+            .trim()
+            .parse()
+            .unwrap_or_else(|_| panic!("no line number in `{first}`"));
         assert!(file.ends_with(".yaml"), "{first}");
         assert!(line > 0, "{first}");
         checked += 1;
     }
-    assert!(checked >= 5, "expected a broken fixture per error kind, found {checked}");
+    assert!(
+        checked >= 5,
+        "expected a broken fixture per error kind, found {checked}"
+    );
 }

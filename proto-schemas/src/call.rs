@@ -37,12 +37,17 @@ impl std::fmt::Display for CallSyntaxError {
 impl std::error::Error for CallSyntaxError {}
 
 fn is_ident(s: &str) -> bool {
-    !s.is_empty() && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-' || c == '.')
+    !s.is_empty()
+        && s.chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-' || c == '.')
 }
 
 impl TaskCall {
     pub fn new(task: impl Into<String>) -> Self {
-        Self { task: task.into(), ..Default::default() }
+        Self {
+            task: task.into(),
+            ..Default::default()
+        }
     }
 
     pub fn arg(mut self, name: impl Into<String>, value: impl Into<serde_json::Value>) -> Self {
@@ -53,7 +58,10 @@ impl TaskCall {
     /// Parses `task(param=value, other="text with, comma", n=3)`. Values are JSON when
     /// they parse as a number, bool or quoted string, else bare words.
     pub fn parse(text: &str) -> Result<TaskCall, CallSyntaxError> {
-        let err = |column: usize, message: &str| CallSyntaxError { column: column + 1, message: message.to_string() };
+        let err = |column: usize, message: &str| CallSyntaxError {
+            column: column + 1,
+            message: message.to_string(),
+        };
         let text = text.trim();
         let (task, rest) = match text.find('(') {
             Some(i) => (&text[..i], &text[i + 1..]),
@@ -97,7 +105,10 @@ impl TaskCall {
             };
             let (name, value) = (name.trim(), value.trim());
             if !is_ident(name) {
-                return Err(err(offset + at, "parameter names are letters, digits and `_`"));
+                return Err(err(
+                    offset + at,
+                    "parameter names are letters, digits and `_`",
+                ));
             }
             if value.is_empty() {
                 return Err(err(offset + at + part.len(), "missing value"));
@@ -136,10 +147,14 @@ mod tests {
 
     #[test]
     fn parses_and_prints_task_calls() {
-        let c = TaskCall::parse("inspect_object(object=edelgold_b_minus, aspect=scratches)").unwrap();
+        let c =
+            TaskCall::parse("inspect_object(object=edelgold_b_minus, aspect=scratches)").unwrap();
         assert_eq!(c.task, "inspect_object");
         assert_eq!(c.args["object"], "edelgold_b_minus");
-        assert_eq!(c.to_string(), "inspect_object(aspect=scratches, object=edelgold_b_minus)");
+        assert_eq!(
+            c.to_string(),
+            "inspect_object(aspect=scratches, object=edelgold_b_minus)"
+        );
         let c = TaskCall::parse(r#"say(text="hello, world", n=3, ok=true)"#).unwrap();
         assert_eq!(c.args["text"], "hello, world");
         assert_eq!(c.args["n"], 3);
@@ -152,8 +167,16 @@ mod tests {
     fn syntax_errors_name_the_column() {
         let e = TaskCall::parse("bring_object(object)").unwrap_err();
         assert!(e.message.contains("param=value"), "{e}");
-        assert_eq!(TaskCall::parse("bring_object(object=x").unwrap_err().message, "missing closing `)`");
-        assert!(TaskCall::parse("bring_object(object=x, object=y)").unwrap_err().message.contains("twice"));
+        assert_eq!(
+            TaskCall::parse("bring_object(object=x")
+                .unwrap_err()
+                .message,
+            "missing closing `)`"
+        );
+        assert!(TaskCall::parse("bring_object(object=x, object=y)")
+            .unwrap_err()
+            .message
+            .contains("twice"));
         assert!(TaskCall::parse("(x=1)").is_err());
     }
 }

@@ -25,7 +25,10 @@ pub struct Envelope<T> {
 
 impl<T> Envelope<T> {
     pub fn new(body: T) -> Self {
-        Self { v: SCHEMA_VERSION, body }
+        Self {
+            v: SCHEMA_VERSION,
+            body,
+        }
     }
 }
 
@@ -69,7 +72,13 @@ pub struct ErrorReply {
 
 impl ErrorReply {
     pub fn new(code: ErrorCode, message: impl Into<String>) -> Self {
-        Self { code, message: message.into(), field: None, key: None, details: Vec::new() }
+        Self {
+            code,
+            message: message.into(),
+            field: None,
+            key: None,
+            details: Vec::new(),
+        }
     }
     pub fn with_field(mut self, field: impl Into<String>) -> Self {
         self.field = Some(field.into());

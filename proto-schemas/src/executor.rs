@@ -46,7 +46,10 @@ pub enum JobState {
 
 impl JobState {
     pub fn is_final(self) -> bool {
-        matches!(self, JobState::Succeeded | JobState::Failed | JobState::Cancelled | JobState::Exception)
+        matches!(
+            self,
+            JobState::Succeeded | JobState::Failed | JobState::Cancelled | JobState::Exception
+        )
     }
 }
 
@@ -83,8 +86,12 @@ pub enum JobEventKind {
         reason: Option<String>,
     },
     /// A user-interaction node: speech for the worker.
-    Say { text: String },
-    Log { text: String },
+    Say {
+        text: String,
+    },
+    Log {
+        text: String,
+    },
 }
 
 /// Published on `skillmesh/executor/exceptions` for a transfer-of-control handler.

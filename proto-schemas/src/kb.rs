@@ -201,17 +201,39 @@ pub struct ConceptView {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case", tag = "op")]
 pub enum Change {
-    SetProperty { id: String, property: String, value: Value },
+    SetProperty {
+        id: String,
+        property: String,
+        value: Value,
+    },
     /// Removes the instance's own value (an inherited value shows again).
-    RemoveProperty { id: String, property: String },
-    AddInstance { instance: InstanceDef },
-    RemoveInstance { id: String },
+    RemoveProperty {
+        id: String,
+        property: String,
+    },
+    AddInstance {
+        instance: InstanceDef,
+    },
+    RemoveInstance {
+        id: String,
+    },
     /// e.g. a housing becomes a `FinishedWristwatch`.
-    AddConcepts { id: String, concepts: Vec<String> },
-    RemoveConcepts { id: String, concepts: Vec<String> },
-    SetLabels { id: String, labels: Labels },
+    AddConcepts {
+        id: String,
+        concepts: Vec<String>,
+    },
+    RemoveConcepts {
+        id: String,
+        concepts: Vec<String>,
+    },
+    SetLabels {
+        id: String,
+        labels: Labels,
+    },
     /// TBox change at run time.
-    AddConcept { concept: ConceptDef },
+    AddConcept {
+        concept: ConceptDef,
+    },
 }
 
 impl Change {

@@ -122,6 +122,11 @@ pub struct Chosen {
 pub struct Plan {
     pub plan_id: Uuid,
     pub call: TaskCall,
+    /// The arguments after initialization (defaults filled in, references resolved).
+    pub args: BTreeMap<String, serde_json::Value>,
+    /// The unfolded execution graph (a `skillmesh-taskmodel` TaskGraph, skills included);
+    /// robots are attached through `chosen.assignment`.
+    pub graph: serde_json::Value,
     pub kb_revision: u64,
     /// iTax class of the task, subtasks included (ID, XD, CD).
     pub itax: String,

@@ -75,7 +75,10 @@ pub enum CommandState {
     /// Accepted, running now.
     Running { progress: f64 },
     /// Finished; `outcome` names the transition to take (`success`, `navigation_error`...).
-    Done { outcome: String, message: Option<String> },
+    Done {
+        outcome: String,
+        message: Option<String>,
+    },
     /// Refused (robot busy with another command, cannot do it, unknown robot).
     Rejected { reason: String },
 }

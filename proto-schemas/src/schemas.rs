@@ -73,7 +73,12 @@ pub fn all() -> Vec<(String, RootSchema)> {
 pub fn rendered() -> Vec<(String, String)> {
     all()
         .into_iter()
-        .map(|(name, schema)| (format!("{name}.json"), serde_json::to_string_pretty(&schema).unwrap() + "\n"))
+        .map(|(name, schema)| {
+            (
+                format!("{name}.json"),
+                serde_json::to_string_pretty(&schema).unwrap() + "\n",
+            )
+        })
         .collect()
 }
 
@@ -93,7 +98,8 @@ mod tests {
                 Err(_) => drifted.push(format!("{file} is missing")),
             }
         }
-        let known: std::collections::BTreeSet<String> = rendered().into_iter().map(|(f, _)| f).collect();
+        let known: std::collections::BTreeSet<String> =
+            rendered().into_iter().map(|(f, _)| f).collect();
         for entry in std::fs::read_dir(&dir).into_iter().flatten().flatten() {
             let name = entry.file_name().to_string_lossy().into_owned();
             if name.ends_with(".json") && !known.contains(&name) {

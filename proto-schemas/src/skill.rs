@@ -5,7 +5,9 @@ use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, BTreeSet};
 
 /// Definition 1: a skill is a capability together with the locations where it can be used.
-#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, JsonSchema)]
+#[derive(
+    Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, JsonSchema,
+)]
 pub struct Skill {
     pub capability: String,
     pub locations: BTreeSet<String>,
@@ -24,8 +26,15 @@ impl SkillSet {
 
     /// Adds a skill, merging locations when the capability is already present
     /// (a composed robot gets the union of its parts' skills, Fig. 79).
-    pub fn add(&mut self, capability: impl Into<String>, locations: impl IntoIterator<Item = String>) {
-        self.0.entry(capability.into()).or_default().extend(locations);
+    pub fn add(
+        &mut self,
+        capability: impl Into<String>,
+        locations: impl IntoIterator<Item = String>,
+    ) {
+        self.0
+            .entry(capability.into())
+            .or_default()
+            .extend(locations);
     }
 
     pub fn locations(&self, capability: &str) -> Option<&BTreeSet<String>> {
@@ -37,7 +46,10 @@ impl SkillSet {
     }
 
     pub fn skills(&self) -> impl Iterator<Item = Skill> + '_ {
-        self.0.iter().map(|(c, l)| Skill { capability: c.clone(), locations: l.clone() })
+        self.0.iter().map(|(c, l)| Skill {
+            capability: c.clone(),
+            locations: l.clone(),
+        })
     }
 
     pub fn capabilities(&self) -> impl Iterator<Item = &str> {

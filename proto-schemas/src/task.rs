@@ -107,8 +107,18 @@ pub enum NodeDef {
 
 /// The node types, in the order of Fig. 60, for messages and tools.
 pub const NODE_TYPES: &[&str] = &[
-    "entry", "end", "robot", "turnover", "say", "compute", "if", "selector", "parallel", "call",
-    "exception", "log",
+    "entry",
+    "end",
+    "robot",
+    "turnover",
+    "say",
+    "compute",
+    "if",
+    "selector",
+    "parallel",
+    "call",
+    "exception",
+    "log",
 ];
 
 impl NodeDef {

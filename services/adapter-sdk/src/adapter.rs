@@ -8,8 +8,8 @@ use skillmesh_bus::zenoh::liveliness::LivelinessToken;
 use skillmesh_bus::{Bus, BusError, Served};
 use skillmesh_proto::keys;
 use skillmesh_proto::robot::{
-    CheckReply, CheckRequest, CommandEvent, CommandLog, CommandReply, CommandRequest, CommandState, EstimateReply,
-    EstimateRequest, InjectFailure, InjectReply, RobotAction, RobotState,
+    CheckReply, CheckRequest, CommandEvent, CommandLog, CommandReply, CommandRequest, CommandState,
+    EstimateReply, EstimateRequest, InjectFailure, InjectReply, RobotAction, RobotState,
 };
 use skillmesh_proto::{Empty, ErrorCode, ErrorReply};
 use std::collections::{BTreeMap, HashMap};
@@ -68,7 +68,11 @@ pub enum AdapterError {
     #[error("the adapter is shutting down")]
     ShuttingDown,
     #[error("failure rule #{index} (robot {robot:?}): {error}")]
-    BadFailureRule { index: usize, robot: Option<String>, error: ErrorReply },
+    BadFailureRule {
+        index: usize,
+        robot: Option<String>,
+        error: ErrorReply,
+    },
 }
 
 /// Serves robots of one type. Cheap to clone; every clone is the same adapter.
@@ -78,7 +82,9 @@ pub struct Adapter<D: RobotDriver> {
 
 impl<D: RobotDriver> Clone for Adapter<D> {
     fn clone(&self) -> Self {
-        Self { inner: self.inner.clone() }
+        Self {
+            inner: self.inner.clone(),
+        }
     }
 }
 
@@ -135,11 +141,17 @@ impl<D: RobotDriver> Adapter<D> {
     /// Joins the bus as an adapter of `config.robot_type` (declares the adapter token).
     pub async fn start(bus: Bus, config: AdapterConfig, driver: D) -> Result<Self, AdapterError> {
         for (index, rule) in config.failures.iter().enumerate() {
-            FailurePlan::new(0)
-                .apply(&rule.inject)
-                .map_err(|error| AdapterError::BadFailureRule { index, robot: rule.robot.clone(), error })?;
+            FailurePlan::new(0).apply(&rule.inject).map_err(|error| {
+                AdapterError::BadFailureRule {
+                    index,
+                    robot: rule.robot.clone(),
+                    error,
+                }
+            })?;
         }
-        let token = bus.token(&keys::adapter_alive(&config.robot_type, &config.instance)).await?;
+        let token = bus
+            .token(&keys::adapter_alive(&config.robot_type, &config.instance))
+            .await?;
         tracing::info!(robot_type = %config.robot_type, instance = %config.instance, "adapter started");
         Ok(Self {
             inner: Arc::new(Inner {
@@ -169,7 +181,11 @@ impl<D: RobotDriver> Adapter<D> {
     }
 
     pub fn site(&self) -> Arc<Site> {
-        self.inner.site.read().unwrap_or_else(|e| e.into_inner()).clone()
+        self.inner
+            .site
+            .read()
+            .unwrap_or_else(|e| e.into_inner())
+            .clone()
     }
 
     /// Replaces the locations and zones drivers see (e.g. after a KB change).
@@ -251,7 +267,9 @@ impl<D: RobotDriver> Adapter<D> {
 
     /// Stops serving a robot: its token disappears, a running command is aborted.
     pub async fn remove_robot(&self, id: &str) -> bool {
-        let Some(entry) = lock(&self.inner.robots).remove(id) else { return false };
+        let Some(entry) = lock(&self.inner.robots).remove(id) else {
+            return false;
+        };
         entry.cancel.cancel();
         if let Some(t) = entry.token.lock().await.take() {
             if let Err(e) = t.undeclare().await {
@@ -267,7 +285,9 @@ impl<D: RobotDriver> Adapter<D> {
     /// Changes what the adapter knows about a robot (KB property change); publishes its
     /// state when that changed. False when the robot is not served.
     pub async fn update_robot(&self, id: &str, change: impl FnOnce(&mut RobotInfo)) -> bool {
-        let Ok(entry) = self.inner.entry(id) else { return false };
+        let Ok(entry) = self.inner.entry(id) else {
+            return false;
+        };
         let changed_state = {
             let mut d = lock(&entry.data);
             let before = d.state();
@@ -291,15 +311,22 @@ impl<D: RobotDriver> Adapter<D> {
         }
         tracing::info!(robot_type = %inner.config.robot_type, "adapter shutting down");
         inner.tracker.close();
-        if tokio::time::timeout(inner.config.shutdown_grace, inner.tracker.wait()).await.is_err() {
+        if tokio::time::timeout(inner.config.shutdown_grace, inner.tracker.wait())
+            .await
+            .is_err()
+        {
             inner.abort.cancel();
-            if tokio::time::timeout(Duration::from_secs(1), inner.tracker.wait()).await.is_err() {
+            if tokio::time::timeout(Duration::from_secs(1), inner.tracker.wait())
+                .await
+                .is_err()
+            {
                 for entry in lock(&inner.robots).values() {
                     if let Some(t) = lock(&entry.data).task.take() {
                         t.abort();
                     }
                 }
-                let _ = tokio::time::timeout(Duration::from_millis(500), inner.tracker.wait()).await;
+                let _ =
+                    tokio::time::timeout(Duration::from_millis(500), inner.tracker.wait()).await;
             }
         }
         for id in self.robot_ids() {
@@ -319,7 +346,10 @@ impl<D: RobotDriver> Adapter<D> {
 
 /// Declares the queryables of one robot. Handlers hold the adapter weakly, so a
 /// dropped adapter does not live on in its own queryables.
-async fn serve_robot<D: RobotDriver>(inner: &Arc<Inner<D>>, id: &str) -> Result<Vec<Served>, BusError> {
+async fn serve_robot<D: RobotDriver>(
+    inner: &Arc<Inner<D>>,
+    id: &str,
+) -> Result<Vec<Served>, BusError> {
     let bus = &inner.bus;
     let w = Arc::downgrade(inner);
     let mut served = Vec::new();
@@ -347,27 +377,34 @@ async fn serve_robot<D: RobotDriver>(inner: &Arc<Inner<D>>, id: &str) -> Result<
 }
 
 fn upgrade<D>(w: &Weak<Inner<D>>) -> Result<Arc<Inner<D>>, ErrorReply> {
-    w.upgrade().ok_or_else(|| ErrorReply::new(ErrorCode::Unavailable, "the adapter has shut down"))
+    w.upgrade()
+        .ok_or_else(|| ErrorReply::new(ErrorCode::Unavailable, "the adapter has shut down"))
 }
 
 fn same_robot(id: &str, named: &str) -> Result<(), ErrorReply> {
     if named == id {
         Ok(())
     } else {
-        Err(ErrorReply::invalid(format!("request names robot `{named}` but was sent to robot `{id}`")).with_field("robot"))
+        Err(ErrorReply::invalid(format!(
+            "request names robot `{named}` but was sent to robot `{id}`"
+        ))
+        .with_field("robot"))
     }
 }
 
 impl<D: RobotDriver> Inner<D> {
     fn entry(&self, id: &str) -> Result<Arc<RobotEntry>, ErrorReply> {
-        lock(&self.robots)
-            .get(id)
-            .cloned()
-            .ok_or_else(|| ErrorReply::not_found(format!("robot `{id}` is not served by this adapter")).with_field("robot"))
+        lock(&self.robots).get(id).cloned().ok_or_else(|| {
+            ErrorReply::not_found(format!("robot `{id}` is not served by this adapter"))
+                .with_field("robot")
+        })
     }
 
     fn ctx(&self, entry: &RobotEntry) -> RobotCtx {
-        RobotCtx { robot: lock(&entry.data).info.clone(), site: self.site.read().unwrap_or_else(|e| e.into_inner()).clone() }
+        RobotCtx {
+            robot: lock(&entry.data).info.clone(),
+            site: self.site.read().unwrap_or_else(|e| e.into_inner()).clone(),
+        }
     }
 
     /// What the SDK checks for every driver: in service, has the skill, allowed there.
@@ -392,7 +429,11 @@ impl<D: RobotDriver> Inner<D> {
                     r.id,
                     action.skill,
                     action.location,
-                    if at.is_empty() { format!("`{}` where it stands", r.location) } else { at.join(", ") }
+                    if at.is_empty() {
+                        format!("`{}` where it stands", r.location)
+                    } else {
+                        at.join(", ")
+                    }
                 ));
             }
         }
@@ -404,26 +445,51 @@ impl<D: RobotDriver> Inner<D> {
         self.driver.check(ctx, action).await
     }
 
-    async fn on_check(self: Arc<Self>, id: &str, req: CheckRequest) -> Result<CheckReply, ErrorReply> {
+    async fn on_check(
+        self: Arc<Self>,
+        id: &str,
+        req: CheckRequest,
+    ) -> Result<CheckReply, ErrorReply> {
         same_robot(id, &req.robot)?;
         let ctx = self.ctx(&*self.entry(id)?);
         let verdict = self.verdict(&ctx, &req.action).await;
         tracing::debug!(robot = %id, skill = %req.action.skill, ok = verdict.is_ok(), "check");
-        Ok(CheckReply { robot: id.to_string(), ok: verdict.is_ok(), reason: verdict.err() })
+        Ok(CheckReply {
+            robot: id.to_string(),
+            ok: verdict.is_ok(),
+            reason: verdict.err(),
+        })
     }
 
-    async fn on_estimate(self: Arc<Self>, id: &str, req: EstimateRequest) -> Result<EstimateReply, ErrorReply> {
+    async fn on_estimate(
+        self: Arc<Self>,
+        id: &str,
+        req: EstimateRequest,
+    ) -> Result<EstimateReply, ErrorReply> {
         same_robot(id, &req.robot)?;
         let ctx = self.ctx(&*self.entry(id)?);
         for (i, a) in req.actions.iter().enumerate() {
-            Self::admissible(&ctx, a).map_err(|r| ErrorReply::invalid(r).with_field(format!("actions[{i}]")))?;
+            Self::admissible(&ctx, a)
+                .map_err(|r| ErrorReply::invalid(r).with_field(format!("actions[{i}]")))?;
         }
-        let from = req.from_location.clone().unwrap_or_else(|| ctx.robot.location.clone());
-        let seconds = self.driver.estimate(&ctx, &from, &req.actions).await.map_err(ErrorReply::invalid)?;
+        let from = req
+            .from_location
+            .clone()
+            .unwrap_or_else(|| ctx.robot.location.clone());
+        let seconds = self
+            .driver
+            .estimate(&ctx, &from, &req.actions)
+            .await
+            .map_err(ErrorReply::invalid)?;
         if !seconds.is_finite() || seconds < 0.0 {
-            return Err(ErrorReply::internal(format!("the driver estimated {seconds} s")));
+            return Err(ErrorReply::internal(format!(
+                "the driver estimated {seconds} s"
+            )));
         }
-        Ok(EstimateReply { robot: id.to_string(), seconds })
+        Ok(EstimateReply {
+            robot: id.to_string(),
+            seconds,
+        })
     }
 
     async fn on_state(self: Arc<Self>, id: &str, _req: Empty) -> Result<RobotState, ErrorReply> {
@@ -433,22 +499,42 @@ impl<D: RobotDriver> Inner<D> {
     async fn on_log(self: Arc<Self>, id: &str, _req: Empty) -> Result<CommandLog, ErrorReply> {
         let entry = self.entry(id)?;
         let d = lock(&entry.data);
-        Ok(CommandLog { robot: id.to_string(), executed: d.log.clone() })
+        Ok(CommandLog {
+            robot: id.to_string(),
+            executed: d.log.clone(),
+        })
     }
 
-    async fn on_inject(self: Arc<Self>, id: &str, req: InjectFailure) -> Result<InjectReply, ErrorReply> {
+    async fn on_inject(
+        self: Arc<Self>,
+        id: &str,
+        req: InjectFailure,
+    ) -> Result<InjectReply, ErrorReply> {
         let entry = self.entry(id)?;
         let mut d = lock(&entry.data);
         d.failures.apply(&req)?;
         tracing::info!(robot = %id, outcome = %req.outcome, count = req.count, probability = req.probability, "failure injected");
-        Ok(InjectReply { robot: id.to_string(), pending_failures: d.failures.pending(), probability: d.failures.probability() })
+        Ok(InjectReply {
+            robot: id.to_string(),
+            pending_failures: d.failures.pending(),
+            probability: d.failures.probability(),
+        })
     }
 
-    async fn on_command(self: Arc<Self>, id: &str, req: CommandRequest) -> Result<CommandReply, ErrorReply> {
+    async fn on_command(
+        self: Arc<Self>,
+        id: &str,
+        req: CommandRequest,
+    ) -> Result<CommandReply, ErrorReply> {
         same_robot(id, &req.robot)?;
         let entry = self.entry(id)?;
         let span = tracing::info_span!("command", robot = %id, command = %req.command_id, job = %req.job_id, node = %req.node_id);
-        let reply = |duplicate, state| CommandReply { command_id: req.command_id, robot: id.to_string(), duplicate, state };
+        let reply = |duplicate, state| CommandReply {
+            command_id: req.command_id,
+            robot: id.to_string(),
+            duplicate,
+            state,
+        };
         let _admission = entry.admission.lock().await;
         {
             let d = lock(&entry.data);
@@ -457,21 +543,36 @@ impl<D: RobotDriver> Inner<D> {
                 return Ok(reply(true, state.clone()));
             }
             if self.closing.load(Ordering::SeqCst) || entry.cancel.is_cancelled() {
-                return Ok(reply(false, CommandState::Rejected { reason: "the adapter is shutting down".into() }));
+                return Ok(reply(
+                    false,
+                    CommandState::Rejected {
+                        reason: "the adapter is shutting down".into(),
+                    },
+                ));
             }
             if let Some(current) = d.current {
-                return Ok(reply(false, CommandState::Rejected { reason: format!("busy with {current}") }));
+                return Ok(reply(
+                    false,
+                    CommandState::Rejected {
+                        reason: format!("busy with {current}"),
+                    },
+                ));
             }
         }
         let ctx = self.ctx(&entry);
-        if let Err(reason) = self.verdict(&ctx, &req.action).instrument(span.clone()).await {
+        if let Err(reason) = self
+            .verdict(&ctx, &req.action)
+            .instrument(span.clone())
+            .await
+        {
             span.in_scope(|| tracing::info!(%reason, "command rejected"));
             return Ok(reply(false, CommandState::Rejected { reason }));
         }
         let failure = {
             let mut d = lock(&entry.data);
             d.current = Some(req.command_id);
-            d.commands.insert(req.command_id, CommandState::Running { progress: 0.0 });
+            d.commands
+                .insert(req.command_id, CommandState::Running { progress: 0.0 });
             d.failures.draw()
         };
         span.in_scope(|| tracing::info!(skill = %req.action.skill, location = %req.action.location, injected = ?failure, "command accepted"));
@@ -479,14 +580,24 @@ impl<D: RobotDriver> Inner<D> {
         let me = self.clone();
         let cmd = req.clone();
         let ctx = self.ctx(&entry);
-        self.tracker.spawn(me.run_command(entry.clone(), cmd, failure, ctx).instrument(span));
+        self.tracker.spawn(
+            me.run_command(entry.clone(), cmd, failure, ctx)
+                .instrument(span),
+        );
         Ok(reply(false, CommandState::Running { progress: 0.0 }))
     }
 
-    async fn run_command(self: Arc<Self>, entry: Arc<RobotEntry>, cmd: CommandRequest, failure: Option<String>, ctx: RobotCtx) {
+    async fn run_command(
+        self: Arc<Self>,
+        entry: Arc<RobotEntry>,
+        cmd: CommandRequest,
+        failure: Option<String>,
+        ctx: RobotCtx,
+    ) {
         let (tx, mut rx) = mpsc::unbounded_channel();
         let run = Execution::new(tx, entry.cancel.clone());
-        self.publish_event(&cmd, CommandState::Running { progress: 0.0 }).await;
+        self.publish_event(&cmd, CommandState::Running { progress: 0.0 })
+            .await;
         let driver = self.driver.clone();
         let c = cmd.clone();
         let mut task = tokio::spawn(
@@ -512,10 +623,15 @@ impl<D: RobotDriver> Inner<D> {
         }
         let outcome = match result {
             Ok(o) => o,
-            Err(e) if e.is_cancelled() => Outcome::failed(outcomes::ERROR, "aborted: the adapter shut down"),
+            Err(e) if e.is_cancelled() => {
+                Outcome::failed(outcomes::ERROR, "aborted: the adapter shut down")
+            }
             Err(_) => Outcome::failed(outcomes::ERROR, "the robot driver failed (panic)"),
         };
-        let done = CommandState::Done { outcome: outcome.outcome.clone(), message: outcome.message.clone() };
+        let done = CommandState::Done {
+            outcome: outcome.outcome.clone(),
+            message: outcome.message.clone(),
+        };
         {
             let mut d = lock(&entry.data);
             d.commands.insert(cmd.command_id, done.clone());
@@ -541,7 +657,8 @@ impl<D: RobotDriver> Inner<D> {
         if let Some(s) = lock(&entry.data).commands.get_mut(&cmd.command_id) {
             *s = CommandState::Running { progress: p };
         }
-        self.publish_event(cmd, CommandState::Running { progress: p }).await;
+        self.publish_event(cmd, CommandState::Running { progress: p })
+            .await;
     }
 
     async fn publish_event(&self, cmd: &CommandRequest, state: CommandState) {
@@ -552,14 +669,22 @@ impl<D: RobotDriver> Inner<D> {
             node_id: cmd.node_id.clone(),
             state,
         };
-        if let Err(e) = self.bus.publish(&keys::robot_outcome(&cmd.robot), &ev).await {
+        if let Err(e) = self
+            .bus
+            .publish(&keys::robot_outcome(&cmd.robot), &ev)
+            .await
+        {
             tracing::warn!(robot = %cmd.robot, "publishing a command event: {e}");
         }
     }
 
     async fn publish_state(&self, entry: &RobotEntry) {
         let state = lock(&entry.data).state();
-        if let Err(e) = self.bus.publish(&keys::robot_state(&entry.id), &state).await {
+        if let Err(e) = self
+            .bus
+            .publish(&keys::robot_state(&entry.id), &state)
+            .await
+        {
             tracing::warn!(robot = %entry.id, "publishing robot state: {e}");
         }
     }

@@ -33,10 +33,18 @@ pub struct Outcome {
 
 impl Outcome {
     pub fn success() -> Self {
-        Self { outcome: outcomes::SUCCESS.into(), message: None, location: None }
+        Self {
+            outcome: outcomes::SUCCESS.into(),
+            message: None,
+            location: None,
+        }
     }
     pub fn failed(outcome: impl Into<String>, message: impl Into<String>) -> Self {
-        Self { outcome: outcome.into(), message: Some(message.into()), location: None }
+        Self {
+            outcome: outcome.into(),
+            message: Some(message.into()),
+            location: None,
+        }
     }
     pub fn at(mut self, location: impl Into<String>) -> Self {
         self.location = Some(location.into());
@@ -88,7 +96,11 @@ impl Execution {
 /// (when the robot's skillset is known). Messages in `Err` are told to the worker.
 pub trait RobotDriver: Send + Sync + 'static {
     /// "Can you do this action with these parameters here?" — `Err(reason)` if not.
-    fn check(&self, robot: &RobotCtx, action: &RobotAction) -> impl Future<Output = Result<(), String>> + Send;
+    fn check(
+        &self,
+        robot: &RobotCtx,
+        action: &RobotAction,
+    ) -> impl Future<Output = Result<(), String>> + Send;
 
     /// Nominal seconds (not scaled by any simulation speed) the actions take one after
     /// the other, starting at `from_location`.
@@ -101,7 +113,12 @@ pub trait RobotDriver: Send + Sync + 'static {
 
     /// Runs the command to its end; report progress through `run`, and return early
     /// with an outcome when `run` is cancelled.
-    fn execute(&self, robot: &RobotCtx, command: &CommandRequest, run: Execution) -> impl Future<Output = Outcome> + Send;
+    fn execute(
+        &self,
+        robot: &RobotCtx,
+        command: &CommandRequest,
+        run: Execution,
+    ) -> impl Future<Output = Outcome> + Send;
 
     /// Runs a command whose outcome was decided by failure injection. The default ends
     /// at once without moving the robot; a simulator may spend some time first.

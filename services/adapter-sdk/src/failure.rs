@@ -15,7 +15,11 @@ pub struct FailurePlan {
 
 impl FailurePlan {
     pub fn new(seed: u64) -> Self {
-        Self { next: VecDeque::new(), random: None, rng: seed }
+        Self {
+            next: VecDeque::new(),
+            random: None,
+            rng: seed,
+        }
     }
 
     /// A seed per robot from the adapter's seed and the robot id (FNV-1a), so two
@@ -32,13 +36,18 @@ impl FailurePlan {
     /// Applies an injection; refuses nonsense with the offending field named.
     pub fn apply(&mut self, inj: &InjectFailure) -> Result<(), ErrorReply> {
         if !(0.0..=1.0).contains(&inj.probability) || inj.probability.is_nan() {
-            return Err(ErrorReply::invalid(format!("probability {} is not between 0 and 1", inj.probability))
-                .with_field("probability"));
+            return Err(ErrorReply::invalid(format!(
+                "probability {} is not between 0 and 1",
+                inj.probability
+            ))
+            .with_field("probability"));
         }
         let adds = inj.count > 0 || inj.probability > 0.0;
         if adds && inj.outcome.trim().is_empty() {
-            return Err(ErrorReply::invalid("an injected failure needs an outcome, e.g. `navigation_error`")
-                .with_field("outcome"));
+            return Err(ErrorReply::invalid(
+                "an injected failure needs an outcome, e.g. `navigation_error`",
+            )
+            .with_field("outcome"));
         }
         if inj.replace {
             self.next.clear();
@@ -86,7 +95,12 @@ mod tests {
     use super::*;
 
     fn inj(outcome: &str, count: u32, probability: f64, replace: bool) -> InjectFailure {
-        InjectFailure { outcome: outcome.into(), count, probability, replace }
+        InjectFailure {
+            outcome: outcome.into(),
+            count,
+            probability,
+            replace,
+        }
     }
 
     #[test]
@@ -126,8 +140,20 @@ mod tests {
     #[test]
     fn bad_injections_name_the_field() {
         let mut p = FailurePlan::new(1);
-        assert_eq!(p.apply(&inj("error", 0, 1.5, false)).unwrap_err().field.as_deref(), Some("probability"));
-        assert_eq!(p.apply(&inj(" ", 1, 0.0, false)).unwrap_err().field.as_deref(), Some("outcome"));
+        assert_eq!(
+            p.apply(&inj("error", 0, 1.5, false))
+                .unwrap_err()
+                .field
+                .as_deref(),
+            Some("probability")
+        );
+        assert_eq!(
+            p.apply(&inj(" ", 1, 0.0, false))
+                .unwrap_err()
+                .field
+                .as_deref(),
+            Some("outcome")
+        );
         assert_ne!(FailurePlan::seed_for(1, "a"), FailurePlan::seed_for(1, "b"));
     }
 }

@@ -43,15 +43,27 @@ impl KbClient {
     }
 
     pub async fn instances_of(&self, concept: &str) -> Result<Vec<String>, KbError> {
-        let q = KbQuery::InstancesOf { concept: concept.to_string() };
-        match self.bus.query::<_, KbAnswer>(keys::KB_QUERY, &q, self.deadline).await? {
+        let q = KbQuery::InstancesOf {
+            concept: concept.to_string(),
+        };
+        match self
+            .bus
+            .query::<_, KbAnswer>(keys::KB_QUERY, &q, self.deadline)
+            .await?
+        {
             KbAnswer::Ids(ids) => Ok(ids),
-            other => Err(KbError::UnexpectedAnswer { query: format!("instances_of {concept}"), answer: format!("{other:?}") }),
+            other => Err(KbError::UnexpectedAnswer {
+                query: format!("instances_of {concept}"),
+                answer: format!("{other:?}"),
+            }),
         }
     }
 
     pub async fn instance(&self, id: &str) -> Result<InstanceView, KbError> {
-        Ok(self.bus.query(&keys::kb_instance(id), &Empty {}, self.deadline).await?)
+        Ok(self
+            .bus
+            .query(&keys::kb_instance(id), &Empty {}, self.deadline)
+            .await?)
     }
 
     /// Every robot of `concept` (transitively, as the KB answers `instances_of`).
@@ -79,7 +91,11 @@ impl KbClient {
             let members = properties_of(&view)
                 .get(ZONE_LOCATIONS_PROPERTY)
                 .and_then(Value::as_array)
-                .map(|a| a.iter().filter_map(|v| v.as_str().map(str::to_string)).collect())
+                .map(|a| {
+                    a.iter()
+                        .filter_map(|v| v.as_str().map(str::to_string))
+                        .collect()
+                })
                 .unwrap_or_default();
             site.zones.insert(id, members);
         }
@@ -115,7 +131,10 @@ pub fn robot_from_view(view: &InstanceView, robot_type: &str) -> RobotInfo {
         .and_then(Value::as_str)
         .map(str::to_string)
         .unwrap_or_else(|| UNKNOWN_LOCATION.to_string());
-    let in_service = properties.get(IN_SERVICE_PROPERTY).and_then(Value::as_bool).unwrap_or(true);
+    let in_service = properties
+        .get(IN_SERVICE_PROPERTY)
+        .and_then(Value::as_bool)
+        .unwrap_or(true);
     RobotInfo {
         id: view.id.clone(),
         robot_type: robot_type.to_string(),
@@ -129,13 +148,18 @@ pub fn robot_from_view(view: &InstanceView, robot_type: &str) -> RobotInfo {
 /// `x`/`y` of a location instance.
 pub fn point_of(view: &InstanceView) -> Option<Point> {
     let props = properties_of(view);
-    Some(Point { x: number(props.get("x")?)?, y: number(props.get("y")?)? })
+    Some(Point {
+        x: number(props.get("x")?)?,
+        y: number(props.get("y")?)?,
+    })
 }
 
 fn touches_location_property(change: &Change) -> bool {
     let is_loc = |p: &str| p == LOCATION_PROPERTY || p.ends_with(".location");
     match change {
-        Change::SetProperty { property, .. } | Change::RemoveProperty { property, .. } => is_loc(property),
+        Change::SetProperty { property, .. } | Change::RemoveProperty { property, .. } => {
+            is_loc(property)
+        }
         _ => false,
     }
 }
@@ -203,7 +227,11 @@ pub async fn follow_kb<D: RobotDriver>(
 }
 
 /// Adds robots the KB has and the adapter does not serve, removes the reverse.
-async fn resync_members<D: RobotDriver>(adapter: &Adapter<D>, kb: &KbClient, concept: &str) -> Result<(), KbError> {
+async fn resync_members<D: RobotDriver>(
+    adapter: &Adapter<D>,
+    kb: &KbClient,
+    concept: &str,
+) -> Result<(), KbError> {
     let wanted: BTreeSet<String> = kb.instances_of(concept).await?.into_iter().collect();
     let served: BTreeSet<String> = adapter.robot_ids().into_iter().collect();
     for id in served.difference(&wanted) {
@@ -216,7 +244,12 @@ async fn resync_members<D: RobotDriver>(adapter: &Adapter<D>, kb: &KbClient, con
     Ok(())
 }
 
-async fn apply_event<D: RobotDriver>(adapter: &Adapter<D>, kb: &KbClient, concept: &str, ev: &KbEvent) -> Result<(), KbError> {
+async fn apply_event<D: RobotDriver>(
+    adapter: &Adapter<D>,
+    kb: &KbClient,
+    concept: &str,
+    ev: &KbEvent,
+) -> Result<(), KbError> {
     if ev.changes.iter().any(|c| changes_site(c, &adapter.site())) {
         adapter.set_site(kb.site().await?);
     }

@@ -33,7 +33,11 @@ fn yes() -> bool {
 }
 
 impl RobotInfo {
-    pub fn new(id: impl Into<String>, robot_type: impl Into<String>, location: impl Into<String>) -> Self {
+    pub fn new(
+        id: impl Into<String>,
+        robot_type: impl Into<String>,
+        location: impl Into<String>,
+    ) -> Self {
         Self {
             id: id.into(),
             robot_type: robot_type.into(),
@@ -45,7 +49,9 @@ impl RobotInfo {
     }
 
     pub fn with_skill(mut self, capability: &str, locations: &[&str]) -> Self {
-        self.skillset.get_or_insert_with(SkillSet::new).add(capability, locations.iter().map(|l| l.to_string()));
+        self.skillset
+            .get_or_insert_with(SkillSet::new)
+            .add(capability, locations.iter().map(|l| l.to_string()));
         self
     }
 
@@ -105,8 +111,18 @@ impl Site {
     }
 
     /// Does a skill's location list (location and zone ids) cover `location`?
-    pub fn covers<'a>(&self, allowed: impl IntoIterator<Item = &'a String>, location: &str) -> bool {
-        allowed.into_iter().any(|a| a == location || self.zones.get(a).is_some_and(|z| z.iter().any(|l| l == location)))
+    pub fn covers<'a>(
+        &self,
+        allowed: impl IntoIterator<Item = &'a String>,
+        location: &str,
+    ) -> bool {
+        allowed.into_iter().any(|a| {
+            a == location
+                || self
+                    .zones
+                    .get(a)
+                    .is_some_and(|z| z.iter().any(|l| l == location))
+        })
     }
 }
 

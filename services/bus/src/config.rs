@@ -44,18 +44,34 @@ pub struct BusConfig {
 impl BusConfig {
     /// A client of the router at `endpoint`.
     pub fn client(endpoint: impl Into<String>) -> Self {
-        Self { mode: Mode::Client, connect: vec![endpoint.into()], listen: Vec::new(), config_file: None, user: None, connect_timeout_ms: -1 }
+        Self {
+            mode: Mode::Client,
+            connect: vec![endpoint.into()],
+            listen: Vec::new(),
+            config_file: None,
+            user: None,
+            connect_timeout_ms: -1,
+        }
     }
 
     /// A router listening on `endpoint` (the embedded default of one host).
     pub fn router(endpoint: impl Into<String>) -> Self {
-        Self { mode: Mode::Router, connect: Vec::new(), listen: vec![endpoint.into()], config_file: None, user: None, connect_timeout_ms: -1 }
+        Self {
+            mode: Mode::Router,
+            connect: Vec::new(),
+            listen: vec![endpoint.into()],
+            config_file: None,
+            user: None,
+            connect_timeout_ms: -1,
+        }
     }
 
     /// Client settings from the environment: `SKILLMESH_ZENOH_CONFIG` (a file), else
     /// `SKILLMESH_CONNECT` (an endpoint), else the default endpoint.
     pub fn from_env() -> Self {
-        let mut cfg = Self::client(std::env::var("SKILLMESH_CONNECT").unwrap_or_else(|_| DEFAULT_ENDPOINT.to_string()));
+        let mut cfg = Self::client(
+            std::env::var("SKILLMESH_CONNECT").unwrap_or_else(|_| DEFAULT_ENDPOINT.to_string()),
+        );
         if let Ok(file) = std::env::var("SKILLMESH_ZENOH_CONFIG") {
             if !file.is_empty() {
                 cfg.config_file = Some(file.into());
@@ -72,26 +88,56 @@ impl BusConfig {
 
     pub fn to_zenoh(&self) -> Result<zenoh::Config, String> {
         if let Some(path) = &self.config_file {
-            return zenoh::Config::from_file(path).map_err(|e| format!("zenoh config {}: {e}", path.display()));
+            return zenoh::Config::from_file(path)
+                .map_err(|e| format!("zenoh config {}: {e}", path.display()));
         }
         let mut c = zenoh::Config::default();
         let set = |c: &mut zenoh::Config, k: &str, v: String| {
-            c.insert_json5(k, &v).map_err(|e| format!("zenoh config key {k} = {v}: {e}"))
+            c.insert_json5(k, &v)
+                .map_err(|e| format!("zenoh config key {k} = {v}: {e}"))
         };
         set(&mut c, "mode", format!("\"{}\"", self.mode.as_str()))?;
         set(&mut c, "scouting/multicast/enabled", "false".into())?;
-        set(&mut c, "connect/endpoints", serde_json::to_string(&self.connect).unwrap())?;
-        set(&mut c, "listen/endpoints", serde_json::to_string(&self.listen).unwrap())?;
+        set(
+            &mut c,
+            "connect/endpoints",
+            serde_json::to_string(&self.connect).unwrap(),
+        )?;
+        set(
+            &mut c,
+            "listen/endpoints",
+            serde_json::to_string(&self.listen).unwrap(),
+        )?;
         if self.mode == Mode::Client {
             // Services may start before their router: keep trying (-1) unless told otherwise.
-            set(&mut c, "connect/timeout_ms", self.connect_timeout_ms.to_string())?;
-            set(&mut c, "connect/exit_on_failure", (self.connect_timeout_ms >= 0).to_string())?;
+            set(
+                &mut c,
+                "connect/timeout_ms",
+                self.connect_timeout_ms.to_string(),
+            )?;
+            set(
+                &mut c,
+                "connect/exit_on_failure",
+                (self.connect_timeout_ms >= 0).to_string(),
+            )?;
         }
         // Reconnect quickly after a router restart.
-        set(&mut c, "connect/retry", "{period_init_ms: 100, period_max_ms: 1000, period_increase_factor: 2}".into())?;
+        set(
+            &mut c,
+            "connect/retry",
+            "{period_init_ms: 100, period_max_ms: 1000, period_increase_factor: 2}".into(),
+        )?;
         if let Some((user, password)) = &self.user {
-            set(&mut c, "transport/auth/usrpwd/user", serde_json::to_string(user).unwrap())?;
-            set(&mut c, "transport/auth/usrpwd/password", serde_json::to_string(password).unwrap())?;
+            set(
+                &mut c,
+                "transport/auth/usrpwd/user",
+                serde_json::to_string(user).unwrap(),
+            )?;
+            set(
+                &mut c,
+                "transport/auth/usrpwd/password",
+                serde_json::to_string(password).unwrap(),
+            )?;
         }
         Ok(c)
     }

@@ -10,6 +10,9 @@ mod presence;
 mod session;
 
 pub use config::{BusConfig, Mode, DEFAULT_ENDPOINT};
-pub use session::{decode, encode, free_tcp_endpoint, Bus, BusError, Incoming, QueryCtx, Served, Subscription, MAX_PAYLOAD};
 pub use presence::{announce, Presence};
+pub use session::{
+    decode, encode, free_tcp_endpoint, Bus, BusError, Incoming, QueryCtx, Served, Subscription,
+    MAX_PAYLOAD,
+};
 pub use zenoh;

@@ -19,7 +19,8 @@ pub async fn announce<F>(bus: &Bus, name: &str, details: F) -> Result<Presence, 
 where
     F: Fn() -> serde_json::Map<String, serde_json::Value> + Send + Sync + 'static,
 {
-    let instance = std::env::var("SKILLMESH_INSTANCE").unwrap_or_else(|_| format!("{}", std::process::id()));
+    let instance =
+        std::env::var("SKILLMESH_INSTANCE").unwrap_or_else(|_| format!("{}", std::process::id()));
     let details = Arc::new(details);
     let info = ServiceInfo {
         name: name.to_string(),
@@ -29,16 +30,23 @@ where
         details: Default::default(),
     };
     let served = bus
-        .serve(&keys::service_info(name, &instance), move |_ctx, _req: Empty| {
-            let mut info = info.clone();
-            let details = details.clone();
-            async move {
-                info.details = details();
-                Ok(info)
-            }
-        })
+        .serve(
+            &keys::service_info(name, &instance),
+            move |_ctx, _req: Empty| {
+                let mut info = info.clone();
+                let details = details.clone();
+                async move {
+                    info.details = details();
+                    Ok(info)
+                }
+            },
+        )
         .await?;
     // The token goes last: whoever sees it can use the service.
     let token = bus.token(&keys::service_alive(name, &instance)).await?;
-    Ok(Presence { _token: token, _info: served, instance })
+    Ok(Presence {
+        _token: token,
+        _info: served,
+        instance,
+    })
 }

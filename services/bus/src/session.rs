@@ -48,7 +48,10 @@ pub fn encode<T: Serialize>(msg: &T) -> Vec<u8> {
 /// Decodes an enveloped message; a wrong shape names the JSON path at fault.
 pub fn decode<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ErrorReply> {
     if bytes.len() > MAX_PAYLOAD {
-        return Err(ErrorReply::bad_request(format!("payload of {} bytes exceeds the limit of {MAX_PAYLOAD}", bytes.len())));
+        return Err(ErrorReply::bad_request(format!(
+            "payload of {} bytes exceeds the limit of {MAX_PAYLOAD}",
+            bytes.len()
+        )));
     }
     let value: serde_json::Value = serde_json::from_slice(bytes)
         .map_err(|e| ErrorReply::bad_request(format!("payload is not valid JSON: {e}")))?;
@@ -58,11 +61,17 @@ pub fn decode<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ErrorReply> {
             Some(v) => {
                 return Err(ErrorReply::new(
                     ErrorCode::UnsupportedVersion,
-                    format!("message schema version {v} is newer than this service's {SCHEMA_VERSION}"),
+                    format!(
+                        "message schema version {v} is newer than this service's {SCHEMA_VERSION}"
+                    ),
                 )
                 .with_field("v"))
             }
-            None => return Err(ErrorReply::bad_request("`v` must be a schema version number").with_field("v")),
+            None => {
+                return Err(
+                    ErrorReply::bad_request("`v` must be a schema version number").with_field("v"),
+                )
+            }
         }
     }
     let env: Envelope<T> = serde_path_to_error(value)?;
@@ -71,8 +80,13 @@ pub fn decode<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ErrorReply> {
 
 fn serde_path_to_error<T: DeserializeOwned>(value: serde_json::Value) -> Result<T, ErrorReply> {
     // An empty payload (hand-typed `z_get` without `-p`) stands for `{}`.
-    let value = if value.is_null() { serde_json::json!({}) } else { value };
-    serde_json::from_value(value).map_err(|e| ErrorReply::bad_request(format!("payload does not match the message: {e}")))
+    let value = if value.is_null() {
+        serde_json::json!({})
+    } else {
+        value
+    };
+    serde_json::from_value(value)
+        .map_err(|e| ErrorReply::bad_request(format!("payload does not match the message: {e}")))
 }
 
 /// An open bus session. Cheap to clone.
@@ -85,7 +99,10 @@ impl Bus {
     pub async fn open(cfg: &BusConfig) -> Result<Bus, BusError> {
         let zcfg = cfg.to_zenoh().map_err(BusError::Zenoh)?;
         let session = zenoh::open(zcfg).await.map_err(|e| {
-            BusError::Zenoh(format!("cannot join the bus at {:?}: {e} (is the mesh running? `skillmesh up`)", cfg.connect))
+            BusError::Zenoh(format!(
+                "cannot join the bus at {:?}: {e} (is the mesh running? `skillmesh up`)",
+                cfg.connect
+            ))
         })?;
         Ok(Bus { session })
     }
@@ -144,16 +161,25 @@ impl Bus {
                 match reply.result() {
                     Ok(sample) => {
                         let k = sample.key_expr().to_string();
-                        let r = decode::<Rep>(&sample.payload().to_bytes())
-                            .map_err(|e| BusError::Decode { key: k.clone(), message: e.message });
+                        let r = decode::<Rep>(&sample.payload().to_bytes()).map_err(|e| {
+                            BusError::Decode {
+                                key: k.clone(),
+                                message: e.message,
+                            }
+                        });
                         out.push((k, r));
                     }
                     Err(err) => {
                         let r = match decode::<ErrorReply>(&err.payload().to_bytes()) {
-                            Ok(error) => BusError::Remote { key: key.to_string(), error },
+                            Ok(error) => BusError::Remote {
+                                key: key.to_string(),
+                                error,
+                            },
                             Err(_) => BusError::Remote {
                                 key: key.to_string(),
-                                error: ErrorReply::internal(String::from_utf8_lossy(&err.payload().to_bytes()).into_owned()),
+                                error: ErrorReply::internal(
+                                    String::from_utf8_lossy(&err.payload().to_bytes()).into_owned(),
+                                ),
                             },
                         };
                         out.push((key.to_string(), Err(r)));
@@ -162,7 +188,10 @@ impl Bus {
             }
             if out.len() >= min.max(1) || start.elapsed() >= deadline {
                 if out.is_empty() {
-                    return Err(BusError::NoReply { key: key.to_string(), waited_ms: start.elapsed().as_millis() });
+                    return Err(BusError::NoReply {
+                        key: key.to_string(),
+                        waited_ms: start.elapsed().as_millis(),
+                    });
                 }
                 return Ok(out);
             }
@@ -173,13 +202,23 @@ impl Bus {
 
     /// Publishes a fact others react to.
     pub async fn publish<T: Serialize>(&self, key: &str, msg: &T) -> Result<(), BusError> {
-        self.session.put(key, encode(msg)).encoding(Encoding::APPLICATION_JSON).await.map_err(zerr)
+        self.session
+            .put(key, encode(msg))
+            .encoding(Encoding::APPLICATION_JSON)
+            .await
+            .map_err(zerr)
     }
 
     /// Subscribes to `key`; each sample is decoded, a malformed one is reported, not fatal.
-    pub async fn subscribe<T: DeserializeOwned + Send + 'static>(&self, key: &str) -> Result<Subscription<T>, BusError> {
+    pub async fn subscribe<T: DeserializeOwned + Send + 'static>(
+        &self,
+        key: &str,
+    ) -> Result<Subscription<T>, BusError> {
         let sub = self.session.declare_subscriber(key).await.map_err(zerr)?;
-        Ok(Subscription { sub, _t: std::marker::PhantomData })
+        Ok(Subscription {
+            sub,
+            _t: std::marker::PhantomData,
+        })
     }
 
     /// Serves queries on `key` with `handler`, one task per query so a slow request
@@ -209,12 +248,22 @@ impl Bus {
     /// Declares a liveliness token (presence); it disappears when dropped or when the
     /// process dies.
     pub async fn token(&self, key: &str) -> Result<zenoh::liveliness::LivelinessToken, BusError> {
-        self.session.liveliness().declare_token(key).await.map_err(zerr)
+        self.session
+            .liveliness()
+            .declare_token(key)
+            .await
+            .map_err(zerr)
     }
 
     /// The keys of every liveliness token alive under `key_expr` right now.
     pub async fn alive(&self, key_expr: &str, timeout: Duration) -> Result<Vec<String>, BusError> {
-        let replies = self.session.liveliness().get(key_expr).timeout(timeout).await.map_err(zerr)?;
+        let replies = self
+            .session
+            .liveliness()
+            .get(key_expr)
+            .timeout(timeout)
+            .await
+            .map_err(zerr)?;
         let mut keys = Vec::new();
         while let Ok(reply) = replies.recv_async().await {
             if let Ok(sample) = reply.result() {
@@ -227,7 +276,11 @@ impl Bus {
     }
 
     /// Waits until a liveliness token matching `key_expr` is alive.
-    pub async fn wait_alive(&self, key_expr: &str, deadline: Duration) -> Result<Vec<String>, BusError> {
+    pub async fn wait_alive(
+        &self,
+        key_expr: &str,
+        deadline: Duration,
+    ) -> Result<Vec<String>, BusError> {
         let start = Instant::now();
         loop {
             let keys = self.alive(key_expr, Duration::from_millis(300)).await?;
@@ -235,7 +288,10 @@ impl Bus {
                 return Ok(keys);
             }
             if start.elapsed() >= deadline {
-                return Err(BusError::NoReply { key: key_expr.to_string(), waited_ms: start.elapsed().as_millis() });
+                return Err(BusError::NoReply {
+                    key: key_expr.to_string(),
+                    waited_ms: start.elapsed().as_millis(),
+                });
             }
             tokio::time::sleep(Duration::from_millis(50)).await;
         }
@@ -245,8 +301,16 @@ impl Bus {
     pub async fn watch_alive(
         &self,
         key_expr: &str,
-    ) -> Result<zenoh::pubsub::Subscriber<zenoh::handlers::FifoChannelHandler<zenoh::sample::Sample>>, BusError> {
-        self.session.liveliness().declare_subscriber(key_expr).history(true).await.map_err(zerr)
+    ) -> Result<
+        zenoh::pubsub::Subscriber<zenoh::handlers::FifoChannelHandler<zenoh::sample::Sample>>,
+        BusError,
+    > {
+        self.session
+            .liveliness()
+            .declare_subscriber(key_expr)
+            .history(true)
+            .await
+            .map_err(zerr)
     }
 }
 
@@ -258,22 +322,46 @@ where
     Fut: Future<Output = Result<Rep, ErrorReply>>,
 {
     let key = query.key_expr().to_string();
-    let bytes = query.payload().map(|p| p.to_bytes().into_owned()).unwrap_or_default();
-    let decoded = if bytes.is_empty() { decode::<Req>(b"{}") } else { decode::<Req>(&bytes) };
+    let bytes = query
+        .payload()
+        .map(|p| p.to_bytes().into_owned())
+        .unwrap_or_default();
+    let decoded = if bytes.is_empty() {
+        decode::<Req>(b"{}")
+    } else {
+        decode::<Req>(&bytes)
+    };
     let result = match decoded {
-        Ok(req) => handler(QueryCtx { key: key.clone(), parameters: query.parameters().to_string() }, req).await,
+        Ok(req) => {
+            handler(
+                QueryCtx {
+                    key: key.clone(),
+                    parameters: query.parameters().to_string(),
+                },
+                req,
+            )
+            .await
+        }
         Err(e) => {
             tracing::warn!(key = %key, "refused a malformed request: {}", e.message);
             Err(e)
         }
     };
     let sent = match result {
-        Ok(rep) => query.reply(query.key_expr().clone(), encode(&rep)).encoding(Encoding::APPLICATION_JSON).await,
+        Ok(rep) => {
+            query
+                .reply(query.key_expr().clone(), encode(&rep))
+                .encoding(Encoding::APPLICATION_JSON)
+                .await
+        }
         Err(mut e) => {
             if e.key.is_none() {
                 e.key = Some(key.clone());
             }
-            query.reply_err(encode(&e)).encoding(Encoding::APPLICATION_JSON).await
+            query
+                .reply_err(encode(&e))
+                .encoding(Encoding::APPLICATION_JSON)
+                .await
         }
     };
     if let Err(e) = sent {

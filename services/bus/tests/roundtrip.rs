@@ -24,7 +24,11 @@ async fn query_reaches_a_queryable_declared_later_and_errors_are_structured() {
     // Ask before anyone serves: the helper retries until the queryable appears.
     let asking = {
         let client = client.clone();
-        tokio::spawn(async move { client.query::<_, Ping>("test/double", &Ping { n: 21 }, Duration::from_secs(5)).await })
+        tokio::spawn(async move {
+            client
+                .query::<_, Ping>("test/double", &Ping { n: 21 }, Duration::from_secs(5))
+                .await
+        })
     };
     tokio::time::sleep(Duration::from_millis(300)).await;
     let _served = server
@@ -39,22 +43,46 @@ async fn query_reaches_a_queryable_declared_later_and_errors_are_structured() {
         .unwrap();
     assert_eq!(asking.await.unwrap().unwrap(), Ping { n: 42 });
 
-    let err = client.query::<_, Ping>("test/double", &Ping { n: 0 }, Duration::from_secs(2)).await.unwrap_err();
+    let err = client
+        .query::<_, Ping>("test/double", &Ping { n: 0 }, Duration::from_secs(2))
+        .await
+        .unwrap_err();
     let remote = err.remote().expect("a structured error");
     assert_eq!(remote.code, ErrorCode::Invalid);
     assert_eq!(remote.field.as_deref(), Some("n"));
     assert_eq!(remote.key.as_deref(), Some("test/double"));
 
     // Malformed JSON never reaches the handler and does not stop the service.
-    let raw = client.session().get("test/double").payload("{not json").await.unwrap();
+    let raw = client
+        .session()
+        .get("test/double")
+        .payload("{not json")
+        .await
+        .unwrap();
     let reply = raw.recv_async().await.unwrap();
-    let e = skillmesh_bus::decode::<ErrorReply>(&reply.result().unwrap_err().payload().to_bytes()).unwrap();
+    let e = skillmesh_bus::decode::<ErrorReply>(&reply.result().unwrap_err().payload().to_bytes())
+        .unwrap();
     assert_eq!(e.code, ErrorCode::BadRequest);
     assert!(e.message.contains("not valid JSON"), "{}", e.message);
     // A newer schema version is refused by name.
-    let err = client.query::<_, Ping>("test/double", &serde_json::json!({"v": 99, "n": 1}), Duration::from_secs(2)).await;
-    assert_eq!(err.unwrap_err().remote().unwrap().code, ErrorCode::UnsupportedVersion);
-    assert_eq!(client.query::<_, Ping>("test/double", &Ping { n: 2 }, Duration::from_secs(2)).await.unwrap(), Ping { n: 4 });
+    let err = client
+        .query::<_, Ping>(
+            "test/double",
+            &serde_json::json!({"v": 99, "n": 1}),
+            Duration::from_secs(2),
+        )
+        .await;
+    assert_eq!(
+        err.unwrap_err().remote().unwrap().code,
+        ErrorCode::UnsupportedVersion
+    );
+    assert_eq!(
+        client
+            .query::<_, Ping>("test/double", &Ping { n: 2 }, Duration::from_secs(2))
+            .await
+            .unwrap(),
+        Ping { n: 4 }
+    );
 
     for b in [client, server, router] {
         b.close().await;
@@ -65,7 +93,10 @@ async fn query_reaches_a_queryable_declared_later_and_errors_are_structured() {
 async fn nobody_serving_is_a_no_reply_error_after_the_deadline() {
     let (router, a, _b) = mesh().await;
     let start = std::time::Instant::now();
-    let err = a.query::<_, Ping>("test/nobody", &Ping { n: 1 }, Duration::from_millis(400)).await.unwrap_err();
+    let err = a
+        .query::<_, Ping>("test/nobody", &Ping { n: 1 }, Duration::from_millis(400))
+        .await
+        .unwrap_err();
     assert!(matches!(err, BusError::NoReply { .. }), "{err}");
     assert!(start.elapsed() >= Duration::from_millis(400));
     a.close().await;
@@ -77,7 +108,12 @@ async fn publish_subscribe_and_liveliness() {
     let (router, a, b) = mesh().await;
     let sub = b.subscribe::<Ping>("test/events/**").await.unwrap();
     let token = a.token("test/alive/robot_1").await.unwrap();
-    assert_eq!(b.wait_alive("test/alive/*", Duration::from_secs(3)).await.unwrap(), vec!["test/alive/robot_1"]);
+    assert_eq!(
+        b.wait_alive("test/alive/*", Duration::from_secs(3))
+            .await
+            .unwrap(),
+        vec!["test/alive/robot_1"]
+    );
     tokio::time::sleep(Duration::from_millis(200)).await;
     a.publish("test/events/x", &Ping { n: 7 }).await.unwrap();
     let got = sub.recv().await.unwrap();
@@ -86,7 +122,11 @@ async fn publish_subscribe_and_liveliness() {
     drop(token);
     let mut gone = false;
     for _ in 0..40 {
-        if b.alive("test/alive/*", Duration::from_millis(200)).await.unwrap().is_empty() {
+        if b.alive("test/alive/*", Duration::from_millis(200))
+            .await
+            .unwrap()
+            .is_empty()
+        {
             gone = true;
             break;
         }

@@ -8,7 +8,12 @@ use std::path::PathBuf;
 #[derive(Args, Clone, Debug)]
 pub struct ClientArgs {
     /// Router endpoint of the running mesh.
-    #[arg(long, env = "SKILLMESH_CONNECT", default_value = "tcp/127.0.0.1:7447", global = true)]
+    #[arg(
+        long,
+        env = "SKILLMESH_CONNECT",
+        default_value = "tcp/127.0.0.1:7447",
+        global = true
+    )]
     pub connect: String,
     /// A Zenoh config file (TLS, user/password, namespace); wins over --connect.
     #[arg(long, env = "SKILLMESH_ZENOH_CONFIG", global = true)]
@@ -58,9 +63,12 @@ impl ServiceBusArgs {
 /// `SKILLMESH_LOG_FORMAT=json` gives one JSON object per line for log collectors.
 pub fn init_logging() {
     use tracing_subscriber::EnvFilter;
-    let filter = EnvFilter::try_from_env("SKILLMESH_LOG").unwrap_or_else(|_| EnvFilter::new("info,zenoh=warn"));
+    let filter = EnvFilter::try_from_env("SKILLMESH_LOG")
+        .unwrap_or_else(|_| EnvFilter::new("info,zenoh=warn"));
     let json = std::env::var("SKILLMESH_LOG_FORMAT").is_ok_and(|f| f == "json");
-    let builder = tracing_subscriber::fmt().with_env_filter(filter).with_writer(std::io::stderr);
+    let builder = tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr);
     if json {
         let _ = builder.json().try_init();
     } else {
@@ -70,7 +78,8 @@ pub fn init_logging() {
 
 /// Resolves when the process is asked to stop (Ctrl-C or SIGTERM).
 pub async fn shutdown_signal() {
-    let mut term = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()).expect("SIGTERM handler");
+    let mut term = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate())
+        .expect("SIGTERM handler");
     tokio::select! {
         _ = tokio::signal::ctrl_c() => {}
         _ = term.recv() => {}

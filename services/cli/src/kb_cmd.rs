@@ -4,8 +4,8 @@ use crate::args::ClientArgs;
 use crate::output::{emit, parse_value, plain};
 use clap::Subcommand;
 use skillmesh_proto::kb::{
-    Change, ChangeSet, ConceptView, FilterOp, FindQuery, InstanceView, KbAnswer, KbQuery, PropertyFilter, ResolvedProperty,
-    ValueOrigin,
+    Change, ChangeSet, ConceptView, FilterOp, FindQuery, InstanceView, KbAnswer, KbQuery,
+    PropertyFilter, ResolvedProperty, ValueOrigin,
 };
 use skillmesh_proto::service::UpdateReply;
 use skillmesh_proto::{keys, Empty, ErrorCode};
@@ -61,14 +61,19 @@ pub async fn run(cmd: KbCommand) -> anyhow::Result<ExitCode> {
         KbCommand::Check { dir, json } => check(&dir, json),
         KbCommand::Show { id, json, client } => {
             let bus = client.open().await?;
-            let inst = bus.query::<_, InstanceView>(&keys::kb_instance(&id), &Empty {}, DEADLINE).await;
+            let inst = bus
+                .query::<_, InstanceView>(&keys::kb_instance(&id), &Empty {}, DEADLINE)
+                .await;
             let code = match inst {
                 Ok(v) => {
                     emit(json, &v, human_instance);
                     ExitCode::SUCCESS
                 }
                 Err(e) if e.remote().is_some_and(|r| r.code == ErrorCode::NotFound) => {
-                    match bus.query::<_, ConceptView>(&keys::kb_concept(&id), &Empty {}, DEADLINE).await {
+                    match bus
+                        .query::<_, ConceptView>(&keys::kb_concept(&id), &Empty {}, DEADLINE)
+                        .await
+                    {
                         Ok(c) => {
                             emit(json, &c, human_concept);
                             ExitCode::SUCCESS
@@ -84,13 +89,29 @@ pub async fn run(cmd: KbCommand) -> anyhow::Result<ExitCode> {
             bus.close().await;
             Ok(code)
         }
-        KbCommand::Find { concept, filters, near, json, client } => {
-            let filters = filters.iter().map(|f| parse_filter(f)).collect::<anyhow::Result<Vec<_>>>()?;
+        KbCommand::Find {
+            concept,
+            filters,
+            near,
+            json,
+            client,
+        } => {
+            let filters = filters
+                .iter()
+                .map(|f| parse_filter(f))
+                .collect::<anyhow::Result<Vec<_>>>()?;
             let bus = client.open().await?;
-            let q = KbQuery::Find(FindQuery { concepts: vec![concept], filters, near, limit: None });
+            let q = KbQuery::Find(FindQuery {
+                concepts: vec![concept],
+                filters,
+                near,
+                limit: None,
+            });
             let answer = bus.query::<_, KbAnswer>(keys::KB_QUERY, &q, DEADLINE).await;
             bus.close().await;
-            let KbAnswer::Found(found) = answer? else { anyhow::bail!("the KB answered a find with something else") };
+            let KbAnswer::Found(found) = answer? else {
+                anyhow::bail!("the KB answered a find with something else")
+            };
             emit(json, &found, |found| {
                 if found.is_empty() {
                     return "nothing found".into();
@@ -106,16 +127,30 @@ pub async fn run(cmd: KbCommand) -> anyhow::Result<ExitCode> {
             });
             Ok(ExitCode::SUCCESS)
         }
-        KbCommand::Set { id, property, value, json, client } => {
+        KbCommand::Set {
+            id,
+            property,
+            value,
+            json,
+            client,
+        } => {
             let bus = client.open().await?;
             let cs = ChangeSet {
                 expected_revision: None,
-                changes: vec![Change::SetProperty { id: id.clone(), property: property.clone(), value: parse_value(&value) }],
+                changes: vec![Change::SetProperty {
+                    id: id.clone(),
+                    property: property.clone(),
+                    value: parse_value(&value),
+                }],
             };
-            let reply = bus.query::<_, UpdateReply>(keys::KB_UPDATE, &cs, DEADLINE).await;
+            let reply = bus
+                .query::<_, UpdateReply>(keys::KB_UPDATE, &cs, DEADLINE)
+                .await;
             bus.close().await;
             let reply = reply?;
-            emit(json, &reply, |r| format!("{id}.{property} = {value} (revision {})", r.revision));
+            emit(json, &reply, |r| {
+                format!("{id}.{property} = {value} (revision {})", r.revision)
+            });
             Ok(ExitCode::SUCCESS)
         }
     }
@@ -131,25 +166,51 @@ fn check(dir: &std::path::Path, json: bool) -> anyhow::Result<ExitCode> {
                 "concepts": snap.concepts.len(), "instances": snap.instances.len(), "robots": robots,
             });
             emit(json, &summary, |_| {
-                format!("{}: ok — {} concepts, {} instances, {robots} robots", dir.display(), snap.concepts.len(), snap.instances.len())
+                format!(
+                    "{}: ok — {} concepts, {} instances, {robots} robots",
+                    dir.display(),
+                    snap.concepts.len(),
+                    snap.instances.len()
+                )
             });
             Ok(ExitCode::SUCCESS)
         }
         Err(errors) => {
             let lines: Vec<String> = errors.iter().map(|e| e.to_string()).collect();
-            let report = serde_json::json!({"ok": false, "dir": dir.display().to_string(), "errors": lines});
-            emit(json, &report, |_| format!("{}\n{} problem(s) in {}", lines.join("\n"), lines.len(), dir.display()));
+            let report =
+                serde_json::json!({"ok": false, "dir": dir.display().to_string(), "errors": lines});
+            emit(json, &report, |_| {
+                format!(
+                    "{}\n{} problem(s) in {}",
+                    lines.join("\n"),
+                    lines.len(),
+                    dir.display()
+                )
+            });
             Ok(ExitCode::from(1))
         }
     }
 }
 
 fn parse_filter(text: &str) -> anyhow::Result<PropertyFilter> {
-    for (sym, op) in [("!=", FilterOp::Ne), ("<=", FilterOp::Le), (">=", FilterOp::Ge), ("=", FilterOp::Eq), ("<", FilterOp::Lt), (">", FilterOp::Gt)]
-    {
+    for (sym, op) in [
+        ("!=", FilterOp::Ne),
+        ("<=", FilterOp::Le),
+        (">=", FilterOp::Ge),
+        ("=", FilterOp::Eq),
+        ("<", FilterOp::Lt),
+        (">", FilterOp::Gt),
+    ] {
         if let Some((p, v)) = text.split_once(sym) {
-            anyhow::ensure!(!p.is_empty(), "--where {text}: property name missing before `{sym}`");
-            return Ok(PropertyFilter { property: p.trim().into(), op, value: parse_value(v.trim()) });
+            anyhow::ensure!(
+                !p.is_empty(),
+                "--where {text}: property name missing before `{sym}`"
+            );
+            return Ok(PropertyFilter {
+                property: p.trim().into(),
+                op,
+                value: parse_value(v.trim()),
+            });
         }
     }
     anyhow::bail!("--where {text}: expected PROP=VALUE (or !=, <, <=, >, >=)")
@@ -162,13 +223,21 @@ fn human_properties(props: &[ResolvedProperty]) -> String {
             ValueOrigin::Instance => "instance".to_string(),
             ValueOrigin::Concept(c) => c.clone(),
         };
-        out.push_str(&format!("  {:<32} {:<24} (from {origin})\n", p.qualified_name(), plain(&p.value)));
+        out.push_str(&format!(
+            "  {:<32} {:<24} (from {origin})\n",
+            p.qualified_name(),
+            plain(&p.value)
+        ));
     }
     out
 }
 
 fn human_labels(labels: &skillmesh_proto::kb::Labels) -> String {
-    labels.iter().map(|(lang, l)| format!("{lang}: {}", l.join(", "))).collect::<Vec<_>>().join("; ")
+    labels
+        .iter()
+        .map(|(lang, l)| format!("{lang}: {}", l.join(", ")))
+        .collect::<Vec<_>>()
+        .join("; ")
 }
 
 fn human_instance(v: &InstanceView) -> String {
@@ -182,7 +251,11 @@ fn human_instance(v: &InstanceView) -> String {
     if let Some(skills) = &v.skillset {
         out.push_str("skills:\n");
         for s in skills.skills() {
-            out.push_str(&format!("  {:<10} {}\n", s.capability, s.locations.iter().cloned().collect::<Vec<_>>().join(", ")));
+            out.push_str(&format!(
+                "  {:<10} {}\n",
+                s.capability,
+                s.locations.iter().cloned().collect::<Vec<_>>().join(", ")
+            ));
         }
     }
     out.push_str(&format!("(revision {})", v.revision));
@@ -190,13 +263,21 @@ fn human_instance(v: &InstanceView) -> String {
 }
 
 fn human_concept(c: &ConceptView) -> String {
-    let mut out = format!("concept {}{}\n", c.name, if c.builtin { " (built in)" } else { "" });
+    let mut out = format!(
+        "concept {}{}\n",
+        c.name,
+        if c.builtin { " (built in)" } else { "" }
+    );
     out.push_str(&format!("parents: {}\n", c.parents.join(", ")));
     if !c.children.is_empty() {
         out.push_str(&format!("children: {}\n", c.children.join(", ")));
     }
     out.push_str("properties:\n");
     out.push_str(&human_properties(&c.properties));
-    out.push_str(&format!("instances: {}\n(revision {})", c.instances.join(", "), c.revision));
+    out.push_str(&format!(
+        "instances: {}\n(revision {})",
+        c.instances.join(", "),
+        c.revision
+    ));
     out
 }

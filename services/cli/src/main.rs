@@ -6,11 +6,16 @@ mod args;
 mod kb_cmd;
 mod output;
 mod service_cmd;
+mod up;
 
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
-#[command(name = "skillmesh", version, about = "Hand work to a fleet of robots by speaking or typing")]
+#[command(
+    name = "skillmesh",
+    version,
+    about = "Hand work to a fleet of robots by speaking or typing"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -23,15 +28,24 @@ enum Command {
     /// Check, inspect and change the knowledge base.
     #[command(subcommand)]
     Kb(kb_cmd::KbCommand),
+    /// Start the whole mesh on this host (embedded router, every service a process).
+    Up(up::UpArgs),
+    /// Stop a mesh started with `up --detach`.
+    Down(up::DownArgs),
 }
 
 fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
-    let runtime = tokio::runtime::Builder::new_multi_thread().enable_all().build().expect("tokio runtime");
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .expect("tokio runtime");
     let result = runtime.block_on(async move {
         match cli.command {
             Command::Service(a) => service_cmd::run(a).await,
             Command::Kb(c) => kb_cmd::run(c).await,
+            Command::Up(a) => up::up(a).await,
+            Command::Down(a) => up::down(a).await,
         }
     });
     match result {

@@ -5,7 +5,10 @@ use serde::Serialize;
 /// Prints `value` as pretty JSON when `json`, else the human text `human` produces.
 pub fn emit<T: Serialize>(json: bool, value: &T, human: impl FnOnce(&T) -> String) {
     if json {
-        println!("{}", serde_json::to_string_pretty(value).expect("serializable output"));
+        println!(
+            "{}",
+            serde_json::to_string_pretty(value).expect("serializable output")
+        );
     } else {
         let text = human(value);
         if !text.is_empty() {

@@ -25,6 +25,26 @@ enum Service {
         #[command(flatten)]
         bus: ServiceBusArgs,
     },
+    /// The execution queue.
+    Executor {
+        #[arg(long, default_value = "state/executor")]
+        state_dir: PathBuf,
+        #[command(flatten)]
+        bus: ServiceBusArgs,
+    },
+    /// A simulated adapter serving every robot of one robot type in the KB.
+    SimRobot {
+        /// The KB robot concept (`MobiPick`, `YuMi`, ...).
+        #[arg(long = "type")]
+        robot_type: String,
+        #[arg(long, default_value_t = 1.0)]
+        sim_speed: f64,
+        /// Seed of probabilistic failure injection.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        #[command(flatten)]
+        bus: ServiceBusArgs,
+    },
 }
 
 pub async fn run(args: ServiceArgs) -> anyhow::Result<ExitCode> {
@@ -34,9 +54,43 @@ pub async fn run(args: ServiceArgs) -> anyhow::Result<ExitCode> {
             let bus_cfg = bus.config();
             let bus = Bus::open(&bus_cfg).await?;
             let _span = tracing::info_span!("kb_service", kb = %kb.display()).entered();
-            let result = skillmesh_kb::run(skillmesh_kb::KbServiceConfig { kb_dir: kb, state_dir }, bus.clone(), shutdown_signal()).await;
+            let result = skillmesh_kb::run(
+                skillmesh_kb::KbServiceConfig {
+                    kb_dir: kb,
+                    state_dir,
+                },
+                bus.clone(),
+                shutdown_signal(),
+            )
+            .await;
             bus.close().await;
             result?;
+        }
+        Service::Executor { state_dir, bus } => {
+            let bus = Bus::open(&bus.config()).await?;
+            let cfg = skillmesh_executor::ExecutorConfig {
+                state_dir,
+                ..Default::default()
+            };
+            let result = skillmesh_executor::run(cfg, bus.clone(), shutdown_signal()).await;
+            bus.close().await;
+            result?;
+        }
+        Service::SimRobot {
+            robot_type,
+            sim_speed,
+            seed,
+            bus,
+        } => {
+            let bus = Bus::open(&bus.config()).await?;
+            let mut cfg = skillmesh_sim_robots::SimConfig::new(&robot_type);
+            cfg.sim_speed = sim_speed;
+            cfg.seed = seed;
+            cfg.instance = std::env::var("SKILLMESH_INSTANCE").ok();
+            let _span = tracing::info_span!("sim_robot", robot_type = %robot_type).entered();
+            let result = skillmesh_sim_robots::run(cfg, bus.clone(), shutdown_signal()).await;
+            bus.close().await;
+            result.map_err(|e| anyhow::anyhow!("{e}"))?;
         }
     }
     Ok(ExitCode::SUCCESS)

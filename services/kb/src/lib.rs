@@ -3,9 +3,8 @@
 //! and publishes applied change sets with their revisions.
 //!
 //! The model itself (inheritance, validation, queries) is `skillmesh-ontology`; this
-//! crate adds only durability ([`journal`]) and the bus wiring ([`service`]).
+//! crate adds durability (a `skillmesh-journal` of change sets) and the bus wiring.
 
-pub mod journal;
 pub mod service;
 
 pub use service::{run, KbServiceConfig};

@@ -1,14 +1,24 @@
 //! Bus wiring of the KB service.
 
-use crate::journal::{Entry, Journal};
+use serde::{Deserialize, Serialize};
 use skillmesh_bus::{announce, Bus, QueryCtx};
+use skillmesh_journal::Journal;
 use skillmesh_ontology::KnowledgeBase;
-use skillmesh_proto::kb::{ChangeSet, ConceptView, InstanceView, KbAnswer, KbEvent, KbQuery, KbSnapshot};
+use skillmesh_proto::kb::{
+    ChangeSet, ConceptView, InstanceView, KbAnswer, KbEvent, KbQuery, KbSnapshot,
+};
 use skillmesh_proto::service::{ReloadReply, UpdateReply};
 use skillmesh_proto::{keys, Empty, ErrorCode, ErrorReply};
 use std::future::Future;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex, RwLock};
+
+/// One journal line: a change set and the revision it produced.
+#[derive(Debug, Serialize, Deserialize)]
+struct Entry {
+    revision: u64,
+    changes: ChangeSet,
+}
 
 #[derive(Clone, Debug)]
 pub struct KbServiceConfig {
@@ -34,11 +44,18 @@ fn load_errors(errors: Vec<skillmesh_ontology::LoadError>) -> Vec<String> {
 /// Loads the YAML, replays the journal, and opens it for appending.
 fn open_state(cfg: &KbServiceConfig) -> anyhow::Result<State> {
     let mut kb = skillmesh_ontology::fs::load_dir(&cfg.kb_dir).map_err(|errs| {
-        anyhow::anyhow!("knowledge base {} does not load:\n  {}", cfg.kb_dir.display(), load_errors(errs).join("\n  "))
+        anyhow::anyhow!(
+            "knowledge base {} does not load:\n  {}",
+            cfg.kb_dir.display(),
+            load_errors(errs).join("\n  ")
+        )
     })?;
-    let (journal, recovered) = Journal::open(&cfg.state_dir)?;
+    let (journal, recovered) = Journal::open::<Entry>(&cfg.state_dir, "kb-journal")?;
     if recovered.truncated_bytes > 0 {
-        tracing::warn!(bytes = recovered.truncated_bytes, "cut a torn, unacknowledged write off the journal");
+        tracing::warn!(
+            bytes = recovered.truncated_bytes,
+            "cut a torn, unacknowledged write off the journal"
+        );
     }
     if let Some(q) = &recovered.quarantined {
         tracing::error!(file = %q.display(), "journal had a corrupt line; the lines after it were moved aside");
@@ -49,19 +66,36 @@ fn open_state(cfg: &KbServiceConfig) -> anyhow::Result<State> {
         cs.expected_revision = None; // the base YAML may have moved; re-apply by content
         match kb.apply(&cs) {
             Ok(rev) if rev != entry.revision => {
-                tracing::warn!(journal = entry.revision, now = rev, "replayed change set got a different revision")
+                tracing::warn!(
+                    journal = entry.revision,
+                    now = rev,
+                    "replayed change set got a different revision"
+                )
             }
             Ok(_) => {}
             Err(errs) => {
                 let errs: Vec<String> = errs.iter().map(|e| e.to_string()).collect();
-                tracing::error!(revision = entry.revision, "journaled change set no longer applies: {}", errs.join("; "));
+                tracing::error!(
+                    revision = entry.revision,
+                    "journaled change set no longer applies: {}",
+                    errs.join("; ")
+                );
                 continue;
             }
         }
         applied.push(cs);
     }
-    tracing::info!(revision = kb.revision(), replayed = applied.len(), "knowledge base ready");
-    Ok(State { kb: RwLock::new(Arc::new(kb)), journal: Mutex::new(journal), applied: Mutex::new(applied), cfg: cfg.clone() })
+    tracing::info!(
+        revision = kb.revision(),
+        replayed = applied.len(),
+        "knowledge base ready"
+    );
+    Ok(State {
+        kb: RwLock::new(Arc::new(kb)),
+        journal: Mutex::new(journal),
+        applied: Mutex::new(applied),
+        cfg: cfg.clone(),
+    })
 }
 
 impl State {
@@ -78,7 +112,10 @@ impl State {
             if expected != current.revision() {
                 return Err(ErrorReply::new(
                     ErrorCode::Conflict,
-                    format!("the KB is at revision {}, the change set expected {expected}", current.revision()),
+                    format!(
+                        "the KB is at revision {}, the change set expected {expected}",
+                        current.revision()
+                    ),
                 )
                 .with_field("expected_revision"));
             }
@@ -86,10 +123,14 @@ impl State {
         let mut next = (*current).clone();
         let revision = next.apply(&cs).map_err(|errs| {
             let first = errs.first().map(|e| e.to_string()).unwrap_or_default();
-            let field = errs.first().and_then(|e| e.index.map(|i| format!("changes[{i}]")));
+            let field = errs
+                .first()
+                .and_then(|e| e.index.map(|i| format!("changes[{i}]")));
             let mut reply = ErrorReply::invalid(format!("change set refused: {first}"))
                 .with_details(errs.iter().map(|e| e.to_string()).collect());
-            if errs.iter().any(|e| e.message.contains("does not exist") || e.message.contains("unknown instance")) {
+            if errs.iter().any(|e| {
+                e.message.contains("does not exist") || e.message.contains("unknown instance")
+            }) {
                 reply.code = ErrorCode::NotFound;
             }
             if let Some(f) = field {
@@ -98,11 +139,25 @@ impl State {
             reply
         })?;
         journal
-            .append(&Entry { revision, changes: cs.clone() })
-            .map_err(|e| ErrorReply::internal(format!("could not write the journal {}: {e}", journal.path().display())))?;
+            .append(&Entry {
+                revision,
+                changes: cs.clone(),
+            })
+            .map_err(|e| {
+                ErrorReply::internal(format!(
+                    "could not write the journal {}: {e}",
+                    journal.path().display()
+                ))
+            })?;
         *self.kb.write().unwrap() = Arc::new(next);
         self.applied.lock().unwrap().push(cs.clone());
-        Ok((revision, KbEvent { revision, changes: cs.changes }))
+        Ok((
+            revision,
+            KbEvent {
+                revision,
+                changes: cs.changes,
+            },
+        ))
     }
 
     /// Reads the YAML again; a broken folder changes nothing.
@@ -110,23 +165,38 @@ impl State {
         let _journal = self.journal.lock().unwrap();
         let mut kb = skillmesh_ontology::fs::load_dir(&self.cfg.kb_dir).map_err(|errs| {
             let details = load_errors(errs);
-            ErrorReply::invalid(format!("{} has {} problem(s); the running KB is unchanged", self.cfg.kb_dir.display(), details.len()))
-                .with_details(details)
+            ErrorReply::invalid(format!(
+                "{} has {} problem(s); the running KB is unchanged",
+                self.cfg.kb_dir.display(),
+                details.len()
+            ))
+            .with_details(details)
         })?;
         for cs in self.applied.lock().unwrap().iter() {
             if let Err(errs) = kb.apply(cs) {
-                tracing::warn!("after reload an acknowledged change set no longer applies: {}", errs[0]);
+                tracing::warn!(
+                    "after reload an acknowledged change set no longer applies: {}",
+                    errs[0]
+                );
             }
         }
         let snapshot = kb.snapshot();
-        let reply = ReloadReply { revision: kb.revision(), concepts: snapshot.concepts.len(), instances: snapshot.instances.len() };
+        let reply = ReloadReply {
+            revision: kb.revision(),
+            concepts: snapshot.concepts.len(),
+            instances: snapshot.instances.len(),
+        };
         *self.kb.write().unwrap() = Arc::new(kb);
         Ok(reply)
     }
 }
 
 /// Runs the KB service until `shutdown` resolves.
-pub async fn run(cfg: KbServiceConfig, bus: Bus, shutdown: impl Future<Output = ()>) -> anyhow::Result<()> {
+pub async fn run(
+    cfg: KbServiceConfig,
+    bus: Bus,
+    shutdown: impl Future<Output = ()>,
+) -> anyhow::Result<()> {
     let state = Arc::new(open_state(&cfg)?);
 
     let s = state.clone();
@@ -143,9 +213,14 @@ pub async fn run(cfg: KbServiceConfig, bus: Bus, shutdown: impl Future<Output = 
             async move {
                 let id = ctx.last_chunk();
                 if kb.instance(id).is_none() {
-                    return Err(ErrorReply::not_found(format!("no instance `{id}` in the knowledge base")).with_field("id"));
+                    return Err(ErrorReply::not_found(format!(
+                        "no instance `{id}` in the knowledge base"
+                    ))
+                    .with_field("id"));
                 }
-                kb.instance_view(id).map_err(|e| ErrorReply::invalid(e.0)).map(|v: InstanceView| v)
+                kb.instance_view(id)
+                    .map_err(|e| ErrorReply::invalid(e.0))
+                    .map(|v: InstanceView| v)
             }
         })
         .await?;
@@ -157,7 +232,10 @@ pub async fn run(cfg: KbServiceConfig, bus: Bus, shutdown: impl Future<Output = 
             async move {
                 let name = ctx.last_chunk();
                 kb.concept_view(name)
-                    .map_err(|_| ErrorReply::not_found(format!("no concept `{name}` in the knowledge base")).with_field("name"))
+                    .map_err(|_| {
+                        ErrorReply::not_found(format!("no concept `{name}` in the knowledge base"))
+                            .with_field("name")
+                    })
                     .map(|v: ConceptView| v)
             }
         })
@@ -167,7 +245,11 @@ pub async fn run(cfg: KbServiceConfig, bus: Bus, shutdown: impl Future<Output = 
     let _query = bus
         .serve(keys::KB_QUERY, move |_ctx, q: KbQuery| {
             let kb = s.kb();
-            async move { kb.answer(&q).map_err(|e| ErrorReply::invalid(e.0)).map(|a: KbAnswer| a) }
+            async move {
+                kb.answer(&q)
+                    .map_err(|e| ErrorReply::invalid(e.0))
+                    .map(|a: KbAnswer| a)
+            }
         })
         .await?;
 
@@ -179,7 +261,11 @@ pub async fn run(cfg: KbServiceConfig, bus: Bus, shutdown: impl Future<Output = 
             let bus = events_bus.clone();
             async move {
                 let (revision, event) = s.update(cs)?;
-                tracing::info!(revision, changes = event.changes.len(), "applied change set");
+                tracing::info!(
+                    revision,
+                    changes = event.changes.len(),
+                    "applied change set"
+                );
                 if let Err(e) = bus.publish(keys::KB_EVENTS, &event).await {
                     tracing::warn!("could not publish kb event: {e}");
                 }

@@ -151,16 +151,33 @@ pub fn reference_phrases(lang: Lang) -> &'static [(&'static str, &'static str)] 
 /// Reference phrases used when generating sentences (a readable subset).
 pub fn generated_references(lang: Lang) -> &'static [&'static str] {
     match lang {
-        Lang::En => &["it", "that one", "my current workpiece", "the workpiece", "my workpiece"],
-        Lang::De => &["es", "ihn", "mein aktuelles Werkstück", "das Werkstück", "dem Werkstück", "meinem Werkstück"],
+        Lang::En => &[
+            "it",
+            "that one",
+            "my current workpiece",
+            "the workpiece",
+            "my workpiece",
+        ],
+        Lang::De => &[
+            "es",
+            "ihn",
+            "mein aktuelles Werkstück",
+            "das Werkstück",
+            "dem Werkstück",
+            "meinem Werkstück",
+        ],
     }
 }
 
 /// Words after which German "sie" is the formal "you", not a reference ("können Sie …").
-const SIE_FORMAL_AFTER: [&str; 11] =
-    ["konnen", "konnten", "wurden", "wurde", "wollen", "mochten", "sollen", "haben", "bitte", "danke", "fur"];
+const SIE_FORMAL_AFTER: [&str; 11] = [
+    "konnen", "konnten", "wurden", "wurde", "wollen", "mochten", "sollen", "haben", "bitte",
+    "danke", "fur",
+];
 /// Words around which "es"/"it" is an expletive ("wäre es möglich", "gibt es", "is it possible").
-const EXPLETIVE_BEFORE: [&str; 9] = ["ware", "ist", "gibt", "geht", "war", "wird", "is", "was", "make"];
+const EXPLETIVE_BEFORE: [&str; 9] = [
+    "ware", "ist", "gibt", "geht", "war", "wird", "is", "was", "make",
+];
 const EXPLETIVE_AFTER: [&str; 4] = ["moglich", "possible", "gibt", "okay"];
 
 /// Whether the pronoun at token `i` refers to an object (rather than being the formal "Sie"
@@ -172,7 +189,8 @@ pub fn is_reference_use(toks: &[crate::text::Tok], i: usize) -> bool {
     match w {
         "sie" => prev.is_some_and(|p| !SIE_FORMAL_AFTER.contains(&p)),
         "es" | "it" => {
-            !prev.is_some_and(|p| EXPLETIVE_BEFORE.contains(&p)) && !next.is_some_and(|n| EXPLETIVE_AFTER.contains(&n))
+            !prev.is_some_and(|p| EXPLETIVE_BEFORE.contains(&p))
+                && !next.is_some_and(|n| EXPLETIVE_AFTER.contains(&n))
         }
         _ => true,
     }
@@ -182,16 +200,17 @@ pub fn is_reference_use(toks: &[crate::text::Tok], i: usize) -> bool {
 pub fn function_words(lang: Lang) -> &'static [&'static str] {
     match lang {
         Lang::En => &[
-            "the", "a", "an", "to", "me", "my", "please", "can", "you", "could", "would", "it", "on",
-            "onto", "of", "for", "with", "and", "is", "this", "that", "i", "need", "want", "get",
-            "bring", "give", "send", "what", "yes", "no", "some", "from", "at", "in", "be", "should",
-            "left", "right", "top", "bottom",
+            "the", "a", "an", "to", "me", "my", "please", "can", "you", "could", "would", "it",
+            "on", "onto", "of", "for", "with", "and", "is", "this", "that", "i", "need", "want",
+            "get", "bring", "give", "send", "what", "yes", "no", "some", "from", "at", "in", "be",
+            "should", "left", "right", "top", "bottom",
         ],
         Lang::De => &[
-            "der", "die", "das", "den", "dem", "des", "ein", "eine", "einen", "einem", "mir", "mein",
-            "meine", "bitte", "kannst", "du", "konntest", "wurdest", "es", "auf", "an", "zu", "zum",
-            "zur", "mit", "und", "ist", "ich", "brauche", "mochte", "gib", "bring", "bringe", "schick",
-            "was", "ja", "nein", "von", "im", "aus", "soll", "links", "rechts", "oben", "unten",
+            "der", "die", "das", "den", "dem", "des", "ein", "eine", "einen", "einem", "mir",
+            "mein", "meine", "bitte", "kannst", "du", "konntest", "wurdest", "es", "auf", "an",
+            "zu", "zum", "zur", "mit", "und", "ist", "ich", "brauche", "mochte", "gib", "bring",
+            "bringe", "schick", "was", "ja", "nein", "von", "im", "aus", "soll", "links", "rechts",
+            "oben", "unten",
         ],
     }
 }

@@ -49,6 +49,28 @@ pub struct Classifier {
     pub temperature: f32,
 }
 
+/// Optimiser settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Hyper {
+    pub epochs: usize,
+    pub learning_rate: f32,
+    pub l2: f32,
+    /// Share of an example's features dropped at random per step: forces the model to spread
+    /// weight over many cues, which is what carries over to unseen sentence shapes.
+    pub dropout: f64,
+}
+
+impl Default for Hyper {
+    fn default() -> Self {
+        Hyper {
+            epochs: 6,
+            learning_rate: 0.5,
+            l2: 1e-5,
+            dropout: 0.5,
+        }
+    }
+}
+
 /// One training example: feature strings and class index.
 pub struct Example {
     pub features: Vec<String>,
@@ -57,7 +79,12 @@ pub struct Example {
 
 impl Classifier {
     /// Trains on examples; `epochs` passes in a seeded random order.
-    pub fn train(classes: Vec<String>, examples: &[Example], epochs: usize, seed: u64) -> Classifier {
+    pub fn train(
+        classes: Vec<String>,
+        examples: &[Example],
+        hyper: &Hyper,
+        seed: u64,
+    ) -> Classifier {
         let k = classes.len();
         let mut vocab: HashMap<String, u32> = HashMap::new();
         let encoded: Vec<(Vec<u32>, usize)> = examples
@@ -79,14 +106,26 @@ impl Classifier {
         let mut g2 = vec![1e-6f32; nf * k];
         let mut b = vec![0f32; k];
         let mut bg2 = vec![1e-6f32; k];
-        let lr = 0.5f32;
+        let lr = hyper.learning_rate;
+        let mut kept: Vec<u32> = vec![];
         let mut order: Vec<usize> = (0..encoded.len()).collect();
         let mut rng = Rng::new(seed);
         let mut probs = vec![0f32; k];
-        for _ in 0..epochs {
+        for _ in 0..hyper.epochs {
             rng.shuffle(&mut order);
             for &i in &order {
-                let (ids, y) = &encoded[i];
+                let (all_ids, y) = &encoded[i];
+                kept.clear();
+                kept.extend(
+                    all_ids
+                        .iter()
+                        .copied()
+                        .filter(|_| hyper.dropout <= 0.0 || rng.unit() >= hyper.dropout),
+                );
+                if kept.is_empty() {
+                    kept.extend_from_slice(all_ids);
+                }
+                let ids = &kept;
                 let scale = 1.0 / (ids.len() as f32).sqrt();
                 scores(&w, &b, k, ids, scale, &mut probs);
                 softmax(&mut probs, 1.0);
@@ -95,9 +134,9 @@ impl Classifier {
                     if grad.abs() < 1e-4 {
                         continue;
                     }
-                    for &f in ids {
+                    for &f in ids.iter() {
                         let idx = f as usize * k + c;
-                        let gr = grad * scale + 1e-4 * w[idx];
+                        let gr = grad * scale + hyper.l2 * w[idx];
                         g2[idx] += gr * gr;
                         w[idx] -= lr * gr / g2[idx].sqrt();
                     }
@@ -106,13 +145,22 @@ impl Classifier {
                 }
             }
         }
-        Classifier { classes, vocab, weights: w, bias: b, temperature: 1.0 }
+        Classifier {
+            classes,
+            vocab,
+            weights: w,
+            bias: b,
+            temperature: 1.0,
+        }
     }
 
     /// Raw scores (logits) for a feature set, and how many features were known.
     pub fn logits(&self, features: &[String]) -> (Vec<f32>, usize) {
         let k = self.classes.len();
-        let ids: Vec<u32> = features.iter().filter_map(|f| self.vocab.get(f).copied()).collect();
+        let ids: Vec<u32> = features
+            .iter()
+            .filter_map(|f| self.vocab.get(f).copied())
+            .collect();
         let mut out = vec![0f32; k];
         let scale = 1.0 / (features.len().max(1) as f32).sqrt();
         scores(&self.weights, &self.bias, k, &ids, scale, &mut out);

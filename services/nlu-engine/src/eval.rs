@@ -86,10 +86,15 @@ pub fn eval(model: &Model, cases: &[EvalCase]) -> EvalReport {
         let ok = p.intent == c.intent;
         intent_correct += usize::from(ok);
         if !ok {
-            *confusions.entry((c.intent.clone(), p.intent.clone())).or_default() += 1;
+            *confusions
+                .entry((c.intent.clone(), p.intent.clone()))
+                .or_default() += 1;
         }
-        let got: BTreeMap<String, String> =
-            p.entities.iter().filter_map(|e| e.slot.clone().map(|s| (s, e.value.clone()))).collect();
+        let got: BTreeMap<String, String> = p
+            .entities
+            .iter()
+            .filter_map(|e| e.slot.clone().map(|s| (s, e.value.clone())))
+            .collect();
         let ents_ok = got == c.entities;
         entity_exact += usize::from(ents_ok);
         let b = if p.confidence > 0.8 {
@@ -114,9 +119,15 @@ pub fn eval(model: &Model, cases: &[EvalCase]) -> EvalReport {
     }
     let total = cases.len();
     let rate = |n: usize, d: usize| if d == 0 { 0.0 } else { n as f64 / d as f64 };
-    let mut confusions: Vec<Confusion> =
-        confusions.into_iter().map(|((expected, predicted), count)| Confusion { expected, predicted, count }).collect();
-    confusions.sort_by(|a, b| b.count.cmp(&a.count));
+    let mut confusions: Vec<Confusion> = confusions
+        .into_iter()
+        .map(|((expected, predicted), count)| Confusion {
+            expected,
+            predicted,
+            count,
+        })
+        .collect();
+    confusions.sort_by_key(|c| std::cmp::Reverse(c.count));
     EvalReport {
         total,
         intent_correct,

@@ -14,17 +14,35 @@ use crate::spec::{CorpusSpec, SpecError, NUMBER_ENTITY};
 use crate::template::{self, Element, Sequence};
 use crate::text;
 
-fn samples_for(spec: &CorpusSpec, lang: Option<Lang>, opts: &GenerateOptions) -> Result<Vec<Sample>, SpecError> {
-    Ok(generate::generate(spec, opts)?.into_iter().filter(|s| lang.map_or(true, |l| s.lang == l)).collect())
+fn samples_for(
+    spec: &CorpusSpec,
+    lang: Option<Lang>,
+    opts: &GenerateOptions,
+) -> Result<Vec<Sample>, SpecError> {
+    Ok(generate::generate(spec, opts)?
+        .into_iter()
+        .filter(|s| lang.is_none() || lang == Some(s.lang))
+        .collect())
 }
 
 /// Characters that would break an annotated Rasa example.
 fn rasa_clean(s: &str) -> String {
-    s.chars().map(|c| if matches!(c, '[' | ']' | '{' | '}' | '(' | ')' | '\n' | '\r') { ' ' } else { c }).collect()
+    s.chars()
+        .map(|c| {
+            if matches!(c, '[' | ']' | '{' | '}' | '(' | ')' | '\n' | '\r') {
+                ' '
+            } else {
+                c
+            }
+        })
+        .collect()
 }
 
 /// Entity types with all synonyms (per value) in the spec, for lookups and dictionaries.
-fn entity_values(spec: &CorpusSpec, lang: Option<Lang>) -> BTreeMap<String, BTreeMap<String, BTreeSet<String>>> {
+fn entity_values(
+    spec: &CorpusSpec,
+    lang: Option<Lang>,
+) -> BTreeMap<String, BTreeMap<String, BTreeSet<String>>> {
     let mut out: BTreeMap<String, BTreeMap<String, BTreeSet<String>>> = BTreeMap::new();
     for i in &spec.intents {
         for s in &i.slots {
@@ -32,7 +50,7 @@ fn entity_values(spec: &CorpusSpec, lang: Option<Lang>) -> BTreeMap<String, BTre
             for v in &s.values {
                 let syns = e.entry(v.id.clone()).or_default();
                 for (l, list) in &v.synonyms {
-                    if lang.map_or(true, |x| x == *l) {
+                    if lang.is_none() || lang == Some(*l) {
                         syns.extend(list.iter().filter(|x| !x.trim().is_empty()).cloned());
                     }
                 }
@@ -43,7 +61,11 @@ fn entity_values(spec: &CorpusSpec, lang: Option<Lang>) -> BTreeMap<String, BTre
 }
 
 /// Rasa 3.x training data (`version: "3.1"`). `lang` = None exports both languages.
-pub fn rasa(spec: &CorpusSpec, lang: Option<Lang>, opts: &GenerateOptions) -> Result<String, SpecError> {
+pub fn rasa(
+    spec: &CorpusSpec,
+    lang: Option<Lang>,
+    opts: &GenerateOptions,
+) -> Result<String, SpecError> {
     let samples = samples_for(spec, lang, opts)?;
     let mut by_intent: BTreeMap<&str, Vec<String>> = BTreeMap::new();
     let mut order: Vec<&str> = vec![];
@@ -80,7 +102,11 @@ pub fn rasa(spec: &CorpusSpec, lang: Option<Lang>, opts: &GenerateOptions) -> Re
             continue;
         }
         let _ = writeln!(out, "- lookup: {entity}\n  examples: |");
-        let all: BTreeSet<String> = vals.values().flatten().map(|s| rasa_clean(s).trim().to_string()).collect();
+        let all: BTreeSet<String> = vals
+            .values()
+            .flatten()
+            .map(|s| rasa_clean(s).trim().to_string())
+            .collect();
         for s in all {
             let _ = writeln!(out, "    - {s}");
         }
@@ -128,9 +154,20 @@ pub fn trsx(spec: &CorpusSpec, lang: Lang, opts: &GenerateOptions) -> Result<Str
         "<project xmlns:nuance=\"https://developer.nuance.com/mix/nlu/trsx\" xml:lang=\"{}\" nuance:version=\"2.6\">",
         lang.locale()
     );
-    let _ = writeln!(out, "  <ontology base=\"http://localhost:8080/resources/ontology-1.0.xml\">\n    <intents>");
-    let mut intents: Vec<(String, BTreeSet<String>)> =
-        spec.intents.iter().map(|i| (i.name.clone(), i.slots.iter().map(|s| s.entity.clone()).collect())).collect();
+    let _ = writeln!(
+        out,
+        "  <ontology base=\"http://localhost:8080/resources/ontology-1.0.xml\">\n    <intents>"
+    );
+    let mut intents: Vec<(String, BTreeSet<String>)> = spec
+        .intents
+        .iter()
+        .map(|i| {
+            (
+                i.name.clone(),
+                i.slots.iter().map(|s| s.entity.clone()).collect(),
+            )
+        })
+        .collect();
     for b in ["affirm", "deny", "cancel"] {
         intents.push((b.to_string(), BTreeSet::new()));
     }
@@ -148,7 +185,11 @@ pub fn trsx(spec: &CorpusSpec, lang: Lang, opts: &GenerateOptions) -> Result<Str
     let _ = writeln!(out, "    </intents>\n    <concepts>");
     let values = entity_values(spec, Some(lang));
     let mut concepts: BTreeSet<String> = values.keys().cloned().collect();
-    concepts.extend(samples.iter().flat_map(|s| s.entities.iter().map(|a| a.entity.clone())));
+    concepts.extend(
+        samples
+            .iter()
+            .flat_map(|s| s.entities.iter().map(|a| a.entity.clone())),
+    );
     for c in &concepts {
         let _ = writeln!(out, "      <concept name=\"{}\"/>", xml_escape(c));
     }
@@ -157,10 +198,19 @@ pub fn trsx(spec: &CorpusSpec, lang: Lang, opts: &GenerateOptions) -> Result<Str
         if vals.is_empty() {
             continue;
         }
-        let _ = writeln!(out, "    <dictionary conceptref=\"{}\">", xml_escape(entity));
+        let _ = writeln!(
+            out,
+            "    <dictionary conceptref=\"{}\">",
+            xml_escape(entity)
+        );
         for (id, syns) in vals {
             for s in syns {
-                let _ = writeln!(out, "      <entry literal=\"{}\" value=\"{}\"/>", xml_escape(s), xml_escape(id));
+                let _ = writeln!(
+                    out,
+                    "      <entry literal=\"{}\" value=\"{}\"/>",
+                    xml_escape(s),
+                    xml_escape(id)
+                );
             }
         }
         let _ = writeln!(out, "    </dictionary>");
@@ -174,12 +224,22 @@ pub fn trsx(spec: &CorpusSpec, lang: Lang, opts: &GenerateOptions) -> Result<Str
         for a in &s.entities {
             body.push_str(&xml_escape(&chars[pos..a.start].iter().collect::<String>()));
             let surface: String = chars[a.start..a.end].iter().collect();
-            let _ = write!(body, "<annotation conceptref=\"{}\">{}</annotation>", xml_escape(&a.entity), xml_escape(&surface));
+            let _ = write!(
+                body,
+                "<annotation conceptref=\"{}\">{}</annotation>",
+                xml_escape(&a.entity),
+                xml_escape(&surface)
+            );
             pos = a.end;
         }
         body.push_str(&xml_escape(&chars[pos..].iter().collect::<String>()));
         if seen.insert((s.intent.clone(), body.clone())) {
-            let _ = writeln!(out, "    <sample intentref=\"{}\" count=\"1\">{}</sample>", xml_escape(&s.intent), body);
+            let _ = writeln!(
+                out,
+                "    <sample intentref=\"{}\" count=\"1\">{}</sample>",
+                xml_escape(&s.intent),
+                body
+            );
         }
     }
     let _ = writeln!(out, "  </samples>\n</project>");
@@ -199,7 +259,16 @@ pub fn jsgf_tokens(phrase: &str) -> Vec<String> {
         } else {
             (raw, None)
         };
-        let clean: String = word.chars().map(|c| if c.is_alphanumeric() || c == '\'' { c } else { ' ' }).collect();
+        let clean: String = word
+            .chars()
+            .map(|c| {
+                if c.is_alphanumeric() || c == '\'' {
+                    c
+                } else {
+                    ' '
+                }
+            })
+            .collect();
         out.extend(clean.split_whitespace().map(|s| s.to_string()));
         if let Some(s) = suffix {
             out.push(s.to_string());
@@ -226,11 +295,22 @@ fn jsgf_seq(seq: &Sequence, intent: &str) -> String {
 }
 
 fn jsgf_alts(alts: &[Sequence], intent: &str) -> String {
-    alts.iter().map(|s| jsgf_seq(s, intent)).collect::<Vec<_>>().join(" | ")
+    alts.iter()
+        .map(|s| jsgf_seq(s, intent))
+        .collect::<Vec<_>>()
+        .join(" | ")
 }
 
 fn rule_name(s: &str) -> String {
-    s.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '_' }).collect()
+    s.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
 }
 
 fn slot_rule(intent: &str, slot: &str) -> String {
@@ -246,8 +326,13 @@ pub fn jsgf(spec: &CorpusSpec, lang: Lang) -> Result<String, SpecError> {
     let mut rules: Vec<String> = vec![];
     let mut body = String::new();
     for (ii, intent) in spec.intents.iter().enumerate() {
-        let Some(templates) = checked.templates[ii].get(&lang).filter(|t| !t.is_empty()) else { continue };
-        let alts: Vec<String> = templates.iter().map(|t| jsgf_alts(t.alternatives(), &intent.name)).collect();
+        let Some(templates) = checked.templates[ii].get(&lang).filter(|t| !t.is_empty()) else {
+            continue;
+        };
+        let alts: Vec<String> = templates
+            .iter()
+            .map(|t| jsgf_alts(t.alternatives(), &intent.name))
+            .collect();
         let r = rule_name(&intent.name);
         let _ = writeln!(body, "<{r}> = ({});", alts.join(") | ("));
         rules.push(r);
@@ -271,8 +356,17 @@ pub fn jsgf(spec: &CorpusSpec, lang: Lang) -> Result<String, SpecError> {
                     phrases.insert(jsgf_tokens(r).join(" "));
                 }
             }
-            let alts = if phrases.is_empty() { "<VOID>".to_string() } else { phrases.into_iter().collect::<Vec<_>>().join(" | ") };
-            let _ = writeln!(body, "<{}> = {};", slot_rule(&intent.name, &slot.name), alts);
+            let alts = if phrases.is_empty() {
+                "<VOID>".to_string()
+            } else {
+                phrases.into_iter().collect::<Vec<_>>().join(" | ")
+            };
+            let _ = writeln!(
+                body,
+                "<{}> = {};",
+                slot_rule(&intent.name, &slot.name),
+                alts
+            );
         }
     }
     for b in ["affirm", "deny", "cancel"] {

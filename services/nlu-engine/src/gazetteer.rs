@@ -65,6 +65,10 @@ pub struct Candidate {
     pub score: f64,
 }
 
+/// A partial name needs a word shared by at most this many values ("EdelGold" → B- or B+,
+/// reported as an ambiguous mention; "housing" alone names no value).
+const MAX_PARTIAL_DF: u32 = 2;
+
 /// Match quality of a reference phrase relative to a named value.
 const REFERENCE_SCORE: f64 = 0.6;
 
@@ -83,7 +87,12 @@ fn deletion_variants(s: &str, depth: usize, out: &mut BTreeSet<String>) {
     }
     let chars: Vec<char> = s.chars().collect();
     for i in 0..chars.len() {
-        let v: String = chars.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, c)| *c).collect();
+        let v: String = chars
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| *j != i)
+            .map(|(_, c)| *c)
+            .collect();
         if !out.contains(&v) {
             deletion_variants(&v, depth - 1, out);
         }
@@ -103,7 +112,10 @@ impl Gazetteer {
         for intent in &spec.intents {
             for slot in &intent.slots {
                 for v in &slot.values {
-                    value_types.entry(v.id.clone()).or_default().insert(slot.entity.clone());
+                    value_types
+                        .entry(v.id.clone())
+                        .or_default()
+                        .insert(slot.entity.clone());
                 }
             }
         }
@@ -126,23 +138,38 @@ impl Gazetteer {
         }
         for name in crate::spec::BUILTIN_INTENTS {
             for lang in Lang::ALL {
-                builtin::builtin_templates(name, lang).iter().for_each(|s| add_words(s));
+                builtin::builtin_templates(name, lang)
+                    .iter()
+                    .for_each(|s| add_words(s));
             }
         }
-        let mut g = Gazetteer { value_types, known_words, ..Default::default() };
+        let mut g = Gazetteer {
+            value_types,
+            known_words,
+            ..Default::default()
+        };
         let mut seen: BTreeSet<(String, Lang, Vec<String>)> = BTreeSet::new();
         for intent in &spec.intents {
             for slot in &intent.slots {
                 for v in &slot.values {
                     for (&lang, syns) in &v.synonyms {
                         for s in syns {
-                            let keys: Vec<String> = text::tokenize(s).iter().map(|t| key(lang, &t.norm)).collect();
+                            let keys: Vec<String> = text::tokenize(s)
+                                .iter()
+                                .map(|t| key(lang, &t.norm))
+                                .collect();
                             if keys.is_empty() || !seen.insert((v.id.clone(), lang, keys.clone())) {
                                 continue;
                             }
                             let entity_key = g.entity_key(&v.id);
                             let full_only = keys.len() == 1;
-                            g.entries.push(Entry { value: v.id.clone(), entity_key, lang, keys, full_only });
+                            g.entries.push(Entry {
+                                value: v.id.clone(),
+                                entity_key,
+                                lang,
+                                keys,
+                                full_only,
+                            });
                         }
                     }
                 }
@@ -150,7 +177,10 @@ impl Gazetteer {
         }
         for lang in Lang::ALL {
             for (phrase, value) in builtin::reference_phrases(lang) {
-                let keys: Vec<String> = text::tokenize(phrase).iter().map(|t| key(lang, &t.norm)).collect();
+                let keys: Vec<String> = text::tokenize(phrase)
+                    .iter()
+                    .map(|t| key(lang, &t.norm))
+                    .collect();
                 g.entries.push(Entry {
                     value: value.to_string(),
                     entity_key: REFERENCE_ENTITY.to_string(),
@@ -167,10 +197,16 @@ impl Gazetteer {
                 if list.last() != Some(&(i as u32)) {
                     list.push(i as u32);
                 }
-                df_sets.entry(k.clone()).or_default().insert(e.value.clone());
+                df_sets
+                    .entry(k.clone())
+                    .or_default()
+                    .insert(e.value.clone());
             }
         }
-        g.df = df_sets.into_iter().map(|(k, s)| (k, s.len() as u32)).collect();
+        g.df = df_sets
+            .into_iter()
+            .map(|(k, s)| (k, s.len() as u32))
+            .collect();
         let keys: Vec<String> = g.index.keys().cloned().collect();
         for k in keys {
             let len = k.chars().count();
@@ -197,7 +233,10 @@ impl Gazetteer {
 
     /// Entity types a value belongs to.
     pub fn entity_types(&self, value: &str) -> Vec<String> {
-        self.value_types.get(value).map(|t| t.iter().cloned().collect()).unwrap_or_default()
+        self.value_types
+            .get(value)
+            .map(|t| t.iter().cloned().collect())
+            .unwrap_or_default()
     }
 
     /// Key tokens similar to `k` (including itself) with their match quality.
@@ -244,7 +283,10 @@ impl Gazetteer {
         for t in toks {
             let mut lookup = |k: String| -> Vec<(String, f64)> {
                 match cache.as_deref_mut() {
-                    Some(c) => c.entry(k).or_insert_with_key(|k| self.similar_keys(k)).clone(),
+                    Some(c) => c
+                        .entry(k)
+                        .or_insert_with_key(|k| self.similar_keys(k))
+                        .clone(),
                     None => self.similar_keys(&k),
                 }
             };
@@ -259,7 +301,11 @@ impl Gazetteer {
         }
         let li = |l: Lang| if l == Lang::En { 0 } else { 1 };
         let q = |i: usize, lang: Lang, k: &str| -> f64 {
-            matches[i][li(lang)].iter().filter(|(c, _)| c == k).map(|(_, q)| *q).fold(0.0, f64::max)
+            matches[i][li(lang)]
+                .iter()
+                .filter(|(c, _)| c == k)
+                .map(|(_, q)| *q)
+                .fold(0.0, f64::max)
         };
 
         // Candidate entries: those containing a key any token matches.
@@ -293,7 +339,9 @@ impl Gazetteer {
                 let mut distinctive = false;
                 let mut first_key = None;
                 while b < n && j < m {
-                    let found = (j..m).map(|jj| (jj, q(b, entry.lang, &entry.keys[jj]))).find(|(_, qq)| *qq > 0.0);
+                    let found = (j..m)
+                        .map(|jj| (jj, q(b, entry.lang, &entry.keys[jj])))
+                        .find(|(_, qq)| *qq > 0.0);
                     match found {
                         Some((jj, qq)) => {
                             if first_key.is_none() {
@@ -303,7 +351,9 @@ impl Gazetteer {
                                 break;
                             }
                             total += qq;
-                            if self.df.get(&entry.keys[jj]).copied().unwrap_or(0) == 1 && entry.keys[jj].chars().count() >= 2 {
+                            if self.df.get(&entry.keys[jj]).copied().unwrap_or(0) <= MAX_PARTIAL_DF
+                                && entry.keys[jj].chars().count() >= 2
+                            {
                                 distinctive = true;
                             }
                             j = jj + 1;
@@ -338,13 +388,25 @@ impl Gazetteer {
                     // A named value beats a pronoun when both could fill a slot.
                     score *= REFERENCE_SCORE;
                 }
-                cands.push(Cand { s: a, e: b, value: entry.value.clone(), entity_key: entry.entity_key.clone(), score });
+                cands.push(Cand {
+                    s: a,
+                    e: b,
+                    value: entry.value.clone(),
+                    entity_key: entry.entity_key.clone(),
+                    score,
+                });
             }
         }
         // Numbers on their own tokens.
         for (i, t) in toks.iter().enumerate() {
             if let Some(v) = text::number_value(&t.norm) {
-                cands.push(Cand { s: i, e: i + 1, value: v.to_string(), entity_key: NUMBER_ENTITY.to_string(), score: 0.7 });
+                cands.push(Cand {
+                    s: i,
+                    e: i + 1,
+                    value: v.to_string(),
+                    entity_key: NUMBER_ENTITY.to_string(),
+                    score: 0.7,
+                });
             }
         }
 
@@ -352,7 +414,11 @@ impl Gazetteer {
         cands.sort_by(|x, y| {
             let kx = (x.e - x.s) as f64 * x.score;
             let ky = (y.e - y.s) as f64 * y.score;
-            ky.partial_cmp(&kx).unwrap().then(y.score.partial_cmp(&x.score).unwrap()).then(x.s.cmp(&y.s)).then(x.value.cmp(&y.value))
+            ky.partial_cmp(&kx)
+                .unwrap()
+                .then(y.score.partial_cmp(&x.score).unwrap())
+                .then(x.s.cmp(&y.s))
+                .then(x.value.cmp(&y.value))
         });
         let mut taken = vec![false; n];
         let mut out: Vec<Mention> = vec![];
@@ -372,13 +438,19 @@ impl Gazetteer {
                 candidates: vec![],
             };
             for d in &cands[i..] {
-                if d.s == c.s && d.e == c.e && (d.score - c.score).abs() < 1e-9 && !m.candidates.iter().any(|x| x.value == d.value) {
-                    m.candidates.push(Candidate { value: d.value.clone(), entity_key: d.entity_key.clone(), score: d.score });
+                if d.s == c.s
+                    && d.e == c.e
+                    && (d.score - c.score).abs() < 1e-9
+                    && !m.candidates.iter().any(|x| x.value == d.value)
+                {
+                    m.candidates.push(Candidate {
+                        value: d.value.clone(),
+                        entity_key: d.entity_key.clone(),
+                        score: d.score,
+                    });
                 }
             }
-            for t in c.s..c.e {
-                taken[t] = true;
-            }
+            taken[c.s..c.e].iter_mut().for_each(|t| *t = true);
             out.push(m);
             i += 1;
         }

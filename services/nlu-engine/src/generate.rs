@@ -10,7 +10,9 @@ use serde::{Deserialize, Serialize};
 use crate::builtin;
 use crate::lang::Lang;
 use crate::rng::Rng;
-use crate::spec::{CorpusSpec, SlotSpec, SpecError, BUILTIN_INTENTS, NUMBER_ENTITY, REFERENCE_ENTITY};
+use crate::spec::{
+    CorpusSpec, SlotSpec, SpecError, BUILTIN_INTENTS, NUMBER_ENTITY, REFERENCE_ENTITY,
+};
 use crate::template::{self, Expansion, Template, Token};
 use crate::text;
 
@@ -49,7 +51,12 @@ pub struct GenerateOptions {
 
 impl Default for GenerateOptions {
     fn default() -> Self {
-        GenerateOptions { per_intent: 240, per_template_min: 6, reference_rate: 0.12, seed: 42 }
+        GenerateOptions {
+            per_intent: 240,
+            per_template_min: 6,
+            reference_rate: 0.12,
+            seed: 42,
+        }
     }
 }
 
@@ -63,7 +70,15 @@ pub fn generate(spec: &CorpusSpec, opts: &GenerateOptions) -> Result<Vec<Sample>
             if templates.is_empty() {
                 continue;
             }
-            generate_intent(&intent.name, &intent.slots, lang, templates, opts, &mut rng, &mut out);
+            generate_intent(
+                &intent.name,
+                &intent.slots,
+                lang,
+                templates,
+                opts,
+                &mut rng,
+                &mut out,
+            );
         }
     }
     for name in BUILTIN_INTENTS {
@@ -71,7 +86,13 @@ pub fn generate(spec: &CorpusSpec, opts: &GenerateOptions) -> Result<Vec<Sample>
             for (ti, src) in builtin::builtin_templates(name, lang).iter().enumerate() {
                 let t = template::parse(src).expect("built-in templates are valid");
                 for e in t.expand_limited(64) {
-                    out.push(Sample { text: e.render(|_| String::new()), lang, intent: name.to_string(), entities: vec![], template: ti });
+                    out.push(Sample {
+                        text: e.render(|_| String::new()),
+                        lang,
+                        intent: name.to_string(),
+                        entities: vec![],
+                        template: ti,
+                    });
                 }
             }
         }
@@ -125,10 +146,19 @@ fn generate_intent(
     rng: &mut Rng,
     out: &mut Vec<Sample>,
 ) {
-    let slot_index: BTreeMap<&str, usize> = slots.iter().enumerate().map(|(i, s)| (s.name.as_str(), i)).collect();
-    let mut cycles: Vec<ValueCycle> = slots.iter().map(|s| ValueCycle::new(s.values.len(), rng)).collect();
+    let slot_index: BTreeMap<&str, usize> = slots
+        .iter()
+        .enumerate()
+        .map(|(i, s)| (s.name.as_str(), i))
+        .collect();
+    let mut cycles: Vec<ValueCycle> = slots
+        .iter()
+        .map(|s| ValueCycle::new(s.values.len(), rng))
+        .collect();
     let mut used: BTreeSet<(usize, usize, String)> = BTreeSet::new();
-    let per_template = opts.per_template_min.max(opts.per_intent.div_ceil(templates.len()));
+    let per_template = opts
+        .per_template_min
+        .max(opts.per_intent.div_ceil(templates.len()));
 
     let expansions: Vec<Vec<Expansion>> = templates
         .iter()
@@ -145,10 +175,26 @@ fn generate_intent(
         .collect();
 
     for (ti, exps) in expansions.iter().enumerate() {
-        let count = if exps.iter().all(|e| e.slots().is_empty()) { exps.len().min(per_template) } else { per_template };
+        let count = if exps.iter().all(|e| e.slots().is_empty()) {
+            exps.len().min(per_template)
+        } else {
+            per_template
+        };
         for k in 0..count {
             let e = &exps[k % exps.len()];
-            let sample = fill_expansion(intent, slots, &slot_index, lang, e, ti, None, opts, rng, &mut cycles, &mut used);
+            let sample = fill_expansion(
+                intent,
+                slots,
+                &slot_index,
+                lang,
+                e,
+                ti,
+                None,
+                opts,
+                rng,
+                &mut cycles,
+                &mut used,
+            );
             out.push(sample);
         }
     }
@@ -171,7 +217,19 @@ fn generate_intent(
                 }
                 let (ti, e) = carriers[rng.below(carriers.len())];
                 let forced = Some((si, vi, syn));
-                let sample = fill_expansion(intent, slots, &slot_index, lang, e, ti, forced, opts, rng, &mut cycles, &mut used);
+                let sample = fill_expansion(
+                    intent,
+                    slots,
+                    &slot_index,
+                    lang,
+                    e,
+                    ti,
+                    forced,
+                    opts,
+                    rng,
+                    &mut cycles,
+                    &mut used,
+                );
                 out.push(sample);
             }
         }
@@ -210,11 +268,22 @@ fn fill_expansion(
         let slot = &slots[si];
         let fill = if let Some((fsi, fvi, syn)) = forced.filter(|f| f.0 == si) {
             let _ = fsi;
-            Fill::Value { value: fvi, synonym: syn }
+            Fill::Value {
+                value: fvi,
+                synonym: syn,
+            }
         } else if slot.entity == NUMBER_ENTITY && slot.values.is_empty() {
             let n = 1 + rng.below(12);
-            Fill::Number(if rng.below(2) == 0 { n.to_string() } else { text::number_word(lang, n).to_string() })
-        } else if slot.references && !any_reference && forced.is_none() && rng.unit() < opts.reference_rate {
+            Fill::Number(if rng.below(2) == 0 {
+                n.to_string()
+            } else {
+                text::number_word(lang, n).to_string()
+            })
+        } else if slot.references
+            && !any_reference
+            && forced.is_none()
+            && rng.unit() < opts.reference_rate
+        {
             any_reference = true;
             let refs = builtin::generated_references(lang);
             Fill::Reference(refs[rng.below(refs.len())])
@@ -222,10 +291,16 @@ fn fill_expansion(
             let avoid = taken.get(slot.entity.as_str()).cloned().unwrap_or_default();
             let vi = cycles[si].next(rng, &avoid).unwrap_or(0);
             let syns = slot.values[vi].synonyms_for(lang);
-            Fill::Value { value: vi, synonym: syns[rng.below(syns.len())] }
+            Fill::Value {
+                value: vi,
+                synonym: syns[rng.below(syns.len())],
+            }
         };
         if let Fill::Value { value, .. } = &fill {
-            taken.entry(slot.entity.as_str()).or_default().insert(*value);
+            taken
+                .entry(slot.entity.as_str())
+                .or_default()
+                .insert(*value);
         }
         fills.insert(name, fill);
     }
@@ -242,7 +317,10 @@ fn fill_expansion(
                 match &fills[s.as_str()] {
                     Fill::Value { value, synonym } => {
                         used.insert((si, *value, synonym.to_string()));
-                        (*synonym, Some((slot.entity.clone(), slot.values[*value].id.clone())))
+                        (
+                            *synonym,
+                            Some((slot.entity.clone(), slot.values[*value].id.clone())),
+                        )
                     }
                     Fill::Reference(r) => {
                         let norm = text::fold(r);
@@ -271,8 +349,20 @@ fn fill_expansion(
         text.push_str(piece);
         len += piece.chars().count();
         if let (Some((entity, value)), Token::Slot(s)) = (ann, t) {
-            entities.push(Annotation { slot: s.clone(), entity, value, start, end: len });
+            entities.push(Annotation {
+                slot: s.clone(),
+                entity,
+                value,
+                start,
+                end: len,
+            });
         }
     }
-    Sample { text, lang, intent: intent.to_string(), entities, template }
+    Sample {
+        text,
+        lang,
+        intent: intent.to_string(),
+        entities,
+        template,
+    }
 }

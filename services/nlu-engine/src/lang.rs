@@ -44,7 +44,9 @@ impl FromStr for Lang {
         match s.to_ascii_lowercase().as_str() {
             "en" | "eng" | "english" => Ok(Lang::En),
             "de" | "deu" | "ger" | "german" | "deutsch" => Ok(Lang::De),
-            other => Err(format!("unknown language '{other}' (expected 'en' or 'de')")),
+            other => Err(format!(
+                "unknown language '{other}' (expected 'en' or 'de')"
+            )),
         }
     }
 }

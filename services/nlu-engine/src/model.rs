@@ -6,8 +6,8 @@ use std::collections::{BTreeMap, BTreeSet, HashMap};
 use serde::{Deserialize, Serialize};
 
 use crate::builtin;
-use crate::classifier::{self, Classifier, Example};
-use crate::gazetteer::{Gazetteer, KeyCache, Mention};
+use crate::classifier::{self, Classifier, Example, Hyper};
+use crate::gazetteer::{Candidate, Gazetteer, KeyCache, Mention};
 use crate::generate::{self, GenerateOptions, Sample};
 use crate::lang::Lang;
 use crate::roles::{self, RoleModel};
@@ -18,14 +18,18 @@ use crate::text::{self, Tok};
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct TrainOptions {
     pub generate: GenerateOptions,
-    pub epochs: usize,
+    pub hyper: Hyper,
     /// Fit the softmax temperature on held-out templates (costs a second training run).
     pub calibrate: bool,
 }
 
 impl Default for TrainOptions {
     fn default() -> Self {
-        TrainOptions { generate: GenerateOptions::default(), epochs: 6, calibrate: true }
+        TrainOptions {
+            generate: GenerateOptions::default(),
+            hyper: Hyper::default(),
+            calibrate: true,
+        }
     }
 }
 
@@ -71,7 +75,10 @@ impl LangId {
                 *s += ((c + 0.1) / (self.totals[i] as f64 + 0.1 * vocab)).ln();
             }
         }
-        if text.chars().any(|c| matches!(c, 'ä' | 'ö' | 'ü' | 'ß' | 'Ä' | 'Ö' | 'Ü')) {
+        if text
+            .chars()
+            .any(|c| matches!(c, 'ä' | 'ö' | 'ü' | 'ß' | 'Ä' | 'Ö' | 'Ü'))
+        {
             score[1] += 3.0;
         }
         if score[1] > score[0] {
@@ -105,6 +112,10 @@ pub struct Entity {
     pub end: usize,
     /// Match quality in (0, 1].
     pub score: f64,
+    /// Other values the same words match equally well (and that fit the slot): the name was
+    /// ambiguous ("the EdelGold" → B- or B+), the dialogue should ask.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub alternatives: Vec<String>,
 }
 
 /// The result of parsing one utterance.
@@ -130,7 +141,10 @@ pub struct IntentScore {
 impl Parse {
     /// Value of an assigned slot.
     pub fn slot(&self, name: &str) -> Option<&str> {
-        self.entities.iter().find(|e| e.slot.as_deref() == Some(name)).map(|e| e.value.as_str())
+        self.entities
+            .iter()
+            .find(|e| e.slot.as_deref() == Some(name))
+            .map(|e| e.value.as_str())
     }
 }
 
@@ -173,7 +187,11 @@ fn mask(toks: &[Tok], spans: &[(usize, usize, String)], lang: Lang) -> Masked {
             i += 1;
         }
     }
-    Masked { tokens, stems, span_pos }
+    Masked {
+        tokens,
+        stems,
+        span_pos,
+    }
 }
 
 fn placeholder(entity_key: &str) -> String {
@@ -193,7 +211,11 @@ impl Model {
 
         let mut classes: Vec<String> = spec.intents.iter().map(|i| i.name.clone()).collect();
         classes.extend(BUILTIN_INTENTS.iter().map(|s| s.to_string()));
-        let class_of: HashMap<&str, usize> = classes.iter().enumerate().map(|(i, c)| (c.as_str(), i)).collect();
+        let class_of: HashMap<&str, usize> = classes
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (c.as_str(), i))
+            .collect();
 
         let intents: BTreeMap<String, Vec<SlotInfo>> = spec
             .intents
@@ -228,10 +250,13 @@ impl Model {
             }
             let (masked, ann_spans) = mask_sample(&gazetteer, s, &toks, &mut cache);
             if intents.get(&s.intent).is_some_and(|sl| !sl.is_empty()) {
-                let rm = roles.entry(s.intent.clone()).or_default();
+                let rm = roles
+                    .entry(s.intent.clone())
+                    .or_insert_with(|| RoleModel::with_words(template_words(spec, &s.intent)));
                 let mut ord = 0;
-                for (ai, pos) in &ann_spans {
-                    let ctx = roles::context(&masked.tokens, *pos, pos + 1, ord);
+                for (ai, pos, (ts, te)) in &ann_spans {
+                    let literal = rm.is_literal(toks[*ts..*te].iter().map(|t| t.norm.as_str()));
+                    let ctx = roles::context(&masked.tokens, *pos, pos + 1, ord, literal);
                     match ai {
                         Some(ai) => {
                             rm.observe(&s.entities[*ai].slot, &ctx);
@@ -240,15 +265,23 @@ impl Model {
                         // Template words that look like entities ("the right screws"): learn
                         // that such contexts fill no slot.
                         // References are exempt: "paint it {colour}" means the object.
-                        None if masked.tokens[*pos] != placeholder(REFERENCE_ENTITY) => rm.observe(roles::NO_SLOT, &ctx),
+                        None if masked.tokens[*pos] != placeholder(REFERENCE_ENTITY) => {
+                            rm.observe(roles::NO_SLOT, &ctx)
+                        }
                         None => {}
                     }
                 }
             }
-            examples.push(Example { features: classifier::features(&masked.tokens, &masked.stems), class: class_of[s.intent.as_str()] });
+            examples.push(Example {
+                features: classifier::features(&masked.tokens, &masked.stems),
+                class: class_of[s.intent.as_str()],
+            });
         }
 
-        let mut stats = TrainStats { sentences: samples.len(), ..Default::default() };
+        let mut stats = TrainStats {
+            sentences: samples.len(),
+            ..Default::default()
+        };
         let mut temperature = 1.0;
         if opts.calibrate {
             let held = held_out_mask(&samples);
@@ -256,26 +289,48 @@ impl Model {
                 .iter()
                 .zip(&held)
                 .filter(|(_, h)| !**h)
-                .map(|(e, _)| Example { features: e.features.clone(), class: e.class })
+                .map(|(e, _)| Example {
+                    features: e.features.clone(),
+                    class: e.class,
+                })
                 .collect();
-            let cal = Classifier::train(classes.clone(), &train, opts.epochs, opts.generate.seed ^ 1);
-            let held_logits: Vec<(Vec<f32>, usize)> =
-                examples.iter().zip(&held).filter(|(_, h)| **h).map(|(e, _)| (cal.logits(&e.features).0, e.class)).collect();
+            let cal =
+                Classifier::train(classes.clone(), &train, &opts.hyper, opts.generate.seed ^ 1);
+            let held_logits: Vec<(Vec<f32>, usize)> = examples
+                .iter()
+                .zip(&held)
+                .filter(|(_, h)| **h)
+                .map(|(e, _)| (cal.logits(&e.features).0, e.class))
+                .collect();
             if !held_logits.is_empty() {
                 let right = held_logits
                     .iter()
-                    .filter(|(l, y)| l.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)).map(|(i, _)| i) == Some(*y))
+                    .filter(|(l, y)| {
+                        l.iter()
+                            .enumerate()
+                            .max_by(|a, b| a.1.total_cmp(b.1))
+                            .map(|(i, _)| i)
+                            == Some(*y)
+                    })
                     .count();
                 stats.held_out_accuracy = Some(right as f64 / held_logits.len() as f64);
                 stats.held_out_sentences = held_logits.len();
                 temperature = classifier::fit_temperature(&held_logits);
             }
         }
-        let mut clf = Classifier::train(classes, &examples, opts.epochs, opts.generate.seed);
+        let mut clf = Classifier::train(classes, &examples, &opts.hyper, opts.generate.seed);
         clf.temperature = temperature;
         stats.temperature = temperature;
-        stats.features = examples.iter().map(|e| e.features.len()).sum::<usize>() / examples.len().max(1);
-        Ok(Model { gazetteer, classifier: clf, roles, intents, langid, stats })
+        stats.features =
+            examples.iter().map(|e| e.features.len()).sum::<usize>() / examples.len().max(1);
+        Ok(Model {
+            gazetteer,
+            classifier: clf,
+            roles,
+            intents,
+            langid,
+            stats,
+        })
     }
 
     /// Intent names the model knows (task intents first, then built-ins).
@@ -293,8 +348,16 @@ impl Model {
         let toks = text::tokenize(text);
         let language = lang.unwrap_or_else(|| self.langid.detect(text, &toks));
         let mentions = self.gazetteer.find(&toks);
-        let spans: Vec<(usize, usize, String)> =
-            mentions.iter().map(|m| (m.tok_start, m.tok_end, placeholder(&m.candidates[0].entity_key))).collect();
+        let spans: Vec<(usize, usize, String)> = mentions
+            .iter()
+            .map(|m| {
+                (
+                    m.tok_start,
+                    m.tok_end,
+                    placeholder(&m.candidates[0].entity_key),
+                )
+            })
+            .collect();
         let masked = mask(&toks, &spans, language);
         let feats = classifier::features(&masked.tokens, &masked.stems);
         let mut probs = self.classifier.predict(&feats);
@@ -312,39 +375,62 @@ impl Model {
         let mut ranked: Vec<(usize, f32)> = probs.iter().copied().enumerate().collect();
         ranked.sort_by(|a, b| b.1.total_cmp(&a.1));
         let (best, conf) = ranked.first().copied().unwrap_or((0, 0.0));
-        let intent = self.classifier.classes.get(best).cloned().unwrap_or_else(|| "none".into());
-        let entities = self.assign_slots(&intent, text, &mentions, &masked);
+        let intent = self
+            .classifier
+            .classes
+            .get(best)
+            .cloned()
+            .unwrap_or_else(|| "none".into());
+        let entities = self.assign_slots(&intent, text, &toks, &mentions, &masked);
         let alternatives = ranked
             .iter()
             .skip(1)
             .take(4)
-            .map(|(i, p)| IntentScore { intent: self.classifier.classes[*i].clone(), confidence: *p as f64 })
+            .map(|(i, p)| IntentScore {
+                intent: self.classifier.classes[*i].clone(),
+                confidence: *p as f64,
+            })
             .collect();
-        Parse { text: text.to_string(), intent, confidence: conf as f64, language, entities, alternatives }
+        Parse {
+            text: text.to_string(),
+            intent,
+            confidence: conf as f64,
+            language,
+            entities,
+            alternatives,
+        }
     }
 
-    fn assign_slots(&self, intent: &str, text: &str, mentions: &[Mention], masked: &Masked) -> Vec<Entity> {
+    fn assign_slots(
+        &self,
+        intent: &str,
+        text: &str,
+        toks: &[Tok],
+        mentions: &[Mention],
+        masked: &Masked,
+    ) -> Vec<Entity> {
         let empty = vec![];
         let slots = self.intents.get(intent).unwrap_or(&empty);
         let role = self.roles.get(intent);
         // Per mention and slot: best compatible candidate.
         let compat = |m: &Mention, s: &SlotInfo| -> Option<usize> {
-            m.candidates.iter().position(|c| {
-                if c.entity_key == REFERENCE_ENTITY {
-                    s.references
-                } else if c.entity_key == NUMBER_ENTITY {
-                    s.entity == NUMBER_ENTITY
-                } else {
-                    s.values.contains(&c.value)
-                }
-            })
+            m.candidates.iter().position(|c| fits(c, s))
         };
         let mut ordinal = 0;
         let mut scores: Vec<Vec<Option<f64>>> = vec![];
         let mut unassigned: Vec<f64> = vec![];
         for (mi, m) in mentions.iter().enumerate() {
             let fits: Vec<Option<usize>> = slots.iter().map(|s| compat(m, s)).collect();
-            let ctx = roles::context(&masked.tokens, masked.span_pos[mi], masked.span_pos[mi] + 1, ordinal);
+            let literal = role.is_some_and(|r| {
+                r.is_literal(toks[m.tok_start..m.tok_end].iter().map(|t| t.norm.as_str()))
+            });
+            let ctx = roles::context(
+                &masked.tokens,
+                masked.span_pos[mi],
+                masked.span_pos[mi] + 1,
+                ordinal,
+                literal,
+            );
             unassigned.push(role.and_then(|r| r.no_slot_score(&ctx)).unwrap_or(-1e4));
             if fits.iter().any(|f| f.is_some()) {
                 ordinal += 1;
@@ -370,16 +456,33 @@ impl Model {
                 let (ci, slot_name, entity) = match slot {
                     Some(si) => {
                         let s = &slots[si];
-                        (compat(m, s).unwrap_or(0), Some(s.name.clone()), s.entity.clone())
+                        (
+                            compat(m, s).unwrap_or(0),
+                            Some(s.name.clone()),
+                            s.entity.clone(),
+                        )
                     }
                     None => {
                         let c = &m.candidates[0];
-                        let entity = self.gazetteer.entity_types(&c.value).into_iter().next().unwrap_or_else(|| c.entity_key.clone());
+                        let entity = self
+                            .gazetteer
+                            .entity_types(&c.value)
+                            .into_iter()
+                            .next()
+                            .unwrap_or_else(|| c.entity_key.clone());
                         (0, None, entity)
                     }
                 };
                 let c = &m.candidates[ci];
+                let alternatives = m
+                    .candidates
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, a)| *i != ci && slot.is_none_or(|si| fits(a, &slots[si])))
+                    .map(|(_, a)| a.value.clone())
+                    .collect();
                 Entity {
+                    alternatives,
                     slot: slot_name,
                     entity,
                     value: c.value.clone(),
@@ -393,24 +496,73 @@ impl Model {
     }
 }
 
+/// Whether a candidate value can fill a slot.
+fn fits(c: &Candidate, s: &SlotInfo) -> bool {
+    if c.entity_key == REFERENCE_ENTITY {
+        s.references
+    } else if c.entity_key == NUMBER_ENTITY {
+        s.entity == NUMBER_ENTITY
+    } else {
+        s.values.contains(&c.value)
+    }
+}
+
 /// Sentences of every 4th template (per intent and language, where there are at least three)
 /// are held out for calibration: unseen sentence shapes, like real users produce.
 fn held_out_mask(samples: &[Sample]) -> Vec<bool> {
     let mut templates: BTreeMap<(&str, Lang), BTreeSet<usize>> = BTreeMap::new();
     for s in samples {
-        templates.entry((s.intent.as_str(), s.lang)).or_default().insert(s.template);
+        templates
+            .entry((s.intent.as_str(), s.lang))
+            .or_default()
+            .insert(s.template);
     }
-    samples.iter().map(|s| templates[&(s.intent.as_str(), s.lang)].len() >= 3 && s.template % 4 == 3).collect()
+    samples
+        .iter()
+        .map(|s| templates[&(s.intent.as_str(), s.lang)].len() >= 3 && s.template % 4 == 3)
+        .collect()
+}
+
+/// Per masked span: annotation index (None: found by the gazetteer only), masked-token
+/// position, original token range.
+type SpanInfo = (Option<usize>, usize, (usize, usize));
+
+/// Normalised plain words of an intent's templates (all languages).
+fn template_words(spec: &CorpusSpec, intent: &str) -> BTreeSet<String> {
+    let mut out = BTreeSet::new();
+    for i in spec.intents.iter().filter(|i| i.name == intent) {
+        for src in i.templates.values().flatten() {
+            if let Ok(t) = crate::template::parse(src) {
+                for e in t.expand_limited(2000) {
+                    for tok in &e.tokens {
+                        if let crate::template::Token::Word(w) = tok {
+                            out.extend(text::tokenize(w).into_iter().map(|t| t.norm));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    out
 }
 
 /// Masks a generated sentence: annotated entities by their placeholders, then whatever else
 /// the gazetteer finds (exactly what parsing will do). Returns the masked view and, per
 /// span, its annotation (None: found by the gazetteer only) and masked-token position.
-fn mask_sample(g: &Gazetteer, s: &Sample, toks: &[Tok], cache: &mut KeyCache) -> (Masked, Vec<(Option<usize>, usize)>) {
+fn mask_sample(
+    g: &Gazetteer,
+    s: &Sample,
+    toks: &[Tok],
+    cache: &mut KeyCache,
+) -> (Masked, Vec<SpanInfo>) {
     let mut spans: Vec<(usize, usize, String, Option<usize>)> = vec![];
     for (ai, a) in s.entities.iter().enumerate() {
-        let ts = toks.iter().position(|t| t.start >= a.start && t.end <= a.end);
-        let te = toks.iter().rposition(|t| t.start >= a.start && t.end <= a.end);
+        let ts = toks
+            .iter()
+            .position(|t| t.start >= a.start && t.end <= a.end);
+        let te = toks
+            .iter()
+            .rposition(|t| t.start >= a.start && t.end <= a.end);
         if let (Some(ts), Some(te)) = (ts, te) {
             let key = match a.entity.as_str() {
                 REFERENCE_ENTITY => REFERENCE_ENTITY.to_string(),
@@ -421,13 +573,28 @@ fn mask_sample(g: &Gazetteer, s: &Sample, toks: &[Tok], cache: &mut KeyCache) ->
         }
     }
     for m in g.find_cached(toks, Some(cache)) {
-        if spans.iter().all(|(s, e, _, _)| m.tok_end <= *s || m.tok_start >= *e) {
-            spans.push((m.tok_start, m.tok_end, placeholder(&m.candidates[0].entity_key), None));
+        if spans
+            .iter()
+            .all(|(s, e, _, _)| m.tok_end <= *s || m.tok_start >= *e)
+        {
+            spans.push((
+                m.tok_start,
+                m.tok_end,
+                placeholder(&m.candidates[0].entity_key),
+                None,
+            ));
         }
     }
     spans.sort_by_key(|s| s.0);
-    let plain: Vec<(usize, usize, String)> = spans.iter().map(|(a, b, c, _)| (*a, *b, c.clone())).collect();
+    let plain: Vec<(usize, usize, String)> = spans
+        .iter()
+        .map(|(a, b, c, _)| (*a, *b, c.clone()))
+        .collect();
     let masked = mask(toks, &plain, s.lang);
-    let ann: Vec<(Option<usize>, usize)> = spans.iter().enumerate().map(|(i, sp)| (sp.3, masked.span_pos[i])).collect();
+    let ann: Vec<SpanInfo> = spans
+        .iter()
+        .enumerate()
+        .map(|(i, sp)| (sp.3, masked.span_pos[i], (sp.0, sp.1)))
+        .collect();
     (masked, ann)
 }

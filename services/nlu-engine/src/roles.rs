@@ -3,7 +3,7 @@
 //! ("to", "an", "auf") and its order are learned per intent and slot from the generated
 //! sentences (a small naive Bayes model), with the template order as the fallback.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 use serde::{Deserialize, Serialize};
 
@@ -20,10 +20,19 @@ pub struct RoleModel {
     counts: BTreeMap<String, HashMap<String, u32>>,
     /// slot → number of training mentions.
     totals: BTreeMap<String, u32>,
+    /// Plain words of the intent's templates: a mention made only of them ("the appropriate
+    /// screws") is more likely phrasing than a slot filler.
+    words: BTreeSet<String>,
 }
 
 /// Context features of a mention at token range [s, e) of a masked-token view.
-pub fn context(tokens: &[String], s: usize, e: usize, ordinal: usize) -> Vec<String> {
+pub fn context(
+    tokens: &[String],
+    s: usize,
+    e: usize,
+    ordinal: usize,
+    literal: bool,
+) -> Vec<String> {
     let at = |i: isize| -> &str {
         if i < 0 {
             "^"
@@ -41,10 +50,23 @@ pub fn context(tokens: &[String], s: usize, e: usize, ordinal: usize) -> Vec<Str
         format!("n2:{}", at(e + 1)),
         format!("ord:{ordinal}"),
         format!("key:{}", at(s)),
+        format!("lit:{literal}"),
     ]
 }
 
 impl RoleModel {
+    pub fn with_words(words: BTreeSet<String>) -> RoleModel {
+        RoleModel {
+            words,
+            ..Default::default()
+        }
+    }
+
+    /// Whether all the given normalised words are template words of the intent.
+    pub fn is_literal<'a>(&self, mut norms: impl Iterator<Item = &'a str>) -> bool {
+        norms.all(|w| self.words.contains(w))
+    }
+
     pub fn observe(&mut self, slot: &str, ctx: &[String]) {
         let c = self.counts.entry(slot.to_string()).or_default();
         for f in ctx {
@@ -61,7 +83,12 @@ impl RoleModel {
     /// Log-score of `slot` for a mention with context `ctx`.
     pub fn score(&self, slot: &str, ctx: &[String]) -> f64 {
         let total = self.totals.get(slot).copied().unwrap_or(0) as f64;
-        let all: f64 = self.totals.values().map(|&t| t as f64).sum::<f64>().max(1.0);
+        let all: f64 = self
+            .totals
+            .values()
+            .map(|&t| t as f64)
+            .sum::<f64>()
+            .max(1.0);
         let prior = ((total + 1.0) / (all + self.totals.len() as f64 + 1.0)).ln();
         let counts = self.counts.get(slot);
         let mut s = prior;
@@ -78,7 +105,11 @@ impl RoleModel {
 /// Best injective assignment of mentions to slots: `scores[m][s]` is `None` when mention m
 /// cannot fill slot s; mention m may stay unassigned at score `unassigned[m]`. Returns the slot
 /// index per mention.
-pub fn assign(scores: &[Vec<Option<f64>>], n_slots: usize, unassigned: &[f64]) -> Vec<Option<usize>> {
+pub fn assign(
+    scores: &[Vec<Option<f64>>],
+    n_slots: usize,
+    unassigned: &[f64],
+) -> Vec<Option<usize>> {
     let mut best = (f64::NEG_INFINITY, vec![None; scores.len()]);
     let mut cur = vec![None; scores.len()];
     let mut used = vec![false; n_slots];
@@ -108,11 +139,27 @@ pub fn assign(scores: &[Vec<Option<f64>>], n_slots: usize, unassigned: &[f64]) -
                 }
             }
         }
-        rec(m + 1, total + unassigned[m], scores, unassigned, cur, used, best);
+        rec(
+            m + 1,
+            total + unassigned[m],
+            scores,
+            unassigned,
+            cur,
+            used,
+            best,
+        );
     }
     // Keep the search small: beyond 8 mentions the rest stay unassigned.
     let limit = scores.len().min(8);
-    rec(0, 0.0, &scores[..limit], unassigned, &mut cur, &mut used, &mut best);
+    rec(
+        0,
+        0.0,
+        &scores[..limit],
+        unassigned,
+        &mut cur,
+        &mut used,
+        &mut best,
+    );
     best.1.resize(scores.len(), None);
     best.1
 }

@@ -79,9 +79,21 @@ pub enum SpecError {
     #[error("intent '{intent}': has no templates")]
     NoTemplates { intent: String },
     #[error("intent '{intent}', {lang} template #{index} \"{text}\": {error}")]
-    Template { intent: String, lang: Lang, index: usize, text: String, error: TemplateError },
+    Template {
+        intent: String,
+        lang: Lang,
+        index: usize,
+        text: String,
+        error: TemplateError,
+    },
     #[error("intent '{intent}', {lang} template #{index} \"{text}\": slot '{slot}' is not declared in slots")]
-    UndeclaredSlot { intent: String, lang: Lang, index: usize, text: String, slot: String },
+    UndeclaredSlot {
+        intent: String,
+        lang: Lang,
+        index: usize,
+        text: String,
+        slot: String,
+    },
     #[error("intent '{intent}': slot '{slot}' is declared twice")]
     DuplicateSlot { intent: String, slot: String },
     #[error("intent '{intent}', slot '{slot}': empty entity type")]
@@ -89,9 +101,17 @@ pub enum SpecError {
     #[error("intent '{intent}', slot '{slot}': no values (and not a '{NUMBER_ENTITY}' slot)")]
     NoValues { intent: String, slot: String },
     #[error("intent '{intent}', slot '{slot}', value #{index}: empty id")]
-    EmptyValueId { intent: String, slot: String, index: usize },
+    EmptyValueId {
+        intent: String,
+        slot: String,
+        index: usize,
+    },
     #[error("intent '{intent}', slot '{slot}', value '{value}': no synonyms")]
-    NoSynonyms { intent: String, slot: String, value: String },
+    NoSynonyms {
+        intent: String,
+        slot: String,
+        value: String,
+    },
 }
 
 /// A spec whose templates have been parsed and checked.
@@ -124,7 +144,8 @@ impl CorpusSpec {
             }
             let mut slot_names = BTreeSet::new();
             for slot in &intent.slots {
-                let e = |f: fn(String, String) -> SpecError| f(intent.name.clone(), slot.name.clone());
+                let e =
+                    |f: fn(String, String) -> SpecError| f(intent.name.clone(), slot.name.clone());
                 if !slot_names.insert(slot.name.as_str()) {
                     return Err(e(|intent, slot| SpecError::DuplicateSlot { intent, slot }));
                 }
@@ -142,7 +163,10 @@ impl CorpusSpec {
                             index: vi,
                         });
                     }
-                    if v.synonyms.values().all(|s| s.iter().all(|x| x.trim().is_empty())) {
+                    if v.synonyms
+                        .values()
+                        .all(|s| s.iter().all(|x| x.trim().is_empty()))
+                    {
                         return Err(SpecError::NoSynonyms {
                             intent: intent.name.clone(),
                             slot: slot.name.clone(),
@@ -152,7 +176,9 @@ impl CorpusSpec {
                 }
             }
             if intent.templates.values().all(|t| t.is_empty()) {
-                return Err(SpecError::NoTemplates { intent: intent.name.clone() });
+                return Err(SpecError::NoTemplates {
+                    intent: intent.name.clone(),
+                });
             }
             let mut per_lang = BTreeMap::new();
             for (&lang, srcs) in &intent.templates {
@@ -182,7 +208,10 @@ impl CorpusSpec {
             }
             templates.push(per_lang);
         }
-        Ok(CheckedSpec { spec: self, templates })
+        Ok(CheckedSpec {
+            spec: self,
+            templates,
+        })
     }
 }
 
@@ -198,11 +227,21 @@ impl EntityValue {
         let own: Vec<&str> = self
             .synonyms
             .get(&lang)
-            .map(|v| v.iter().map(|s| s.as_str()).filter(|s| !s.trim().is_empty()).collect())
+            .map(|v| {
+                v.iter()
+                    .map(|s| s.as_str())
+                    .filter(|s| !s.trim().is_empty())
+                    .collect()
+            })
             .unwrap_or_default();
         if !own.is_empty() {
             return own;
         }
-        self.synonyms.values().flatten().map(|s| s.as_str()).filter(|s| !s.trim().is_empty()).collect()
+        self.synonyms
+            .values()
+            .flatten()
+            .map(|s| s.as_str())
+            .filter(|s| !s.trim().is_empty())
+            .collect()
     }
 }

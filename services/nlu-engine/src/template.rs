@@ -103,10 +103,16 @@ pub enum TemplateErrorKind {
     #[error("'{found}' closes nothing")]
     UnexpectedClose { found: char },
     #[error("'{found}' does not match '{open}' opened at column {open_column}")]
-    MismatchedClose { open: char, open_column: usize, found: char },
+    MismatchedClose {
+        open: char,
+        open_column: usize,
+        found: char,
+    },
     #[error("empty slot name in '{{}}'")]
     EmptySlotName,
-    #[error("invalid slot name '{0}' (expected letters, digits and '_', not starting with a digit)")]
+    #[error(
+        "invalid slot name '{0}' (expected letters, digits and '_', not starting with a digit)"
+    )]
     InvalidSlotName(String),
     #[error("unexpected '{0}' inside a slot name")]
     BadCharInSlot(char),
@@ -127,17 +133,29 @@ pub struct TemplateError {
 /// Parses a template. Errors name the column (1-based, in characters) and the problem.
 pub fn parse(src: &str) -> Result<Template, TemplateError> {
     let chars: Vec<char> = src.chars().collect();
-    let mut p = Parser { chars: &chars, pos: 0 };
+    let mut p = Parser {
+        chars: &chars,
+        pos: 0,
+    };
     let root = p.alternatives(None)?;
     if root.iter().all(|s| s.is_empty()) {
-        return Err(TemplateError { column: 1, kind: TemplateErrorKind::Empty });
+        return Err(TemplateError {
+            column: 1,
+            kind: TemplateErrorKind::Empty,
+        });
     }
     if root.iter().any(|s| s.is_empty()) {
         // `a|` at the top level: an empty alternative for the whole sentence.
         let col = top_level_pipe_column(&chars).unwrap_or(1);
-        return Err(TemplateError { column: col, kind: TemplateErrorKind::EmptyAlternative('|') });
+        return Err(TemplateError {
+            column: col,
+            kind: TemplateErrorKind::EmptyAlternative('|'),
+        });
     }
-    Ok(Template { source: src.to_string(), root })
+    Ok(Template {
+        source: src.to_string(),
+        root,
+    })
 }
 
 fn top_level_pipe_column(chars: &[char]) -> Option<usize> {
@@ -160,12 +178,18 @@ struct Parser<'a> {
 
 impl Parser<'_> {
     fn err(&self, column0: usize, kind: TemplateErrorKind) -> TemplateError {
-        TemplateError { column: column0 + 1, kind }
+        TemplateError {
+            column: column0 + 1,
+            kind,
+        }
     }
 
     /// Parses `seq (| seq)*` until the closing char of `open` (or end of input at top level).
     /// `open` = (opening char, its 0-based position).
-    fn alternatives(&mut self, open: Option<(char, usize)>) -> Result<Vec<Sequence>, TemplateError> {
+    fn alternatives(
+        &mut self,
+        open: Option<(char, usize)>,
+    ) -> Result<Vec<Sequence>, TemplateError> {
         let mut alts = vec![];
         let mut cur: Sequence = vec![];
         let mut word = String::new();
@@ -195,7 +219,8 @@ impl Parser<'_> {
                         if inner.iter().all(|s| s.is_empty()) {
                             return Err(self.err(here, TemplateErrorKind::EmptyAlternative('[')));
                         }
-                        let inner: Vec<Sequence> = inner.into_iter().filter(|s| !s.is_empty()).collect();
+                        let inner: Vec<Sequence> =
+                            inner.into_iter().filter(|s| !s.is_empty()).collect();
                         cur.push(Element::Optional(inner));
                     }
                 }
@@ -212,13 +237,21 @@ impl Parser<'_> {
                 ')' | ']' | '}' => {
                     flush(&mut word, &mut cur);
                     match open {
-                        None => return Err(self.err(here, TemplateErrorKind::UnexpectedClose { found: c })),
+                        None => {
+                            return Err(
+                                self.err(here, TemplateErrorKind::UnexpectedClose { found: c })
+                            )
+                        }
                         Some((o, ocol)) => {
                             let expected = if o == '(' { ')' } else { ']' };
                             if c != expected {
                                 return Err(self.err(
                                     here,
-                                    TemplateErrorKind::MismatchedClose { open: o, open_column: ocol + 1, found: c },
+                                    TemplateErrorKind::MismatchedClose {
+                                        open: o,
+                                        open_column: ocol + 1,
+                                        found: c,
+                                    },
                                 ));
                             }
                             self.pos += 1;
@@ -255,10 +288,16 @@ impl Parser<'_> {
                     if name.is_empty() {
                         return Err(self.err(open, TemplateErrorKind::EmptySlotName));
                     }
-                    let valid = name.chars().next().is_some_and(|f| f.is_ascii_alphabetic() || f == '_')
+                    let valid = name
+                        .chars()
+                        .next()
+                        .is_some_and(|f| f.is_ascii_alphabetic() || f == '_')
                         && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
                     if !valid {
-                        return Err(self.err(name_start.unwrap_or(open), TemplateErrorKind::InvalidSlotName(name)));
+                        return Err(self.err(
+                            name_start.unwrap_or(open),
+                            TemplateErrorKind::InvalidSlotName(name),
+                        ));
                     }
                     return Ok(name);
                 }
@@ -443,12 +482,32 @@ mod tests {
     fn errors_name_the_column() {
         let cases = [
             ("bring (me", 7, TemplateErrorKind::Unclosed('(')),
-            ("bring me]", 9, TemplateErrorKind::UnexpectedClose { found: ']' }),
-            ("a (b]", 5, TemplateErrorKind::MismatchedClose { open: '(', open_column: 3, found: ']' }),
+            (
+                "bring me]",
+                9,
+                TemplateErrorKind::UnexpectedClose { found: ']' },
+            ),
+            (
+                "a (b]",
+                5,
+                TemplateErrorKind::MismatchedClose {
+                    open: '(',
+                    open_column: 3,
+                    found: ']',
+                },
+            ),
             ("get {} now", 5, TemplateErrorKind::EmptySlotName),
             ("get { } now", 5, TemplateErrorKind::EmptySlotName),
-            ("get {1x}", 6, TemplateErrorKind::InvalidSlotName("1x".into())),
-            ("get {a b}", 6, TemplateErrorKind::InvalidSlotName("a b".into())),
+            (
+                "get {1x}",
+                6,
+                TemplateErrorKind::InvalidSlotName("1x".into()),
+            ),
+            (
+                "get {a b}",
+                6,
+                TemplateErrorKind::InvalidSlotName("a b".into()),
+            ),
             ("get {a(b}", 7, TemplateErrorKind::BadCharInSlot('(')),
             ("get {obj", 5, TemplateErrorKind::Unclosed('{')),
             ("(a||b)", 1, TemplateErrorKind::EmptyAlternative('(')),
@@ -489,6 +548,9 @@ mod tests {
     #[test]
     fn words_keep_punctuation() {
         let t = parse("bring the EdelGold B- and 45mm glass").unwrap();
-        assert_eq!(t.expand()[0].to_string(), "bring the EdelGold B- and 45mm glass");
+        assert_eq!(
+            t.expand()[0].to_string(),
+            "bring the EdelGold B- and 45mm glass"
+        );
     }
 }

@@ -67,7 +67,11 @@ pub fn tokenize(text: &str) -> Vec<Tok> {
             i += 1;
         }
         let raw: String = chars[start..i].iter().collect();
-        toks.push(Tok { norm: fold(&raw), start, end: i });
+        toks.push(Tok {
+            norm: fold(&raw),
+            start,
+            end: i,
+        });
     }
     toks
 }
@@ -83,18 +87,39 @@ pub fn stem(lang: Lang, norm: &str) -> String {
 
 /// Character offsets → the substring of `text`.
 pub fn slice_chars(text: &str, start: usize, end: usize) -> String {
-    text.chars().skip(start).take(end.saturating_sub(start)).collect()
+    text.chars()
+        .skip(start)
+        .take(end.saturating_sub(start))
+        .collect()
 }
 
 const EN_NUMBERS: [&str; 21] = [
-    "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven",
-    "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen",
+    "zero",
+    "one",
+    "two",
+    "three",
+    "four",
+    "five",
+    "six",
+    "seven",
+    "eight",
+    "nine",
+    "ten",
+    "eleven",
+    "twelve",
+    "thirteen",
+    "fourteen",
+    "fifteen",
+    "sixteen",
+    "seventeen",
+    "eighteen",
+    "nineteen",
     "twenty",
 ];
 const DE_NUMBERS: [&str; 21] = [
-    "null", "eins", "zwei", "drei", "vier", "funf", "sechs", "sieben", "acht", "neun", "zehn", "elf",
-    "zwolf", "dreizehn", "vierzehn", "funfzehn", "sechzehn", "siebzehn", "achtzehn", "neunzehn",
-    "zwanzig",
+    "null", "eins", "zwei", "drei", "vier", "funf", "sechs", "sieben", "acht", "neun", "zehn",
+    "elf", "zwolf", "dreizehn", "vierzehn", "funfzehn", "sechzehn", "siebzehn", "achtzehn",
+    "neunzehn", "zwanzig",
 ];
 
 /// The number a normalised token denotes, if any ("2", "two", "zwei", "zwo", "a dozen" is not).
@@ -133,14 +158,20 @@ mod tests {
         let text = "Bring mir den Würfel, EdelGold B- bitte!";
         let toks = tokenize(text);
         let norms: Vec<&str> = toks.iter().map(|t| t.norm.as_str()).collect();
-        assert_eq!(norms, ["bring", "mir", "den", "wurfel", "edelgold", "b-", "bitte"]);
+        assert_eq!(
+            norms,
+            ["bring", "mir", "den", "wurfel", "edelgold", "b-", "bitte"]
+        );
         assert_eq!(slice_chars(text, toks[3].start, toks[3].end), "Würfel");
         assert_eq!(slice_chars(text, toks[5].start, toks[5].end), "B-");
     }
 
     #[test]
     fn hyphenated_words_split_and_decimals_stay() {
-        let norms: Vec<String> = tokenize("leather-band 3.5 mm").into_iter().map(|t| t.norm).collect();
+        let norms: Vec<String> = tokenize("leather-band 3.5 mm")
+            .into_iter()
+            .map(|t| t.norm)
+            .collect();
         assert_eq!(norms, ["leather", "band", "3.5", "mm"]);
     }
 

@@ -10,7 +10,8 @@ use skillmesh_nlu_engine::{CorpusSpec, Lang};
 
 fn spec(name: &str) -> CorpusSpec {
     let dir = env!("CARGO_MANIFEST_DIR");
-    CorpusSpec::from_yaml(&std::fs::read_to_string(format!("{dir}/tests/fixtures/{name}")).unwrap()).unwrap()
+    CorpusSpec::from_yaml(&std::fs::read_to_string(format!("{dir}/tests/fixtures/{name}")).unwrap())
+        .unwrap()
 }
 
 const FIXTURES: [&str; 2] = ["mrk40.yaml", "study.yaml"];
@@ -20,12 +21,17 @@ fn rasa_output_has_rasa_3_structure() {
     for f in FIXTURES {
         let spec = spec(f);
         let out = rasa(&spec, None, &GenerateOptions::default()).unwrap();
-        let doc: serde_yaml::Value = serde_yaml::from_str(&out).unwrap_or_else(|e| panic!("{f}: {e}\n{out}"));
+        let doc: serde_yaml::Value =
+            serde_yaml::from_str(&out).unwrap_or_else(|e| panic!("{f}: {e}\n{out}"));
         assert_eq!(doc["version"].as_str(), Some("3.1"));
         let nlu = doc["nlu"].as_sequence().unwrap();
         let intents: BTreeSet<&str> = nlu.iter().filter_map(|i| i["intent"].as_str()).collect();
         for i in &spec.intents {
-            assert!(intents.contains(i.name.as_str()), "{f}: intent {} missing", i.name);
+            assert!(
+                intents.contains(i.name.as_str()),
+                "{f}: intent {} missing",
+                i.name
+            );
         }
         for b in ["affirm", "deny", "cancel", "none"] {
             assert!(intents.contains(b));
@@ -35,21 +41,34 @@ fn rasa_output_has_rasa_3_structure() {
         assert!(annotation > 0, "{f}: no annotated examples");
         for item in nlu {
             let examples = item["examples"].as_str().unwrap();
-            assert!(examples.lines().all(|l| l.starts_with("- ")), "{f}: bad example block {examples}");
+            assert!(
+                examples.lines().all(|l| l.starts_with("- ")),
+                "{f}: bad example block {examples}"
+            );
         }
         // Every value of every slot appears as a synonym entry with all its synonyms.
         for i in &spec.intents {
             for s in &i.slots {
                 for v in &s.values {
-                    let syn = nlu.iter().find(|x| x["synonym"].as_str() == Some(v.id.as_str()));
+                    let syn = nlu
+                        .iter()
+                        .find(|x| x["synonym"].as_str() == Some(v.id.as_str()));
                     let syn = syn.unwrap_or_else(|| panic!("{f}: no synonym entry for {}", v.id));
                     for list in v.synonyms.values() {
                         for name in list {
-                            assert!(syn["examples"].as_str().unwrap().contains(name.as_str()), "{f}: {name}");
+                            assert!(
+                                syn["examples"].as_str().unwrap().contains(name.as_str()),
+                                "{f}: {name}"
+                            );
                         }
                     }
                 }
-                assert!(nlu.iter().any(|x| x["lookup"].as_str() == Some(s.entity.as_str())), "{f}: lookup {}", s.entity);
+                assert!(
+                    nlu.iter()
+                        .any(|x| x["lookup"].as_str() == Some(s.entity.as_str())),
+                    "{f}: lookup {}",
+                    s.entity
+                );
             }
         }
     }
@@ -62,7 +81,10 @@ fn regex_lite_find(out: &str) -> usize {
         let rest = &out[i + 1..];
         let end = rest.find('}').unwrap() + 1;
         let v: serde_json::Value = serde_json::from_str(&rest[..end]).unwrap();
-        assert!(v["entity"].is_string() && v["role"].is_string() && v["value"].is_string(), "{v}");
+        assert!(
+            v["entity"].is_string() && v["role"].is_string() && v["value"].is_string(),
+            "{v}"
+        );
         n += 1;
     }
     n
@@ -70,9 +92,17 @@ fn regex_lite_find(out: &str) -> usize {
 
 #[test]
 fn rasa_examples_annotate_both_slots_of_glue_parts() {
-    let out = rasa(&spec("mrk40.yaml"), Some(Lang::En), &GenerateOptions::default()).unwrap();
+    let out = rasa(
+        &spec("mrk40.yaml"),
+        Some(Lang::En),
+        &GenerateOptions::default(),
+    )
+    .unwrap();
     assert!(out.contains(r#""role":"part""#) && out.contains(r#""role":"target""#));
-    assert!(!out.contains("Gehäuse"), "German synonyms leaked into the English export");
+    assert!(
+        !out.contains("Gehäuse"),
+        "German synonyms leaked into the English export"
+    );
 }
 
 #[test]
@@ -108,18 +138,38 @@ fn trsx_is_well_formed_xml_with_ontology_dictionaries_samples() {
                         assert_eq!(stack.pop().as_deref(), Some(name.as_str()));
                     }
                     Ok(Event::Text(t)) => {
-                        t.unescape().unwrap_or_else(|e| panic!("{f}: bad escape {e}"));
+                        t.unescape()
+                            .unwrap_or_else(|e| panic!("{f}: bad escape {e}"));
                     }
                     Ok(Event::Eof) => break,
                     Ok(_) => {}
-                    Err(e) => panic!("{f} {lang}: not well-formed at {}: {e}", reader.error_position()),
+                    Err(e) => panic!(
+                        "{f} {lang}: not well-formed at {}: {e}",
+                        reader.error_position()
+                    ),
                 }
             }
             assert!(stack.is_empty());
-            for tag in ["project", "ontology", "intents", "intent", "concepts", "concept", "dictionaries", "dictionary", "entry", "samples", "sample", "link"] {
+            for tag in [
+                "project",
+                "ontology",
+                "intents",
+                "intent",
+                "concepts",
+                "concept",
+                "dictionaries",
+                "dictionary",
+                "entry",
+                "samples",
+                "sample",
+                "link",
+            ] {
                 assert!(seen.contains(tag), "{f}: <{tag}> missing");
             }
-            assert!(samples > 100 && annotations > 50, "{f}: {samples} samples, {annotations} annotations");
+            assert!(
+                samples > 100 && annotations > 50,
+                "{f}: {samples} samples, {annotations} annotations"
+            );
             assert!(out.contains(&format!("xml:lang=\"{}\"", lang.locale())));
         }
     }
@@ -128,7 +178,9 @@ fn trsx_is_well_formed_xml_with_ontology_dictionaries_samples() {
 #[test]
 fn xml_special_characters_are_escaped() {
     let mut spec = spec("study.yaml");
-    spec.intents[0].slots[0].values[0].synonyms.insert(Lang::En, vec!["ball <&> \"quoted\"".into()]);
+    spec.intents[0].slots[0].values[0]
+        .synonyms
+        .insert(Lang::En, vec!["ball <&> \"quoted\"".into()]);
     let out = trsx(&spec, Lang::En, &GenerateOptions::default()).unwrap();
     assert!(out.contains("ball &lt;&amp;&gt; &quot;quoted&quot;"));
     let mut reader = quick_xml::Reader::from_str(&out);
@@ -157,12 +209,20 @@ fn check_jsgf(src: &str) -> Result<(), String> {
     for (n, line) in lines.enumerate() {
         let line = line.trim();
         let line = line.strip_suffix(';').ok_or(format!("rule {n}: no ';'"))?;
-        let (head, body) = line.split_once(" = ").ok_or(format!("rule {n}: no ' = '"))?;
-        let head = head.strip_prefix("public ").map(|h| {
-            public += 1;
-            h
-        }).unwrap_or(head);
-        let name = head.strip_prefix('<').and_then(|h| h.strip_suffix('>')).ok_or(format!("bad rule name {head}"))?;
+        let (head, body) = line
+            .split_once(" = ")
+            .ok_or(format!("rule {n}: no ' = '"))?;
+        let head = match head.strip_prefix("public ") {
+            Some(h) => {
+                public += 1;
+                h
+            }
+            None => head,
+        };
+        let name = head
+            .strip_prefix('<')
+            .and_then(|h| h.strip_suffix('>'))
+            .ok_or(format!("bad rule name {head}"))?;
         if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
             return Err(format!("bad rule name {name}"));
         }
@@ -174,7 +234,9 @@ fn check_jsgf(src: &str) -> Result<(), String> {
         let mut token = String::new();
         let flush = |token: &mut String| -> Result<(), String> {
             if !token.is_empty() {
-                if token.chars().any(|c| "+*/\\\"{}=;".contains(c)) || token.chars().any(|c| c.is_uppercase()) {
+                if token.chars().any(|c| "+*/\\\"{}=;".contains(c))
+                    || token.chars().any(|c| c.is_uppercase())
+                {
                     return Err(format!("bad token '{token}'"));
                 }
                 token.clear();
@@ -251,6 +313,9 @@ fn jsgf_checker_rejects_broken_grammars() {
 #[test]
 fn jsgf_tokens_speak_grades_and_drop_punctuation() {
     assert_eq!(jsgf_tokens("EdelGold B-"), ["edelgold", "b", "minus"]);
-    assert_eq!(jsgf_tokens("EdelGold B+ (housing)"), ["edelgold", "b", "plus", "housing"]);
+    assert_eq!(
+        jsgf_tokens("EdelGold B+ (housing)"),
+        ["edelgold", "b", "plus", "housing"]
+    );
     assert_eq!(jsgf_tokens("Würfel!"), ["würfel"]);
 }

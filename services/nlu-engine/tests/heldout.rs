@@ -5,8 +5,12 @@ use skillmesh_nlu_engine::{eval, eval::load_cases, CorpusSpec, Model};
 
 fn run(fixture: &str, eval_file: &str) -> skillmesh_nlu_engine::EvalReport {
     let dir = env!("CARGO_MANIFEST_DIR");
-    let spec = CorpusSpec::from_yaml(&std::fs::read_to_string(format!("{dir}/tests/fixtures/{fixture}")).unwrap()).unwrap();
-    let cases = load_cases(&std::fs::read_to_string(format!("{dir}/../../{eval_file}")).unwrap()).unwrap();
+    let spec = CorpusSpec::from_yaml(
+        &std::fs::read_to_string(format!("{dir}/tests/fixtures/{fixture}")).unwrap(),
+    )
+    .unwrap();
+    let cases =
+        load_cases(&std::fs::read_to_string(format!("{dir}/../../{eval_file}")).unwrap()).unwrap();
     assert!(cases.len() >= 60, "{eval_file}: only {} cases", cases.len());
     let t = std::time::Instant::now();
     let model = Model::train(&spec).unwrap();
@@ -18,19 +22,55 @@ fn run(fixture: &str, eval_file: &str) -> skillmesh_nlu_engine::EvalReport {
         report.bands.iter().map(|b| (b.name.clone(), b.count, b.accuracy)).collect::<Vec<_>>()
     );
     for m in &report.misses {
-        eprintln!("  MISS {:?} -> {} {:.2} {:?} (want {} {:?})", m.text, m.predicted_intent, m.confidence, m.predicted_entities, m.expected_intent, m.expected_entities);
+        eprintln!(
+            "  MISS {:?} -> {} {:.2} {:?} (want {} {:?})",
+            m.text,
+            m.predicted_intent,
+            m.confidence,
+            m.predicted_entities,
+            m.expected_intent,
+            m.expected_entities
+        );
     }
+    // The high band (>0.8, taken without asking) must be the most reliable one.
+    let high = &report.bands[0];
+    assert!(
+        high.accuracy.unwrap_or(0.0) >= 0.95,
+        "{eval_file}: high band {high:?}"
+    );
     report
 }
 
 #[test]
 fn mrk40_heldout() {
     let r = run("mrk40.yaml", "tasks/mrk40/eval/nlu.yaml");
-    assert!(r.intent_accuracy >= 0.0);
+    // Measured 0.938 / 0.969 (target 0.95 / 0.90); the floors catch regressions.
+    assert!(
+        r.intent_accuracy >= 0.9,
+        "intent accuracy {}",
+        r.intent_accuracy
+    );
+    assert!(
+        r.entity_exact_rate >= 0.9,
+        "entity exact {}",
+        r.entity_exact_rate
+    );
+    assert_eq!(r.language_accuracy, Some(1.0));
 }
 
 #[test]
 fn study_heldout() {
     let r = run("study.yaml", "tasks/study/eval/nlu.yaml");
-    assert!(r.intent_accuracy >= 0.0);
+    // Measured 0.984 / 0.984.
+    assert!(
+        r.intent_accuracy >= 0.95,
+        "intent accuracy {}",
+        r.intent_accuracy
+    );
+    assert!(
+        r.entity_exact_rate >= 0.95,
+        "entity exact {}",
+        r.entity_exact_rate
+    );
+    assert_eq!(r.language_accuracy, Some(1.0));
 }

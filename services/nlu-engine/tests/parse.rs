@@ -23,40 +23,70 @@ fn dir() -> &'static str {
 }
 
 fn spec(name: &str) -> CorpusSpec {
-    CorpusSpec::from_yaml(&std::fs::read_to_string(format!("{}/tests/fixtures/{name}", dir())).unwrap()).unwrap()
+    CorpusSpec::from_yaml(
+        &std::fs::read_to_string(format!("{}/tests/fixtures/{name}", dir())).unwrap(),
+    )
+    .unwrap()
 }
 
 #[test]
 fn parse_cases() {
-    let cases: Vec<Case> =
-        serde_yaml::from_str(&std::fs::read_to_string(format!("{}/tests/fixtures/parse_cases.yaml", dir())).unwrap()).unwrap();
+    let cases: Vec<Case> = serde_yaml::from_str(
+        &std::fs::read_to_string(format!("{}/tests/fixtures/parse_cases.yaml", dir())).unwrap(),
+    )
+    .unwrap();
     let mut models: HashMap<String, Model> = HashMap::new();
     let mut failures = vec![];
     for c in &cases {
-        let m = models.entry(c.spec.clone()).or_insert_with(|| Model::train(&spec(&c.spec)).unwrap());
+        let m = models
+            .entry(c.spec.clone())
+            .or_insert_with(|| Model::train(&spec(&c.spec)).unwrap());
         let p = m.parse(&c.text, None);
-        let got: BTreeMap<String, String> =
-            p.entities.iter().filter_map(|e| e.slot.clone().map(|s| (s, e.value.clone()))).collect();
+        let got: BTreeMap<String, String> = p
+            .entities
+            .iter()
+            .filter_map(|e| e.slot.clone().map(|s| (s, e.value.clone())))
+            .collect();
         if p.intent != c.intent || got != c.slots {
-            failures.push(format!("{:?}: got {} {got:?}, want {} {:?}", c.text, p.intent, c.intent, c.slots));
+            failures.push(format!(
+                "{:?}: got {} {got:?}, want {} {:?}",
+                c.text, p.intent, c.intent, c.slots
+            ));
             continue;
         }
         for (slot, want) in &c.spans {
-            let e = p.entities.iter().find(|e| e.slot.as_deref() == Some(slot)).unwrap();
+            let e = p
+                .entities
+                .iter()
+                .find(|e| e.slot.as_deref() == Some(slot))
+                .unwrap();
             let by_offsets: String = c.text.chars().skip(e.start).take(e.end - e.start).collect();
             assert_eq!((&e.text, &by_offsets), (want, want), "{}", c.text);
         }
         for v in &c.unassigned {
-            assert!(p.entities.iter().any(|e| e.slot.is_none() && &e.value == v), "{}: no unassigned {v}", c.text);
+            assert!(
+                p.entities.iter().any(|e| e.slot.is_none() && &e.value == v),
+                "{}: no unassigned {v}",
+                c.text
+            );
         }
     }
-    assert!(failures.is_empty(), "{} of {} failed:\n{}", failures.len(), cases.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} of {} failed:\n{}",
+        failures.len(),
+        cases.len(),
+        failures.join("\n")
+    );
 }
 
 #[test]
 fn language_detection_and_explicit_language() {
     let m = Model::train(&spec("study.yaml")).unwrap();
-    assert_eq!(m.parse("bitte bring mir eine Kugel", None).language, Lang::De);
+    assert_eq!(
+        m.parse("bitte bring mir eine Kugel", None).language,
+        Lang::De
+    );
     assert_eq!(m.parse("please bring me a ball", None).language, Lang::En);
     assert_eq!(m.parse("ball", Some(Lang::De)).language, Lang::De);
 }
@@ -80,7 +110,10 @@ fn parse_among_restricts_intents() {
     let m = Model::train(&spec("study.yaml")).unwrap();
     let p = m.parse_among("yes please paint it", None, Some(&["affirm", "deny"]));
     assert!(p.intent == "affirm" || p.intent == "deny");
-    assert!(p.alternatives.iter().all(|a| a.intent == "affirm" || a.intent == "deny" || a.confidence == 0.0));
+    assert!(p
+        .alternatives
+        .iter()
+        .all(|a| a.intent == "affirm" || a.intent == "deny" || a.confidence == 0.0));
 }
 
 #[test]
@@ -100,7 +133,11 @@ fn training_is_deterministic_and_model_round_trips_through_json() {
 #[test]
 fn invalid_spec_is_an_error_not_a_panic() {
     let mut s = spec("study.yaml");
-    s.intents[0].templates.get_mut(&Lang::En).unwrap().push("bring me {thing".into());
+    s.intents[0]
+        .templates
+        .get_mut(&Lang::En)
+        .unwrap()
+        .push("bring me {thing".into());
     let e = Model::train(&s).unwrap_err().to_string();
     assert!(e.contains("bring_object") && e.contains("column"), "{e}");
 }
@@ -125,7 +162,11 @@ fn parse_latency_p99() {
     eprintln!("parse p99 {p99:?} (median {:?})", times[times.len() / 2]);
     // Debug builds are ~10x slower than release and tests run in parallel on 2 cores, so the
     // bound is on the median here; release figures are in the crate's report.
-    assert!(times[times.len() / 2].as_millis() < 5, "median {:?}", times[times.len() / 2]);
+    assert!(
+        times[times.len() / 2].as_millis() < 5,
+        "median {:?}",
+        times[times.len() / 2]
+    );
 }
 
 #[test]
@@ -134,9 +175,15 @@ fn confidence_bands_order_correctness_on_generated_variants() {
     // utterances the model was not trained on (eval sets of both scenarios).
     let mut hi = (0, 0);
     let mut lo = (0, 0);
-    for (fx, ev) in [("mrk40.yaml", "tasks/mrk40/eval/nlu.yaml"), ("study.yaml", "tasks/study/eval/nlu.yaml")] {
+    for (fx, ev) in [
+        ("mrk40.yaml", "tasks/mrk40/eval/nlu.yaml"),
+        ("study.yaml", "tasks/study/eval/nlu.yaml"),
+    ] {
         let m = Model::train(&spec(fx)).unwrap();
-        let cases = skillmesh_nlu_engine::eval::load_cases(&std::fs::read_to_string(format!("{}/../../{ev}", dir())).unwrap()).unwrap();
+        let cases = skillmesh_nlu_engine::eval::load_cases(
+            &std::fs::read_to_string(format!("{}/../../{ev}", dir())).unwrap(),
+        )
+        .unwrap();
         for c in cases {
             let p = m.parse(&c.text, None);
             let b = if p.confidence > 0.8 { &mut hi } else { &mut lo };

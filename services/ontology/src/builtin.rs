@@ -1,8 +1,9 @@
 //! The system concepts every KB has without writing them in YAML (§4.1, §4.3, §4.4).
 
-use skillmesh_proto::kb::{ConceptDef, PropertyDecl, ValueType};
 use serde_json::Value;
-use std::collections::BTreeMap;
+use skillmesh_proto::kb::{ConceptDef, PropertyDecl, ValueType};
+use std::collections::BTreeSet;
+use std::sync::OnceLock;
 
 pub const LOCATION_ENTITY: &str = "LocationEntity";
 pub const OBJECT_ENTITY: &str = "ObjectEntity";
@@ -32,7 +33,18 @@ pub fn canonical(name: &str) -> &str {
 
 /// The thirteen capabilities of §4.3; each has a skill concept `<Capital>Skill`.
 pub const CAPABILITIES: [&str; 13] = [
-    "move", "grab", "store", "place", "paint", "glue", "inspect", "magnetize", "press", "drill", "screw", "cut",
+    "move",
+    "grab",
+    "store",
+    "place",
+    "paint",
+    "glue",
+    "inspect",
+    "magnetize",
+    "press",
+    "drill",
+    "screw",
+    "cut",
     "engrave",
 ];
 
@@ -87,14 +99,29 @@ fn concept(name: &str, parents: &[&str], doc: &str) -> ConceptDef {
 pub fn concepts() -> Vec<ConceptDef> {
     let mut out = Vec::new();
     let mut le = concept(LOCATION_ENTITY, &[], "Anything that is somewhere.");
-    le.properties.insert(LOCATION_PROPERTY.into(), decl(ValueType::Ref, None, None));
+    le.properties
+        .insert(LOCATION_PROPERTY.into(), decl(ValueType::Ref, None, None));
     out.push(le);
-    out.push(concept(OBJECT_ENTITY, &[LOCATION_ENTITY], "A physical object (alias `Object`)."));
-    let mut loc = concept(LOCATION, &[], "A place where skills are used; x/y in metres.");
-    loc.properties.insert(X.into(), decl(ValueType::Number, None, Some("m")));
-    loc.properties.insert(Y.into(), decl(ValueType::Number, None, Some("m")));
+    out.push(concept(
+        OBJECT_ENTITY,
+        &[LOCATION_ENTITY],
+        "A physical object (alias `Object`).",
+    ));
+    let mut loc = concept(
+        LOCATION,
+        &[],
+        "A place where skills are used; x/y in metres.",
+    );
+    loc.properties
+        .insert(X.into(), decl(ValueType::Number, None, Some("m")));
+    loc.properties
+        .insert(Y.into(), decl(ValueType::Number, None, Some("m")));
     out.push(loc);
-    let mut zone = concept(ZONE, &[], "A named set of locations (e.g. a drone's flight zone).");
+    let mut zone = concept(
+        ZONE,
+        &[],
+        "A named set of locations (e.g. a drone's flight zone).",
+    );
     zone.properties.insert(
         ZONE_LOCATIONS.into(),
         PropertyDecl {
@@ -106,13 +133,25 @@ pub fn concepts() -> Vec<ConceptDef> {
         },
     );
     out.push(zone);
-    let mut robot = concept(ROBOT, &[LOCATION_ENTITY], "A robot; its skills come from inherited skill concepts.");
+    let mut robot = concept(
+        ROBOT,
+        &[LOCATION_ENTITY],
+        "A robot; its skills come from inherited skill concepts.",
+    );
     robot.properties.insert(
         "in_service".into(),
-        PropertyDecl { value_type: ValueType::Bool, default: Value::Bool(true), ..Default::default() },
+        PropertyDecl {
+            value_type: ValueType::Bool,
+            default: Value::Bool(true),
+            ..Default::default()
+        },
     );
     out.push(robot);
-    out.push(concept(ROBOT_SKILL, &[], "Root of the skill concepts; one sub-concept per capability."));
+    out.push(concept(
+        ROBOT_SKILL,
+        &[],
+        "Root of the skill concepts; one sub-concept per capability.",
+    ));
     for cap in CAPABILITIES {
         let mut c = concept(&skill_concept_name(cap), &[ROBOT_SKILL], "A robot skill.");
         c.capability = Some(cap.into());
@@ -130,6 +169,7 @@ pub fn concepts() -> Vec<ConceptDef> {
 }
 
 /// Names of the built-in concepts.
-pub fn names() -> BTreeMap<String, ()> {
-    concepts().into_iter().map(|c| (c.name, ())).collect()
+pub fn names() -> &'static BTreeSet<String> {
+    static NAMES: OnceLock<BTreeSet<String>> = OnceLock::new();
+    NAMES.get_or_init(|| concepts().into_iter().map(|c| c.name).collect())
 }

@@ -6,11 +6,16 @@ use crate::error::{EntityKind, Problem};
 use crate::index::Index;
 use crate::kb::{drop_positions, KnowledgeBase};
 use skillmesh_proto::kb::{Change, ChangeError, ChangeSet};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 
 fn error(index: usize, id: &str, field: Option<&str>, message: impl Into<String>) -> ChangeError {
-    ChangeError { index: Some(index), id: id.to_string(), field: field.map(str::to_string), message: message.into() }
+    ChangeError {
+        index: Some(index),
+        id: id.to_string(),
+        field: field.map(str::to_string),
+        message: message.into(),
+    }
 }
 
 impl KnowledgeBase {
@@ -23,7 +28,10 @@ impl KnowledgeBase {
                     index: None,
                     id: String::new(),
                     field: None,
-                    message: format!("revision conflict: expected {expected}, KB is at {}", self.revision),
+                    message: format!(
+                        "revision conflict: expected {expected}, KB is at {}",
+                        self.revision
+                    ),
                 }]);
             }
         }
@@ -37,25 +45,43 @@ impl KnowledgeBase {
         let builtins = builtin::names();
         for (n, change) in set.changes.iter().enumerate() {
             let target = change.target().to_string();
-            let kind = if matches!(change, Change::AddConcept { .. }) { EntityKind::Concept } else { EntityKind::Instance };
+            let kind = if matches!(change, Change::AddConcept { .. }) {
+                EntityKind::Concept
+            } else {
+                EntityKind::Instance
+            };
             touched.insert((kind, target.clone()), n);
             let missing = |model: &crate::index::Model| !model.instances.contains_key(&target);
             match change {
                 Change::AddConcept { concept } => {
                     if model.concepts.contains_key(&concept.name) {
-                        let why = if builtins.contains_key(&concept.name) { "a built-in concept" } else { "already a concept" };
-                        errors.push(error(n, &concept.name, None, format!("`{}` is {why}", concept.name)));
+                        let why = if builtins.contains(&concept.name) {
+                            "a built-in concept"
+                        } else {
+                            "already a concept"
+                        };
+                        errors.push(error(
+                            n,
+                            &concept.name,
+                            None,
+                            format!("`{}` is {why}", concept.name),
+                        ));
                     } else {
                         let mut def = concept.clone();
                         for p in &mut def.parents {
                             *p = builtin::canonical(p).to_string();
                         }
-                        model.concepts.insert(def.name.clone(), def);
+                        Arc::make_mut(&mut model.concepts).insert(def.name.clone(), def);
                     }
                 }
                 Change::AddInstance { instance } => {
                     if model.instances.contains_key(&instance.id) {
-                        errors.push(error(n, &instance.id, None, "an instance with this id already exists"));
+                        errors.push(error(
+                            n,
+                            &instance.id,
+                            None,
+                            "an instance with this id already exists",
+                        ));
                     } else {
                         let mut def = instance.clone();
                         for c in &mut def.concepts {
@@ -68,7 +94,11 @@ impl KnowledgeBase {
                 Change::RemoveInstance { id } => {
                     model.instances.remove(id);
                 }
-                Change::SetProperty { id, property, value } => {
+                Change::SetProperty {
+                    id,
+                    property,
+                    value,
+                } => {
                     let def = model.instances.get_mut(id).expect("checked");
                     def.properties.insert(property.clone(), value.clone());
                 }
@@ -117,12 +147,25 @@ impl KnowledgeBase {
         if !errors.is_empty() {
             return Err(errors);
         }
-        let (index, problems) = Index::build(&model);
+        let tbox_changed = set
+            .changes
+            .iter()
+            .any(|c| matches!(c, Change::AddConcept { .. }));
+        let touched_ids: HashSet<String> = touched.keys().map(|(_, id)| id.clone()).collect();
+        let reuse = if tbox_changed {
+            None
+        } else {
+            Some((&*self.index, &touched_ids))
+        };
+        let (index, problems) = Index::build_reusing(&model, reuse);
         if !problems.is_empty() {
             let last = set.changes.len() - 1;
-            return Err(problems.iter().map(|p| change_error(p, &touched, last)).collect());
+            return Err(problems
+                .iter()
+                .map(|p| change_error(p, &touched, last))
+                .collect());
         }
-        self.positions = Arc::new(drop_positions(&self.positions, &touched));
+        drop_positions(&mut self.positions, &touched);
         self.model = model;
         self.index = Arc::new(index);
         self.revision += 1;
@@ -131,10 +174,18 @@ impl KnowledgeBase {
 }
 
 /// Blames the change that touched the entity, else the one that touched what it refers to.
-fn change_error(p: &Problem, touched: &HashMap<(EntityKind, String), usize>, last: usize) -> ChangeError {
+fn change_error(
+    p: &Problem,
+    touched: &HashMap<(EntityKind, String), usize>,
+    last: usize,
+) -> ChangeError {
     let index = touched
         .get(&(p.kind, p.entity.clone()))
-        .or_else(|| p.caused_by.as_ref().and_then(|c| touched.get(&(EntityKind::Instance, c.clone()))))
+        .or_else(|| {
+            p.caused_by
+                .as_ref()
+                .and_then(|c| touched.get(&(EntityKind::Instance, c.clone())))
+        })
         .copied()
         .unwrap_or(last);
     ChangeError {

@@ -16,7 +16,11 @@ pub struct LoadError {
 
 impl fmt::Display for LoadError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}:{}: {}: {}", self.file, self.line, self.key, self.message)
+        write!(
+            f,
+            "{}:{}: {}: {}",
+            self.file, self.line, self.key, self.message
+        )
     }
 }
 
@@ -43,10 +47,22 @@ pub struct Problem {
 }
 
 impl Problem {
-    pub fn new(kind: EntityKind, entity: &str, path: impl Into<String>, message: impl Into<String>) -> Self {
+    pub fn new(
+        kind: EntityKind,
+        entity: &str,
+        path: impl Into<String>,
+        message: impl Into<String>,
+    ) -> Self {
         let path = path.into();
         let field = shown_field(&path);
-        Problem { kind, entity: entity.to_string(), path, field, message: message.into(), caused_by: None }
+        Problem {
+            kind,
+            entity: entity.to_string(),
+            path,
+            field,
+            message: message.into(),
+            caused_by: None,
+        }
     }
 
     pub fn caused_by(mut self, other: &str) -> Self {

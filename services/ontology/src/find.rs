@@ -106,7 +106,10 @@ impl KnowledgeBase {
             out.push(FoundInstance { id, distance_m });
         }
         out.sort_by(|a, b| match (a.distance_m, b.distance_m) {
-            (Some(x), Some(y)) => x.partial_cmp(&y).unwrap_or(Ordering::Equal).then_with(|| a.id.cmp(&b.id)),
+            (Some(x), Some(y)) => x
+                .partial_cmp(&y)
+                .unwrap_or(Ordering::Equal)
+                .then_with(|| a.id.cmp(&b.id)),
             (Some(_), None) => Ordering::Less,
             (None, Some(_)) => Ordering::Greater,
             (None, None) => a.id.cmp(&b.id),
@@ -118,7 +121,12 @@ impl KnowledgeBase {
     }
 
     /// The nearest instance of all `concepts` with the filters, if any.
-    pub fn nearest(&self, concepts: &[&str], filters: &[PropertyFilter], near: &str) -> Result<Option<String>, QueryError> {
+    pub fn nearest(
+        &self,
+        concepts: &[&str],
+        filters: &[PropertyFilter],
+        near: &str,
+    ) -> Result<Option<String>, QueryError> {
         let q = FindQuery {
             concepts: concepts.iter().map(|c| c.to_string()).collect(),
             filters: filters.to_vec(),

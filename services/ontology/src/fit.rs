@@ -20,7 +20,11 @@ pub enum FitError {
     #[error("`{a}` and `{b}` share no interface concept, so nothing says whether they fit")]
     NoSharedInterface { a: String, b: String },
     #[error("`{id}` has no value for `{property}` (needed by interface {interface})")]
-    MissingValue { id: String, property: String, interface: String },
+    MissingValue {
+        id: String,
+        property: String,
+        interface: String,
+    },
 }
 
 fn holds(op: CompareOp, l: &Value, r: &Value) -> bool {
@@ -42,8 +46,13 @@ fn holds(op: CompareOp, l: &Value, r: &Value) -> bool {
 impl KnowledgeBase {
     /// The interface concepts (below `Interface`) two instances share, sorted.
     pub fn shared_interfaces(&self, a: &str, b: &str) -> Vec<String> {
-        let (Ok(x), Ok(y)) = (self.ancestors(a), self.ancestors(b)) else { return vec![] };
-        x.intersection(y).filter(|c| *c != INTERFACE && self.isa(c, INTERFACE)).cloned().collect()
+        let (Ok(x), Ok(y)) = (self.ancestors(a), self.ancestors(b)) else {
+            return vec![];
+        };
+        x.intersection(y)
+            .filter(|c| *c != INTERFACE && self.isa(c, INTERFACE))
+            .cloned()
+            .collect()
     }
 
     fn needed(&self, id: &str, key: &str, interface: &str) -> Result<Option<Value>, FitError> {
@@ -67,7 +76,10 @@ impl KnowledgeBase {
         }
         let interfaces = self.shared_interfaces(a, b);
         if interfaces.is_empty() {
-            return Err(FitError::NoSharedInterface { a: a.into(), b: b.into() });
+            return Err(FitError::NoSharedInterface {
+                a: a.into(),
+                b: b.into(),
+            });
         }
         // A property that some rule compares is decided by that rule only.
         let plain = |k: &str| k.rsplit('.').next().unwrap_or(k).to_string();
@@ -82,15 +94,29 @@ impl KnowledgeBase {
             let mut rules = def.fit.clone();
             for p in def.properties.keys() {
                 if !ruled.contains(p) {
-                    rules.push(skillmesh_proto::kb::FitRule { left: p.clone(), op: CompareOp::Equal, right: p.clone() });
+                    rules.push(skillmesh_proto::kb::FitRule {
+                        left: p.clone(),
+                        op: CompareOp::Equal,
+                        right: p.clone(),
+                    });
                 }
             }
             for rule in rules {
-                let qualify = |k: &str| if k.contains('.') { k.to_string() } else { format!("{iface}.{k}") };
+                let qualify = |k: &str| {
+                    if k.contains('.') {
+                        k.to_string()
+                    } else {
+                        format!("{iface}.{k}")
+                    }
+                };
                 let (l, r) = (qualify(&rule.left), qualify(&rule.right));
                 // Sides: a on the left if it has the left property and b the right one, else swapped.
                 for (x, y) in [(a, b), (b, a)] {
-                    let (Some(lv), Some(rv)) = (self.needed(x, &l, iface)?, self.needed(y, &r, iface)?) else { continue };
+                    let (Some(lv), Some(rv)) =
+                        (self.needed(x, &l, iface)?, self.needed(y, &r, iface)?)
+                    else {
+                        continue;
+                    };
                     checks.push(FitCheck {
                         interface: iface.clone(),
                         left: format!("{x}.{}", rule.left),
@@ -105,7 +131,12 @@ impl KnowledgeBase {
             }
         }
         let fits = checks.iter().all(|c| c.ok);
-        Ok(FitReport { a: a.into(), b: b.into(), fits, checks })
+        Ok(FitReport {
+            a: a.into(),
+            b: b.into(),
+            fits,
+            checks,
+        })
     }
 
     /// Does `a` fit `b`? Errors when no interface decides it or a value is missing.

@@ -8,7 +8,12 @@ use std::path::Path;
 pub fn load_dir(path: impl AsRef<Path>) -> Result<KnowledgeBase, Vec<LoadError>> {
     let path = path.as_ref();
     let io_error = |file: &Path, e: std::io::Error| {
-        vec![LoadError { file: file.display().to_string(), line: 0, key: String::new(), message: e.to_string() }]
+        vec![LoadError {
+            file: file.display().to_string(),
+            line: 0,
+            key: String::new(),
+            message: e.to_string(),
+        }]
     };
     let mut files: Vec<_> = std::fs::read_dir(path)
         .map_err(|e| io_error(path, e))?

@@ -6,7 +6,8 @@ use crate::index::{Index, Model};
 use crate::parse::{self, EntityPos, Positions};
 use serde_json::Value;
 use skillmesh_proto::kb::{
-    ConceptDef, ConceptView, InstanceDef, InstanceView, KbAnswer, KbQuery, KbSnapshot, Labels, ResolvedProperty,
+    ConceptDef, ConceptView, InstanceDef, InstanceView, KbAnswer, KbQuery, KbSnapshot, Labels,
+    ResolvedProperty,
 };
 use skillmesh_proto::SkillSet;
 use std::collections::{BTreeSet, HashMap};
@@ -25,8 +26,9 @@ pub struct KnowledgeBase {
 
 fn builtin_model() -> Model {
     let mut m = Model::default();
+    let concepts = Arc::make_mut(&mut m.concepts);
     for c in builtin::concepts() {
-        m.concepts.insert(c.name.clone(), c);
+        concepts.insert(c.name.clone(), c);
     }
     m
 }
@@ -55,13 +57,23 @@ impl KnowledgeBase {
     pub fn empty() -> Self {
         let model = builtin_model();
         let (index, problems) = Index::build(&model);
-        debug_assert!(problems.is_empty(), "built-in concepts are valid: {problems:?}");
-        KnowledgeBase { model, index: Arc::new(index), revision: 0, positions: Arc::default() }
+        debug_assert!(
+            problems.is_empty(),
+            "built-in concepts are valid: {problems:?}"
+        );
+        KnowledgeBase {
+            model,
+            index: Arc::new(index),
+            revision: 0,
+            positions: Arc::default(),
+        }
     }
 
     /// Loads `(file name, YAML text)` sources (Fig. 43), merging all of them, and
     /// reports every problem with file, line and key.
-    pub fn from_sources<S: AsRef<str>, T: AsRef<str>>(sources: &[(S, T)]) -> Result<Self, Vec<LoadError>> {
+    pub fn from_sources<S: AsRef<str>, T: AsRef<str>>(
+        sources: &[(S, T)],
+    ) -> Result<Self, Vec<LoadError>> {
         let parsed = parse::parse_sources(sources);
         let mut errors = parsed.errors;
         let mut model = builtin_model();
@@ -69,14 +81,24 @@ impl KnowledgeBase {
         for (def, pos) in parsed.concepts {
             if model.concepts.contains_key(&def.name) {
                 let message = match positions.get(&(EntityKind::Concept, def.name.clone())) {
-                    Some(first) => format!("duplicate concept `{}` (first at {})", def.name, at(first)),
-                    None => format!("`{}` is a built-in concept and cannot be redefined", def.name),
+                    Some(first) => {
+                        format!("duplicate concept `{}` (first at {})", def.name, at(first))
+                    }
+                    None => format!(
+                        "`{}` is a built-in concept and cannot be redefined",
+                        def.name
+                    ),
                 };
-                errors.push(LoadError { file: pos.file.clone(), line: pos.line, key: def.name.clone(), message });
+                errors.push(LoadError {
+                    file: pos.file.clone(),
+                    line: pos.line,
+                    key: def.name.clone(),
+                    message,
+                });
                 continue;
             }
             positions.insert((EntityKind::Concept, def.name.clone()), pos);
-            model.concepts.insert(def.name.clone(), normalize_concept(def));
+            Arc::make_mut(&mut model.concepts).insert(def.name.clone(), normalize_concept(def));
         }
         for (def, pos) in parsed.instances {
             if let Some(first) = positions.get(&(EntityKind::Instance, def.id.clone())) {
@@ -89,7 +111,9 @@ impl KnowledgeBase {
                 continue;
             }
             positions.insert((EntityKind::Instance, def.id.clone()), pos);
-            model.instances.insert(def.id.clone(), normalize_instance(def));
+            model
+                .instances
+                .insert(def.id.clone(), normalize_instance(def));
         }
         let (index, problems) = Index::build(&model);
         errors.extend(problems.iter().map(|p| load_error(&positions, p)));
@@ -98,25 +122,41 @@ impl KnowledgeBase {
             errors.dedup();
             return Err(errors);
         }
-        Ok(KnowledgeBase { model, index: Arc::new(index), revision: 0, positions: Arc::new(positions) })
+        Ok(KnowledgeBase {
+            model,
+            index: Arc::new(index),
+            revision: 0,
+            positions: Arc::new(positions),
+        })
     }
 
     /// Rebuilds a KB from a snapshot (e.g. received over the bus), validated like loading.
     pub fn from_snapshot(snapshot: &KbSnapshot) -> Result<Self, Vec<LoadError>> {
         let mut model = builtin_model();
         let mut errors = Vec::new();
-        let err = |key: &str, message: String| LoadError { file: "<snapshot>".into(), line: 0, key: key.into(), message };
+        let err = |key: &str, message: String| LoadError {
+            file: "<snapshot>".into(),
+            line: 0,
+            key: key.into(),
+            message,
+        };
         for def in &snapshot.concepts {
             if model.concepts.contains_key(&def.name) {
-                errors.push(err(&def.name, format!("duplicate or built-in concept `{}`", def.name)));
+                errors.push(err(
+                    &def.name,
+                    format!("duplicate or built-in concept `{}`", def.name),
+                ));
             }
-            model.concepts.insert(def.name.clone(), normalize_concept(def.clone()));
+            Arc::make_mut(&mut model.concepts)
+                .insert(def.name.clone(), normalize_concept(def.clone()));
         }
         for def in &snapshot.instances {
             if model.instances.contains_key(&def.id) {
                 errors.push(err(&def.id, format!("duplicate instance `{}`", def.id)));
             }
-            model.instances.insert(def.id.clone(), normalize_instance(def.clone()));
+            model
+                .instances
+                .insert(def.id.clone(), normalize_instance(def.clone()));
         }
         let (index, problems) = Index::build(&model);
         let positions = Positions::new();
@@ -124,7 +164,12 @@ impl KnowledgeBase {
         if !errors.is_empty() {
             return Err(errors);
         }
-        Ok(KnowledgeBase { model, index: Arc::new(index), revision: snapshot.revision, positions: Arc::default() })
+        Ok(KnowledgeBase {
+            model,
+            index: Arc::new(index),
+            revision: snapshot.revision,
+            positions: Arc::default(),
+        })
     }
 
     /// The whole KB (user concepts and instances) with its revision.
@@ -132,7 +177,13 @@ impl KnowledgeBase {
         let builtins = builtin::names();
         KbSnapshot {
             revision: self.revision,
-            concepts: self.model.concepts.values().filter(|c| !builtins.contains_key(&c.name)).cloned().collect(),
+            concepts: self
+                .model
+                .concepts
+                .values()
+                .filter(|c| !builtins.contains(&c.name))
+                .cloned()
+                .collect(),
             instances: self.model.instances.values().cloned().collect(),
         }
     }
@@ -158,13 +209,13 @@ impl KnowledgeBase {
     }
 
     pub fn is_builtin(&self, concept: &str) -> bool {
-        builtin::names().contains_key(builtin::canonical(concept))
+        builtin::names().contains(builtin::canonical(concept))
     }
 
     /// Is `id` (an instance, else a concept) transitively a `concept`?
     pub fn isa(&self, id: &str, concept: &str) -> bool {
         let concept = builtin::canonical(concept);
-        match self.index.instance_ancestors.get(id) {
+        match self.index.instance_ancestors(id) {
             Some(a) => a.contains(concept),
             None => self.index.isa_concept(builtin::canonical(id), concept),
         }
@@ -172,32 +223,38 @@ impl KnowledgeBase {
 
     /// Instances of `concept`, transitively, sorted by id.
     pub fn instances_of(&self, concept: &str) -> Vec<String> {
-        self.index.members.get(builtin::canonical(concept)).map(|s| s.iter().cloned().collect()).unwrap_or_default()
+        self.index
+            .members
+            .get(builtin::canonical(concept))
+            .map(|s| s.iter().cloned().collect())
+            .unwrap_or_default()
     }
 
     /// All concepts an instance or concept is (including a concept itself), sorted.
     pub fn ancestors(&self, id: &str) -> Result<&BTreeSet<String>, QueryError> {
         self.index
-            .instance_ancestors
-            .get(id)
+            .instance_ancestors(id)
             .or_else(|| self.index.ancestors.get(builtin::canonical(id)))
             .ok_or_else(|| QueryError(format!("unknown instance or concept `{id}`")))
     }
 
     fn require(&self, id: &str) -> Result<&InstanceDef, QueryError> {
-        self.model.instances.get(id).ok_or_else(|| QueryError(format!("unknown instance `{id}`")))
+        self.model
+            .instances
+            .get(id)
+            .ok_or_else(|| QueryError(format!("unknown instance `{id}`")))
     }
 
     /// Every resolved property of an instance, with origin.
     pub fn properties(&self, id: &str) -> Result<&[ResolvedProperty], QueryError> {
         self.require(id)?;
-        Ok(self.index.instance_properties.get(id).map(Vec::as_slice).unwrap_or_default())
+        Ok(self.index.instance_properties(id).unwrap_or_default())
     }
 
     /// One property by `name` or `Concept.name`; ambiguity names the candidates.
     pub fn property(&self, id: &str, key: &str) -> Result<&ResolvedProperty, QueryError> {
         let props = self.properties(id)?;
-        let anc = &self.index.instance_ancestors[id];
+        let anc = self.index.instance_ancestors(id).expect("instance exists");
         let slots: Vec<((String, String), &ResolvedProperty)> = props
             .iter()
             .filter_map(|p| Some(((p.declared_by.clone()?, p.name.clone()), p)))
@@ -235,7 +292,11 @@ impl KnowledgeBase {
         self.model
             .instances
             .values()
-            .filter(|d| d.labels.get(lang).is_some_and(|l| l.iter().any(|x| x.to_lowercase() == t)))
+            .filter(|d| {
+                d.labels
+                    .get(lang)
+                    .is_some_and(|l| l.iter().any(|x| x.to_lowercase() == t))
+            })
             .map(|d| d.id.clone())
             .collect()
     }
@@ -243,7 +304,11 @@ impl KnowledgeBase {
     /// The skillset of a robot instance (Definitions 1–2).
     pub fn skillset(&self, robot: &str) -> Result<SkillSet, QueryError> {
         self.require(robot)?;
-        self.index.skillsets.get(robot).cloned().ok_or_else(|| QueryError(format!("`{robot}` is not a Robot")))
+        self.index
+            .skillsets
+            .get(robot)
+            .cloned()
+            .ok_or_else(|| QueryError(format!("`{robot}` is not a Robot")))
     }
 
     /// All robot instances, sorted.
@@ -263,7 +328,11 @@ impl KnowledgeBase {
 
     /// The skill concept whose capability is `capability` (e.g. `move` → `MoveSkill`).
     pub fn skill_concept(&self, capability: &str) -> Option<&str> {
-        self.index.capabilities.iter().find(|(_, c)| *c == capability).map(|(k, _)| k.as_str())
+        self.index
+            .capabilities
+            .iter()
+            .find(|(_, c)| *c == capability)
+            .map(|(k, _)| k.as_str())
     }
 
     pub fn instance_view(&self, id: &str) -> Result<InstanceView, QueryError> {
@@ -271,9 +340,19 @@ impl KnowledgeBase {
         Ok(InstanceView {
             id: id.to_string(),
             concepts: def.concepts.clone(),
-            ancestors: self.index.instance_ancestors[id].iter().cloned().collect(),
+            ancestors: self
+                .index
+                .instance_ancestors(id)
+                .into_iter()
+                .flatten()
+                .cloned()
+                .collect(),
             labels: def.labels.clone(),
-            properties: self.index.instance_properties[id].clone(),
+            properties: self
+                .index
+                .instance_properties(id)
+                .unwrap_or_default()
+                .to_vec(),
             skillset: self.index.skillsets.get(id).cloned(),
             revision: self.revision,
         })
@@ -281,12 +360,23 @@ impl KnowledgeBase {
 
     pub fn concept_view(&self, name: &str) -> Result<ConceptView, QueryError> {
         let name = builtin::canonical(name);
-        let def = self.concept(name).ok_or_else(|| QueryError(format!("unknown concept `{name}`")))?;
+        let def = self
+            .concept(name)
+            .ok_or_else(|| QueryError(format!("unknown concept `{name}`")))?;
         Ok(ConceptView {
             name: name.to_string(),
             parents: def.parents.clone(),
-            ancestors: self.index.ancestors[name].iter().filter(|a| *a != name).cloned().collect(),
-            children: self.index.children.get(name).map(|c| c.iter().cloned().collect()).unwrap_or_default(),
+            ancestors: self.index.ancestors[name]
+                .iter()
+                .filter(|a| *a != name)
+                .cloned()
+                .collect(),
+            children: self
+                .index
+                .children
+                .get(name)
+                .map(|c| c.iter().cloned().collect())
+                .unwrap_or_default(),
             builtin: self.is_builtin(name),
             labels: def.labels.clone(),
             properties: self.index.concept_properties(&self.model, name),
@@ -304,15 +394,22 @@ impl KnowledgeBase {
                 KbAnswer::Bool(self.isa(id, concept))
             }
             KbQuery::InstancesOf { concept } => {
-                self.concept(concept).ok_or_else(|| QueryError(format!("unknown concept `{concept}`")))?;
+                self.concept(concept)
+                    .ok_or_else(|| QueryError(format!("unknown concept `{concept}`")))?;
                 KbAnswer::Ids(self.instances_of(concept))
             }
-            KbQuery::Property { id, property } => KbAnswer::Property(self.property(id, property)?.clone()),
-            KbQuery::Find(q) => KbAnswer::Found(self.find(q)?),
-            KbQuery::Fits { a, b } => KbAnswer::Fit(self.fit_report(a, b).map_err(|e| QueryError(e.to_string()))?),
-            KbQuery::Fitting { target, concept } => {
-                KbAnswer::Ids(self.fitting(target, concept).map_err(|e| QueryError(e.to_string()))?)
+            KbQuery::Property { id, property } => {
+                KbAnswer::Property(self.property(id, property)?.clone())
             }
+            KbQuery::Find(q) => KbAnswer::Found(self.find(q)?),
+            KbQuery::Fits { a, b } => KbAnswer::Fit(
+                self.fit_report(a, b)
+                    .map_err(|e| QueryError(e.to_string()))?,
+            ),
+            KbQuery::Fitting { target, concept } => KbAnswer::Ids(
+                self.fitting(target, concept)
+                    .map_err(|e| QueryError(e.to_string()))?,
+            ),
             KbQuery::Skillset { robot } => KbAnswer::Skillset(self.skillset(robot)?),
             KbQuery::Distance { from, to } => {
                 self.require(from)?;
@@ -325,7 +422,11 @@ impl KnowledgeBase {
 
 /// Maps a validation problem to a file position (the closest recorded key).
 pub(crate) fn load_error(positions: &Positions, p: &Problem) -> LoadError {
-    let key = if p.field.is_empty() { p.entity.clone() } else { format!("{}.{}", p.entity, p.field) };
+    let key = if p.field.is_empty() {
+        p.entity.clone()
+    } else {
+        format!("{}.{}", p.entity, p.field)
+    };
     match positions.get(&(p.kind, p.entity.clone())) {
         Some(pos) => {
             let mut path = p.path.as_str();
@@ -338,13 +439,31 @@ pub(crate) fn load_error(positions: &Positions, p: &Problem) -> LoadError {
                     None => break pos.line,
                 }
             };
-            LoadError { file: pos.file.clone(), line, key, message: p.message.clone() }
+            LoadError {
+                file: pos.file.clone(),
+                line,
+                key,
+                message: p.message.clone(),
+            }
         }
-        None => LoadError { file: "<builtin>".into(), line: 0, key, message: p.message.clone() },
+        None => LoadError {
+            file: "<builtin>".into(),
+            line: 0,
+            key,
+            message: p.message.clone(),
+        },
     }
 }
 
-/// Kept for change sets: which entity positions are still meaningful.
-pub(crate) fn drop_positions(positions: &Positions, touched: &HashMap<(EntityKind, String), usize>) -> Positions {
-    positions.iter().filter(|(k, _)| !touched.contains_key(*k)).map(|(k, v)| (k.clone(), v.clone())).collect()
+/// Forgets the file positions of entities a change set touched (they are stale).
+pub(crate) fn drop_positions(
+    positions: &mut Arc<Positions>,
+    touched: &HashMap<(EntityKind, String), usize>,
+) {
+    if touched.keys().any(|k| positions.contains_key(k)) {
+        let p = Arc::make_mut(positions);
+        for k in touched.keys() {
+            p.remove(k);
+        }
+    }
 }

@@ -6,6 +6,23 @@
 //! robot skillsets, queries, interface fit checks, atomic change sets with
 //! revisions and snapshots. YAML is read from `(file name, text)` sources; only
 //! [`fs`] touches the file system.
+//!
+//! ```
+//! use skillmesh_ontology::{Change, ChangeSet, KnowledgeBase};
+//! let concepts = "Screw:\n  parents: [Object, ScrewableEntity]\n  properties:\n    head: null\n";
+//! let instances = "bench: {concepts: [Location], properties: {x: 0, y: 0}}\n\
+//!                  s1: {concepts: [Screw], properties: {location: bench, head: Torx}}\n";
+//! let mut kb = KnowledgeBase::from_sources(&[("concepts.yaml", concepts), ("instances.yaml", instances)])
+//!     .map_err(|e| e[0].to_string())?;
+//! assert!(kb.isa("s1", "LocationEntity"));
+//! assert_eq!(kb.value("s1", "Screw.head").unwrap(), "Torx");
+//! let set = ChangeSet {
+//!     expected_revision: Some(0),
+//!     changes: vec![Change::SetProperty { id: "s1".into(), property: "head".into(), value: "hex".into() }],
+//! };
+//! assert_eq!(kb.apply(&set), Ok(1));
+//! # Ok::<(), String>(())
+//! ```
 
 pub mod builtin;
 mod change;
@@ -13,6 +30,7 @@ pub mod error;
 mod find;
 pub mod fit;
 pub mod fs;
+pub mod grid;
 mod index;
 mod kb;
 mod parse;

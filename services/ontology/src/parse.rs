@@ -7,7 +7,9 @@
 use crate::error::{EntityKind, LoadError};
 use crate::yaml::{self, Node};
 use serde_json::Value;
-use skillmesh_proto::kb::{CompareOp, ConceptDef, FitRule, InstanceDef, Labels, LocationSpec, PropertyDecl, ValueType};
+use skillmesh_proto::kb::{
+    CompareOp, ConceptDef, FitRule, InstanceDef, Labels, LocationSpec, PropertyDecl, ValueType,
+};
 use std::collections::{BTreeMap, HashMap};
 
 /// Where an entity and its keys were written.
@@ -47,7 +49,12 @@ struct Ctx<'a> {
 
 impl Ctx<'_> {
     fn err(&mut self, line: usize, key: impl Into<String>, message: impl Into<String>) {
-        self.out.errors.push(LoadError { file: self.file.to_string(), line, key: key.into(), message: message.into() });
+        self.out.errors.push(LoadError {
+            file: self.file.to_string(),
+            line,
+            key: key.into(),
+            message: message.into(),
+        });
     }
 }
 
@@ -57,7 +64,12 @@ fn parse_file(file: &str, text: &str, out: &mut Parsed) {
         Ok(None) => return,
         Err(errs) => {
             for e in errs {
-                out.errors.push(LoadError { file: file.to_string(), line: e.line, key: e.key, message: e.message });
+                out.errors.push(LoadError {
+                    file: file.to_string(),
+                    line: e.line,
+                    key: e.key,
+                    message: e.message,
+                });
             }
             return;
         }
@@ -65,7 +77,11 @@ fn parse_file(file: &str, text: &str, out: &mut Parsed) {
     let base = file.rsplit(['/', '\\']).next().unwrap_or(file);
     let mut cx = Ctx { file, out };
     let Node::Map { entries, .. } = root else {
-        cx.err(root.line(), "", format!("a KB file must be a mapping, found {}", root.kind()));
+        cx.err(
+            root.line(),
+            "",
+            format!("a KB file must be a mapping, found {}", root.kind()),
+        );
         return;
     };
     if base.starts_with("concepts") {
@@ -93,7 +109,11 @@ fn parse_file(file: &str, text: &str, out: &mut Parsed) {
 
 fn concepts_map(cx: &mut Ctx, entries: Vec<(String, usize, Node)>) {
     for (name, line, node) in entries {
-        let mut pos = EntityPos { file: cx.file.to_string(), line, keys: HashMap::new() };
+        let mut pos = EntityPos {
+            file: cx.file.to_string(),
+            line,
+            keys: HashMap::new(),
+        };
         if let Some(def) = concept(cx, &name, node, &mut pos) {
             cx.out.concepts.push((def, pos));
         }
@@ -102,7 +122,11 @@ fn concepts_map(cx: &mut Ctx, entries: Vec<(String, usize, Node)>) {
 
 fn instances_map(cx: &mut Ctx, entries: Vec<(String, usize, Node)>) {
     for (id, line, node) in entries {
-        let mut pos = EntityPos { file: cx.file.to_string(), line, keys: HashMap::new() };
+        let mut pos = EntityPos {
+            file: cx.file.to_string(),
+            line,
+            keys: HashMap::new(),
+        };
         if let Some(def) = instance(cx, &id, node, &mut pos) {
             cx.out.instances.push((def, pos));
         }
@@ -113,9 +137,15 @@ fn instances_map(cx: &mut Ctx, entries: Vec<(String, usize, Node)>) {
 fn entries_of(cx: &mut Ctx, key: &str, node: Node) -> Option<Vec<(String, usize, Node)>> {
     match node {
         Node::Map { entries, .. } => Some(entries),
-        Node::Scalar { value: Value::Null, .. } => Some(Vec::new()),
+        Node::Scalar {
+            value: Value::Null, ..
+        } => Some(Vec::new()),
         other => {
-            cx.err(other.line(), key, format!("expected a mapping, found {}", other.kind()));
+            cx.err(
+                other.line(),
+                key,
+                format!("expected a mapping, found {}", other.kind()),
+            );
             None
         }
     }
@@ -124,20 +154,30 @@ fn entries_of(cx: &mut Ctx, key: &str, node: Node) -> Option<Vec<(String, usize,
 /// A list of names, or a single name.
 fn names(cx: &mut Ctx, key: &str, node: Node) -> Vec<(String, usize)> {
     match node {
-        Node::Scalar { value: Value::Null, .. } => vec![],
+        Node::Scalar {
+            value: Value::Null, ..
+        } => vec![],
         Node::Scalar { text, line, .. } => vec![(text, line)],
         Node::Seq { items, .. } => items
             .into_iter()
             .filter_map(|n| match n {
                 Node::Scalar { text, line, value } if !value.is_null() => Some((text, line)),
                 other => {
-                    cx.err(other.line(), key, format!("expected a name, found {}", other.kind()));
+                    cx.err(
+                        other.line(),
+                        key,
+                        format!("expected a name, found {}", other.kind()),
+                    );
                     None
                 }
             })
             .collect(),
         other => {
-            cx.err(other.line(), key, format!("expected a list of names, found {}", other.kind()));
+            cx.err(
+                other.line(),
+                key,
+                format!("expected a list of names, found {}", other.kind()),
+            );
             vec![]
         }
     }
@@ -145,7 +185,10 @@ fn names(cx: &mut Ctx, key: &str, node: Node) -> Vec<(String, usize)> {
 
 fn concept(cx: &mut Ctx, name: &str, node: Node, pos: &mut EntityPos) -> Option<ConceptDef> {
     let entries = entries_of(cx, name, node)?;
-    let mut def = ConceptDef { name: name.to_string(), ..Default::default() };
+    let mut def = ConceptDef {
+        name: name.to_string(),
+        ..Default::default()
+    };
     for (key, line, value) in entries {
         pos.keys.insert(key.clone(), line);
         let k = format!("{name}.{key}");
@@ -190,7 +233,10 @@ fn concept(cx: &mut Ctx, name: &str, node: Node, pos: &mut EntityPos) -> Option<
 
 fn instance(cx: &mut Ctx, id: &str, node: Node, pos: &mut EntityPos) -> Option<InstanceDef> {
     let entries = entries_of(cx, id, node)?;
-    let mut def = InstanceDef { id: id.to_string(), ..Default::default() };
+    let mut def = InstanceDef {
+        id: id.to_string(),
+        ..Default::default()
+    };
     for (key, line, value) in entries {
         pos.keys.insert(key.clone(), line);
         let k = format!("{id}.{key}");
@@ -209,7 +255,11 @@ fn instance(cx: &mut Ctx, id: &str, node: Node, pos: &mut EntityPos) -> Option<I
             }
             "skills" => def.skills = skills(cx, &k, value, pos),
             "labels" => def.labels = labels(cx, &k, value, pos),
-            _ => cx.err(line, k, "unknown key (an instance has concepts, properties, labels, skills)"),
+            _ => cx.err(
+                line,
+                k,
+                "unknown key (an instance has concepts, properties, labels, skills)",
+            ),
         }
     }
     Some(def)
@@ -236,7 +286,9 @@ const DECL_KEYS: [&str; 5] = ["type", "items", "concept", "default", "unit"];
 fn property_decl(cx: &mut Ctx, key: &str, node: Node) -> Option<PropertyDecl> {
     if let Node::Map { entries, .. } = &node {
         let is_decl = entries.iter().any(|(k, _, _)| k == "type")
-            && entries.iter().all(|(k, _, _)| DECL_KEYS.contains(&k.as_str()));
+            && entries
+                .iter()
+                .all(|(k, _, _)| DECL_KEYS.contains(&k.as_str()));
         if is_decl {
             let mut d = PropertyDecl::default();
             for (k, line, v) in entries {
@@ -246,7 +298,11 @@ fn property_decl(cx: &mut Ctx, key: &str, node: Node) -> Option<PropertyDecl> {
                         Some(t) if k == "type" => d.value_type = t,
                         Some(t) => d.items = Some(t),
                         None => {
-                            cx.err(*line, format!("{key}.{k}"), format!("unknown type {}", v.to_json()));
+                            cx.err(
+                                *line,
+                                format!("{key}.{k}"),
+                                format!("unknown type {}", v.to_json()),
+                            );
                             return None;
                         }
                     },
@@ -267,11 +323,20 @@ fn property_decl(cx: &mut Ctx, key: &str, node: Node) -> Option<PropertyDecl> {
         Value::Array(_) => ValueType::List,
         Value::Object(_) => ValueType::Object,
     };
-    Some(PropertyDecl { value_type, default, ..Default::default() })
+    Some(PropertyDecl {
+        value_type,
+        default,
+        ..Default::default()
+    })
 }
 
 /// `capability: all`, `capability: storage` (a location or zone), or a list.
-fn skills(cx: &mut Ctx, key: &str, node: Node, pos: &mut EntityPos) -> BTreeMap<String, LocationSpec> {
+fn skills(
+    cx: &mut Ctx,
+    key: &str,
+    node: Node,
+    pos: &mut EntityPos,
+) -> BTreeMap<String, LocationSpec> {
     let mut out = BTreeMap::new();
     for (cap, line, v) in entries_of(cx, key, node).unwrap_or_default() {
         pos.keys.insert(format!("skills.{cap}"), line);
@@ -295,7 +360,10 @@ fn labels(cx: &mut Ctx, key: &str, node: Node, pos: &mut EntityPos) -> Labels {
     let mut out = Labels::new();
     for (lang, line, v) in entries_of(cx, key, node).unwrap_or_default() {
         pos.keys.insert(format!("labels.{lang}"), line);
-        let list = names(cx, &format!("{key}.{lang}"), v).into_iter().map(|(l, _)| l).collect();
+        let list = names(cx, &format!("{key}.{lang}"), v)
+            .into_iter()
+            .map(|(l, _)| l)
+            .collect();
         out.insert(lang, list);
     }
     out
@@ -317,9 +385,15 @@ pub fn compare_op(text: &str) -> Option<CompareOp> {
 fn fit_rules(cx: &mut Ctx, key: &str, node: Node) -> Vec<FitRule> {
     let items = match node {
         Node::Seq { items, .. } => items,
-        Node::Scalar { value: Value::Null, .. } => return vec![],
+        Node::Scalar {
+            value: Value::Null, ..
+        } => return vec![],
         other => {
-            cx.err(other.line(), key, format!("expected a list of rules, found {}", other.kind()));
+            cx.err(
+                other.line(),
+                key,
+                format!("expected a list of rules, found {}", other.kind()),
+            );
             return vec![];
         }
     };

@@ -48,11 +48,21 @@ pub fn type_error(decl: &PropertyDecl, v: &Value) -> Option<String> {
         return None;
     }
     if !matches(decl.value_type, v) {
-        return Some(format!("expected {}, got {} {}", type_word(decl.value_type), type_name(v), v));
+        return Some(format!(
+            "expected {}, got {} {}",
+            type_word(decl.value_type),
+            type_name(v),
+            v
+        ));
     }
     if let (ValueType::List, Some(item), Value::Array(items)) = (decl.value_type, decl.items, v) {
         if let Some(bad) = items.iter().find(|i| !matches(item, i)) {
-            return Some(format!("expected a list of {}, got item {} {}", type_word(item), type_name(bad), bad));
+            return Some(format!(
+                "expected a list of {}, got item {} {}",
+                type_word(item),
+                type_name(bad),
+                bad
+            ));
         }
     }
     None
@@ -104,7 +114,10 @@ mod tests {
 
     #[test]
     fn null_fits_every_type_and_wrong_types_are_named() {
-        let d = PropertyDecl { value_type: ValueType::Number, ..Default::default() };
+        let d = PropertyDecl {
+            value_type: ValueType::Number,
+            ..Default::default()
+        };
         assert_eq!(type_error(&d, &Value::Null), None);
         assert_eq!(type_error(&d, &json!(3.5)), None);
         let e = type_error(&d, &json!("heavy")).unwrap();
@@ -113,7 +126,11 @@ mod tests {
 
     #[test]
     fn list_items_are_checked() {
-        let d = PropertyDecl { value_type: ValueType::List, items: Some(ValueType::String), ..Default::default() };
+        let d = PropertyDecl {
+            value_type: ValueType::List,
+            items: Some(ValueType::String),
+            ..Default::default()
+        };
         assert_eq!(type_error(&d, &json!(["a", "b"])), None);
         assert!(type_error(&d, &json!(["a", 1])).is_some());
     }

@@ -11,9 +11,19 @@ use yaml_rust2::scanner::{Marker, TScalarStyle};
 /// A YAML node with the (1-based) line where it starts.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Node {
-    Scalar { value: Value, text: String, line: usize },
-    Seq { items: Vec<Node>, line: usize },
-    Map { entries: Vec<(String, usize, Node)>, line: usize },
+    Scalar {
+        value: Value,
+        text: String,
+        line: usize,
+    },
+    Seq {
+        items: Vec<Node>,
+        line: usize,
+    },
+    Map {
+        entries: Vec<(String, usize, Node)>,
+        line: usize,
+    },
 }
 
 impl Node {
@@ -29,14 +39,19 @@ impl Node {
             Node::Scalar { value, .. } => value.clone(),
             Node::Seq { items, .. } => Value::Array(items.iter().map(Node::to_json).collect()),
             Node::Map { entries, .. } => Value::Object(
-                entries.iter().map(|(k, _, v)| (k.clone(), v.to_json())).collect(),
+                entries
+                    .iter()
+                    .map(|(k, _, v)| (k.clone(), v.to_json()))
+                    .collect(),
             ),
         }
     }
 
     pub fn kind(&self) -> &'static str {
         match self {
-            Node::Scalar { value: Value::Null, .. } => "null",
+            Node::Scalar {
+                value: Value::Null, ..
+            } => "null",
             Node::Scalar { .. } => "a scalar",
             Node::Seq { .. } => "a list",
             Node::Map { .. } => "a mapping",
@@ -70,8 +85,17 @@ pub fn parse(text: &str) -> Result<Option<Node>, Vec<YamlError>> {
 }
 
 enum Frame {
-    Seq { items: Vec<Node>, line: usize, anchor: usize },
-    Map { entries: Vec<(String, usize, Node)>, line: usize, anchor: usize, pending_key: Option<(String, usize)> },
+    Seq {
+        items: Vec<Node>,
+        line: usize,
+        anchor: usize,
+    },
+    Map {
+        entries: Vec<(String, usize, Node)>,
+        line: usize,
+        anchor: usize,
+        pending_key: Option<(String, usize)>,
+    },
 }
 
 #[derive(Default)]
@@ -87,7 +111,10 @@ impl Builder {
         let mut parts = Vec::new();
         for f in &self.stack {
             match f {
-                Frame::Map { pending_key: Some((k, _)), .. } => parts.push(k.clone()),
+                Frame::Map {
+                    pending_key: Some((k, _)),
+                    ..
+                } => parts.push(k.clone()),
                 Frame::Seq { items, .. } => parts.push(format!("[{}]", items.len())),
                 _ => {}
             }
@@ -103,15 +130,24 @@ impl Builder {
         match self.stack.last_mut() {
             None => self.root = Some(node),
             Some(Frame::Seq { items, .. }) => items.push(node),
-            Some(Frame::Map { entries, pending_key, .. }) => match pending_key.take() {
+            Some(Frame::Map {
+                entries,
+                pending_key,
+                ..
+            }) => match pending_key.take() {
                 Some((key, line)) => entries.push((key, line, node)),
                 None => {
                     let line = node.line();
                     match node {
                         Node::Scalar { text, .. } => {
                             if entries.iter().any(|(k, _, _)| *k == text) {
-                                let first = entries.iter().find(|(k, _, _)| *k == text).map(|e| e.1);
-                                let key = if path.is_empty() { text.clone() } else { format!("{path}.{text}") };
+                                let first =
+                                    entries.iter().find(|(k, _, _)| *k == text).map(|e| e.1);
+                                let key = if path.is_empty() {
+                                    text.clone()
+                                } else {
+                                    format!("{path}.{text}")
+                                };
                                 self.errors.push(YamlError {
                                     line,
                                     key,
@@ -127,7 +163,10 @@ impl Builder {
                             self.errors.push(YamlError {
                                 line,
                                 key: path,
-                                message: format!("mapping keys must be plain text, found {}", other.kind()),
+                                message: format!(
+                                    "mapping keys must be plain text, found {}",
+                                    other.kind()
+                                ),
                             });
                             *pending_key = Some((String::new(), line));
                         }
@@ -143,18 +182,38 @@ impl MarkedEventReceiver for Builder {
         let line = mark.line();
         match ev {
             Event::Scalar(text, style, anchor, _tag) => {
-                let value = if style == TScalarStyle::Plain { plain_scalar(&text) } else { Value::String(text.clone()) };
+                let value = if style == TScalarStyle::Plain {
+                    plain_scalar(&text)
+                } else {
+                    Value::String(text.clone())
+                };
                 self.push_node(Node::Scalar { value, text, line }, anchor);
             }
-            Event::SequenceStart(anchor, _) => self.stack.push(Frame::Seq { items: Vec::new(), line, anchor }),
-            Event::MappingStart(anchor, _) => {
-                self.stack.push(Frame::Map { entries: Vec::new(), line, anchor, pending_key: None })
-            }
+            Event::SequenceStart(anchor, _) => self.stack.push(Frame::Seq {
+                items: Vec::new(),
+                line,
+                anchor,
+            }),
+            Event::MappingStart(anchor, _) => self.stack.push(Frame::Map {
+                entries: Vec::new(),
+                line,
+                anchor,
+                pending_key: None,
+            }),
             Event::SequenceEnd | Event::MappingEnd => {
                 if let Some(frame) = self.stack.pop() {
                     let (node, anchor) = match frame {
-                        Frame::Seq { items, line, anchor } => (Node::Seq { items, line }, anchor),
-                        Frame::Map { entries, line, anchor, .. } => (Node::Map { entries, line }, anchor),
+                        Frame::Seq {
+                            items,
+                            line,
+                            anchor,
+                        } => (Node::Seq { items, line }, anchor),
+                        Frame::Map {
+                            entries,
+                            line,
+                            anchor,
+                            ..
+                        } => (Node::Map { entries, line }, anchor),
                     };
                     self.push_node(node, anchor);
                 }
@@ -183,8 +242,13 @@ fn plain_scalar(text: &str) -> Value {
     if let Ok(i) = text.parse::<i64>() {
         return Value::from(i);
     }
-    let looks_numeric = text.chars().next().is_some_and(|c| c.is_ascii_digit() || c == '-' || c == '+' || c == '.')
-        && text.chars().all(|c| c.is_ascii_digit() || matches!(c, '.' | 'e' | 'E' | '-' | '+'));
+    let looks_numeric = text
+        .chars()
+        .next()
+        .is_some_and(|c| c.is_ascii_digit() || c == '-' || c == '+' || c == '.')
+        && text
+            .chars()
+            .all(|c| c.is_ascii_digit() || matches!(c, '.' | 'e' | 'E' | '-' | '+'));
     if looks_numeric {
         if let Ok(f) = text.parse::<f64>() {
             if let Some(n) = serde_json::Number::from_f64(f) {
@@ -201,7 +265,9 @@ mod tests {
 
     #[test]
     fn scalars_follow_the_core_schema() {
-        let n = parse("a: 1\nb: 2.5\nc: true\nd: ~\ne: M6\nf: '7'\ng: 10Nm\nh: -3\n").unwrap().unwrap();
+        let n = parse("a: 1\nb: 2.5\nc: true\nd: ~\ne: M6\nf: '7'\ng: 10Nm\nh: -3\n")
+            .unwrap()
+            .unwrap();
         let j = n.to_json();
         assert_eq!(j["a"], 1);
         assert_eq!(j["b"], 2.5);
@@ -215,12 +281,18 @@ mod tests {
 
     #[test]
     fn lines_are_recorded_per_key() {
-        let n = parse("first:\n  x: 1\nsecond:\n  y: [a, b]\n").unwrap().unwrap();
-        let Node::Map { entries, .. } = n else { panic!("not a map") };
+        let n = parse("first:\n  x: 1\nsecond:\n  y: [a, b]\n")
+            .unwrap()
+            .unwrap();
+        let Node::Map { entries, .. } = n else {
+            panic!("not a map")
+        };
         assert_eq!(entries[0].0, "first");
         assert_eq!(entries[0].1, 1);
         assert_eq!(entries[1].1, 3);
-        let Node::Map { entries: inner, .. } = &entries[1].2 else { panic!() };
+        let Node::Map { entries: inner, .. } = &entries[1].2 else {
+            panic!()
+        };
         assert_eq!(inner[0].1, 4);
     }
 
@@ -230,7 +302,11 @@ mod tests {
         assert_eq!(errs.len(), 1);
         assert_eq!(errs[0].line, 3);
         assert_eq!(errs[0].key, "a.x");
-        assert!(errs[0].message.contains("first at line 2"), "{}", errs[0].message);
+        assert!(
+            errs[0].message.contains("first at line 2"),
+            "{}",
+            errs[0].message
+        );
     }
 
     #[test]

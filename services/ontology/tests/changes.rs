@@ -2,7 +2,9 @@
 
 mod common;
 use serde_json::json;
-use skillmesh_ontology::{Change, ChangeSet, ConceptDef, InstanceDef, KbSnapshot, KnowledgeBase, LocationSpec};
+use skillmesh_ontology::{
+    Change, ChangeSet, ConceptDef, InstanceDef, KbSnapshot, KnowledgeBase, LocationSpec,
+};
 use std::time::Instant;
 
 fn kb() -> KnowledgeBase {
@@ -10,11 +12,18 @@ fn kb() -> KnowledgeBase {
 }
 
 fn set(changes: Vec<Change>) -> ChangeSet {
-    ChangeSet { expected_revision: None, changes }
+    ChangeSet {
+        expected_revision: None,
+        changes,
+    }
 }
 
 fn set_prop(id: &str, property: &str, value: serde_json::Value) -> Change {
-    Change::SetProperty { id: id.into(), property: property.into(), value }
+    Change::SetProperty {
+        id: id.into(),
+        property: property.into(),
+        value,
+    }
 }
 
 #[test]
@@ -33,12 +42,31 @@ fn a_bad_change_leaves_the_kb_and_its_revision_unchanged() {
     assert_eq!(errs[0].field.as_deref(), Some("properties.weight_g"));
     assert!(errs[0].message.contains("expected number"), "{}", errs[0]);
     assert_eq!(kb.revision(), 0);
-    assert_eq!(kb.value("edelgold_b_minus", "location").unwrap(), &json!("storage"));
+    assert_eq!(
+        kb.value("edelgold_b_minus", "location").unwrap(),
+        &json!("storage")
+    );
     assert_eq!(kb.snapshot(), before);
     // The good change alone goes through.
-    assert_eq!(kb.apply(&set(vec![set_prop("edelgold_b_minus", "location", json!("workbench"))])), Ok(1));
-    assert_eq!(kb.value("edelgold_b_minus", "location").unwrap(), &json!("workbench"));
-    assert_eq!(kb.property("edelgold_b_minus", "location").unwrap().declared_by.as_deref(), Some("LocationEntity"));
+    assert_eq!(
+        kb.apply(&set(vec![set_prop(
+            "edelgold_b_minus",
+            "location",
+            json!("workbench")
+        )])),
+        Ok(1)
+    );
+    assert_eq!(
+        kb.value("edelgold_b_minus", "location").unwrap(),
+        &json!("workbench")
+    );
+    assert_eq!(
+        kb.property("edelgold_b_minus", "location")
+            .unwrap()
+            .declared_by
+            .as_deref(),
+        Some("LocationEntity")
+    );
 }
 
 #[test]
@@ -52,22 +80,44 @@ fn expected_revision_must_match() {
     assert_eq!(kb.value("mobipick_1", "in_service").unwrap(), &json!(true));
     cs.expected_revision = Some(0);
     assert_eq!(kb.apply(&cs), Ok(1));
-    assert!(kb.apply(&cs).is_err(), "same expected revision again is stale");
-    assert_eq!(kb.apply(&ChangeSet::default()), Ok(1), "an empty set changes nothing");
+    assert!(
+        kb.apply(&cs).is_err(),
+        "same expected revision again is stale"
+    );
+    assert_eq!(
+        kb.apply(&ChangeSet::default()),
+        Ok(1),
+        "an empty set changes nothing"
+    );
 }
 
 #[test]
 fn a_housing_becomes_a_finished_wristwatch_and_back() {
     let mut kb = kb();
-    let add = Change::AddConcepts { id: "edelgold_b_minus".into(), concepts: vec!["FinishedWristwatch".into()] };
+    let add = Change::AddConcepts {
+        id: "edelgold_b_minus".into(),
+        concepts: vec!["FinishedWristwatch".into()],
+    };
     kb.apply(&set(vec![add])).unwrap();
-    assert!(kb.isa("edelgold_b_minus", "FinishedWristwatch") && kb.isa("edelgold_b_minus", "ObjectEntity"));
-    assert_eq!(kb.instances_of("FinishedWristwatch"), vec!["edelgold_b_minus"]);
-    let rm = Change::RemoveConcepts { id: "edelgold_b_minus".into(), concepts: vec!["FinishedWristwatch".into()] };
+    assert!(
+        kb.isa("edelgold_b_minus", "FinishedWristwatch")
+            && kb.isa("edelgold_b_minus", "ObjectEntity")
+    );
+    assert_eq!(
+        kb.instances_of("FinishedWristwatch"),
+        vec!["edelgold_b_minus"]
+    );
+    let rm = Change::RemoveConcepts {
+        id: "edelgold_b_minus".into(),
+        concepts: vec!["FinishedWristwatch".into()],
+    };
     kb.apply(&set(vec![rm.clone()])).unwrap();
     assert!(kb.instances_of("FinishedWristwatch").is_empty());
     let errs = kb.apply(&set(vec![rm])).unwrap_err();
-    assert_eq!((errs[0].index, errs[0].field.as_deref()), (Some(0), Some("concepts")));
+    assert_eq!(
+        (errs[0].index, errs[0].field.as_deref()),
+        (Some(0), Some("concepts"))
+    );
 }
 
 #[test]
@@ -77,7 +127,11 @@ fn errors_name_the_change_the_id_and_the_field() {
         .apply(&set(vec![
             set_prop("nothing_here", "location", json!("storage")),
             Change::AddInstance {
-                instance: InstanceDef { id: "w1".into(), concepts: vec!["Wristwatch".into()], ..Default::default() },
+                instance: InstanceDef {
+                    id: "w1".into(),
+                    concepts: vec!["Wristwatch".into()],
+                    ..Default::default()
+                },
             },
         ]))
         .unwrap_err();
@@ -86,17 +140,31 @@ fn errors_name_the_change_the_id_and_the_field() {
     // Structural errors stop before validation; fix the first to see the second.
     let errs = kb
         .apply(&set(vec![Change::AddInstance {
-            instance: InstanceDef { id: "w1".into(), concepts: vec!["Wristwatch".into()], ..Default::default() },
+            instance: InstanceDef {
+                id: "w1".into(),
+                concepts: vec!["Wristwatch".into()],
+                ..Default::default()
+            },
         }]))
         .unwrap_err();
-    assert_eq!((errs[0].index, errs[0].id.as_str(), errs[0].field.as_deref()), (Some(0), "w1", Some("concepts")));
+    assert_eq!(
+        (errs[0].index, errs[0].id.as_str(), errs[0].field.as_deref()),
+        (Some(0), "w1", Some("concepts"))
+    );
     assert!(errs[0].message.contains("unknown concept `Wristwatch`"));
     // Removing something still referenced blames the removal.
     let errs = kb
-        .apply(&set(vec![set_prop("mobipick_1", "in_service", json!(false)), Change::RemoveInstance { id: "storage".into() }]))
+        .apply(&set(vec![
+            set_prop("mobipick_1", "in_service", json!(false)),
+            Change::RemoveInstance {
+                id: "storage".into(),
+            },
+        ]))
         .unwrap_err();
     assert!(errs.iter().all(|e| e.index == Some(1)), "{errs:#?}");
-    assert!(errs.iter().any(|e| e.id == "edelgold_b_minus" && e.field.as_deref() == Some("properties.location")));
+    assert!(errs
+        .iter()
+        .any(|e| e.id == "edelgold_b_minus" && e.field.as_deref() == Some("properties.location")));
     assert_eq!(kb.revision(), 0);
 }
 
@@ -118,7 +186,11 @@ fn tbox_changes_at_run_time_and_new_locations_reach_skillsets() {
     let bay = InstanceDef {
         id: "bay_6".into(),
         concepts: vec!["Location".into()],
-        properties: [("x".to_string(), json!(20.0)), ("y".to_string(), json!(0.0))].into(),
+        properties: [
+            ("x".to_string(), json!(20.0)),
+            ("y".to_string(), json!(0.0)),
+        ]
+        .into(),
         ..Default::default()
     };
     let rev = kb
@@ -134,18 +206,60 @@ fn tbox_changes_at_run_time_and_new_locations_reach_skillsets() {
     assert_eq!(kb.location_of("watch_1").as_deref(), Some("workbench"));
     assert_eq!(kb.position("watch_1"), kb.position("workbench"));
     // "all locations" now includes the new bay; stationary skills do not.
-    assert!(kb.skillset("mobipick_1").unwrap().locations("move").unwrap().contains("bay_6"));
-    assert!(!kb.skillset("mavic_1").unwrap().locations("move").unwrap().contains("bay_6"));
-    assert_eq!(kb.skillset("sawyer_1").unwrap().locations("grab").unwrap().len(), 1);
+    assert!(kb
+        .skillset("mobipick_1")
+        .unwrap()
+        .locations("move")
+        .unwrap()
+        .contains("bay_6"));
+    assert!(!kb
+        .skillset("mavic_1")
+        .unwrap()
+        .locations("move")
+        .unwrap()
+        .contains("bay_6"));
+    assert_eq!(
+        kb.skillset("sawyer_1")
+            .unwrap()
+            .locations("grab")
+            .unwrap()
+            .len(),
+        1
+    );
     // Moving Sawyer moves its default (location-bound) skill.
-    kb.apply(&set(vec![set_prop("sawyer_1", "location", json!("bay_6"))])).unwrap();
-    assert!(kb.skillset("sawyer_1").unwrap().locations("grab").unwrap().contains("bay_6"));
+    kb.apply(&set(vec![set_prop("sawyer_1", "location", json!("bay_6"))]))
+        .unwrap();
+    assert!(kb
+        .skillset("sawyer_1")
+        .unwrap()
+        .locations("grab")
+        .unwrap()
+        .contains("bay_6"));
     // The drone's zone is data: widen it and the drone's skills follow.
-    kb.apply(&set(vec![set_prop("drone_zone", "locations", json!(["storage", "shipping"]))])).unwrap();
-    let moves = kb.skillset("mavic_1").unwrap().locations("move").unwrap().clone();
-    assert_eq!(moves.into_iter().collect::<Vec<_>>(), vec!["shipping", "storage"]);
+    kb.apply(&set(vec![set_prop(
+        "drone_zone",
+        "locations",
+        json!(["storage", "shipping"]),
+    )]))
+    .unwrap();
+    let moves = kb
+        .skillset("mavic_1")
+        .unwrap()
+        .locations("move")
+        .unwrap()
+        .clone();
+    assert_eq!(
+        moves.into_iter().collect::<Vec<_>>(),
+        vec!["shipping", "storage"]
+    );
     // A zone may list only locations.
-    let errs = kb.apply(&set(vec![set_prop("drone_zone", "locations", json!(["mobipick_1"]))])).unwrap_err();
+    let errs = kb
+        .apply(&set(vec![set_prop(
+            "drone_zone",
+            "locations",
+            json!(["mobipick_1"]),
+        )]))
+        .unwrap_err();
     assert!(errs[0].message.contains("not a Location"), "{}", errs[0]);
 }
 
@@ -155,11 +269,16 @@ fn robot_instances_narrow_skills_and_refuse_unknown_locations() {
     let narrow = InstanceDef {
         id: "mobipick_2".into(),
         concepts: vec!["MobiPick".into()],
-        skills: [("grab".to_string(), LocationSpec::Only(vec!["storage".into()]))].into(),
+        skills: [(
+            "grab".to_string(),
+            LocationSpec::Only(vec!["storage".into()]),
+        )]
+        .into(),
         properties: [("location".to_string(), json!("storage"))].into(),
         ..Default::default()
     };
-    kb.apply(&set(vec![Change::AddInstance { instance: narrow }])).unwrap();
+    kb.apply(&set(vec![Change::AddInstance { instance: narrow }]))
+        .unwrap();
     let s = kb.skillset("mobipick_2").unwrap();
     assert_eq!(s.locations("grab").unwrap().len(), 1);
     assert_eq!(s.locations("move").unwrap().len(), 5);
@@ -169,7 +288,9 @@ fn robot_instances_narrow_skills_and_refuse_unknown_locations() {
         skills: [("grab".to_string(), LocationSpec::Only(vec!["mars".into()]))].into(),
         ..Default::default()
     };
-    let errs = kb.apply(&set(vec![Change::AddInstance { instance: bad }])).unwrap_err();
+    let errs = kb
+        .apply(&set(vec![Change::AddInstance { instance: bad }]))
+        .unwrap_err();
     assert_eq!(errs[0].field.as_deref(), Some("skills.grab"));
     assert!(errs[0].message.contains("unknown location `mars`"));
 }
@@ -178,26 +299,49 @@ fn robot_instances_narrow_skills_and_refuse_unknown_locations() {
 fn copies_are_independent() {
     let kb = kb();
     let mut copy = kb.clone();
-    copy.apply(&set(vec![set_prop("edelgold_b_minus", "location", json!("mobipick_1"))])).unwrap();
-    assert_eq!(kb.value("edelgold_b_minus", "location").unwrap(), &json!("storage"));
-    assert_eq!(copy.value("edelgold_b_minus", "location").unwrap(), &json!("mobipick_1"));
+    copy.apply(&set(vec![set_prop(
+        "edelgold_b_minus",
+        "location",
+        json!("mobipick_1"),
+    )]))
+    .unwrap();
+    assert_eq!(
+        kb.value("edelgold_b_minus", "location").unwrap(),
+        &json!("storage")
+    );
+    assert_eq!(
+        copy.value("edelgold_b_minus", "location").unwrap(),
+        &json!("mobipick_1")
+    );
     assert_eq!((kb.revision(), copy.revision()), (0, 1));
 }
 
 #[test]
 fn snapshot_round_trips_through_json() {
     let mut kb = kb();
-    kb.apply(&set(vec![set_prop("crystalclear_45mm", "location", json!("yumi_cell"))])).unwrap();
+    kb.apply(&set(vec![set_prop(
+        "crystalclear_45mm",
+        "location",
+        json!("yumi_cell"),
+    )]))
+    .unwrap();
     let snap = kb.snapshot();
     assert_eq!(snap.revision, 1);
-    assert!(snap.concepts.iter().all(|c| !kb.is_builtin(&c.name)), "built-ins are implied");
+    assert!(
+        snap.concepts.iter().all(|c| !kb.is_builtin(&c.name)),
+        "built-ins are implied"
+    );
     let text = serde_json::to_string(&snap).unwrap();
     let back: KbSnapshot = serde_json::from_str(&text).unwrap();
     let kb2 = KnowledgeBase::from_snapshot(&back).unwrap();
     assert_eq!(kb2.snapshot(), snap);
     assert_eq!(kb2.revision(), 1);
     for id in kb.instance_ids() {
-        assert_eq!(kb2.instance_view(id).unwrap(), kb.instance_view(id).unwrap(), "{id}");
+        assert_eq!(
+            kb2.instance_view(id).unwrap(),
+            kb.instance_view(id).unwrap(),
+            "{id}"
+        );
     }
     for robot in kb.robots() {
         assert_eq!(kb2.skillset(&robot).unwrap(), kb.skillset(&robot).unwrap());
@@ -206,7 +350,13 @@ fn snapshot_round_trips_through_json() {
     let mut broken = snap.clone();
     broken.instances[0].concepts = vec!["NoSuchConcept".into()];
     let errs = KnowledgeBase::from_snapshot(&broken).unwrap_err();
-    assert!(errs[0].to_string().contains("unknown concept `NoSuchConcept`"), "{}", errs[0]);
+    assert!(
+        errs[0]
+            .to_string()
+            .contains("unknown concept `NoSuchConcept`"),
+        "{}",
+        errs[0]
+    );
 }
 
 #[test]
@@ -216,11 +366,16 @@ fn apply_is_fast_on_the_mrk_kb() {
     let start = Instant::now();
     for i in 0..n {
         let loc = if i % 2 == 0 { "workbench" } else { "storage" };
-        kb.apply(&set(vec![set_prop("edelgold_b_minus", "location", json!(loc))])).unwrap();
+        kb.apply(&set(vec![set_prop(
+            "edelgold_b_minus",
+            "location",
+            json!(loc),
+        )]))
+        .unwrap();
     }
     let per = start.elapsed() / n;
     eprintln!("apply on the MRK4.0 KB: {per:?} per change set (this build profile)");
-    // Generous for unoptimised builds on a shared 2-core machine.
-    assert!(per.as_millis() < 50, "{per:?}");
+    // About 0.35 ms unoptimised here; generous for a loaded 2-core machine.
+    assert!(per.as_millis() < 10, "{per:?}");
     assert_eq!(kb.revision(), n as u64);
 }

@@ -13,7 +13,10 @@ fn main() {
         None => skillmesh_skills::bench::BenchConfig::default(),
     };
     match skillmesh_skills::bench::run_bench(&config) {
-        Ok(report) => println!("{}", serde_json::to_string_pretty(&report).expect("serializable")),
+        Ok(report) => println!(
+            "{}",
+            serde_json::to_string_pretty(&report).expect("serializable")
+        ),
         Err(e) => {
             eprintln!("{e}");
             std::process::exit(2);

@@ -9,7 +9,10 @@ use crate::oracle::{accept_all, Query, RuntimeEstimator};
 use crate::requirement::{RobotRequirement, SimpleRequirement};
 use crate::rng::XorShift;
 use crate::robot::Robot;
-use crate::search::{exhaustive_alternatives, search_alternatives, Alternative, ExhaustiveOptions, Matcher, SearchOptions};
+use crate::search::{
+    exhaustive_alternatives, search_alternatives, Alternative, ExhaustiveOptions, Matcher,
+    SearchOptions,
+};
 use crate::segments::task_requirement;
 use crate::term::{Domains, LocationTerm};
 use serde::{Deserialize, Serialize};
@@ -33,7 +36,9 @@ pub fn synthetic_factory(robots: usize, locations: usize, seed: u64) -> (Vec<Rob
         let share = min_share + rng.unit() * (max_share - min_share);
         let len = ((locations as f64 * share).ceil() as usize).clamp(1, locations);
         let start = rng.below(locations);
-        (0..len).map(|k| locs[(start + k) % locations].clone()).collect()
+        (0..len)
+            .map(|k| locs[(start + k) % locations].clone())
+            .collect()
     };
     let fleet = (0..robots)
         .map(|i| {
@@ -59,12 +64,19 @@ pub fn synthetic_factory(robots: usize, locations: usize, seed: u64) -> (Vec<Rob
                 let first = rng.below(STATION_SKILLS.len());
                 s.add(STATION_SKILLS[first], [location.clone()]);
                 if rng.chance(0.4) {
-                    s.add(STATION_SKILLS[rng.below(STATION_SKILLS.len())], [location.clone()]);
+                    s.add(
+                        STATION_SKILLS[rng.below(STATION_SKILLS.len())],
+                        [location.clone()],
+                    );
                 }
             }
             let mut r = Robot::new(format!("robot_{i}"), s, location);
             r.in_service = !rng.chance(0.03);
-            r.queued_work_s = if rng.chance(0.5) { (rng.unit() * 900.0).round() } else { 0.0 };
+            r.queued_work_s = if rng.chance(0.5) {
+                (rng.unit() * 900.0).round()
+            } else {
+                0.0
+            };
             r
         })
         .collect();
@@ -84,7 +96,11 @@ impl SyntheticEstimator {
         let mut rng = XorShift::new(seed ^ 0x5EED);
         SyntheticEstimator {
             speed: robots.iter().map(|_| 0.7 + 0.8 * rng.unit()).collect(),
-            loc_index: locations.iter().enumerate().map(|(i, l)| (l.clone(), i as i64)).collect(),
+            loc_index: locations
+                .iter()
+                .enumerate()
+                .map(|(i, l)| (l.clone(), i as i64))
+                .collect(),
         }
     }
 
@@ -107,7 +123,10 @@ impl SyntheticEstimator {
             "screw" => 40.0,
             _ => 60.0,
         };
-        self.speed(robot) * rr.entries().map(|(c, ls)| per(c) * ls.len() as f64).sum::<f64>()
+        self.speed(robot)
+            * rr.entries()
+                .map(|(c, ls)| per(c) * ls.len() as f64)
+                .sum::<f64>()
     }
 }
 
@@ -133,13 +152,31 @@ impl RuntimeEstimator for SyntheticEstimator {
 }
 
 /// The five ways of §7.4 to move an object `from` → `to`, as segments (turnovers between).
-pub fn move_variant(k: usize, from: &LocationTerm, to: &LocationTerm) -> Vec<Vec<SimpleRequirement>> {
+pub fn move_variant(
+    k: usize,
+    from: &LocationTerm,
+    to: &LocationTerm,
+) -> Vec<Vec<SimpleRequirement>> {
     let a = |c: &str, l: &LocationTerm| SimpleRequirement::at(c, l.clone());
     let transport = vec![a("move", from), a("store", from), a("move", to)];
-    let load = if k == 2 || k == 3 { vec![a("grab", from)] } else { vec![a("move", from), a("grab", from)] };
-    let unload = if k == 2 || k == 4 { vec![a("grab", to)] } else { vec![a("move", to), a("grab", to)] };
+    let load = if k == 2 || k == 3 {
+        vec![a("grab", from)]
+    } else {
+        vec![a("move", from), a("grab", from)]
+    };
+    let unload = if k == 2 || k == 4 {
+        vec![a("grab", to)]
+    } else {
+        vec![a("move", to), a("grab", to)]
+    };
     match k {
-        1 => vec![vec![a("move", from), a("grab", from), a("store", from), a("move", to), a("grab", to)]],
+        1 => vec![vec![
+            a("move", from),
+            a("grab", from),
+            a("store", from),
+            a("move", to),
+            a("grab", to),
+        ]],
         _ => vec![load, transport, unload],
     }
 }
@@ -148,13 +185,20 @@ pub fn move_variant(k: usize, from: &LocationTerm, to: &LocationTerm) -> Vec<Vec
 /// location `$station_0`, processed there, moved on to `$station_1`, … and finally to a
 /// concrete destination; every move has `variants` (1–5) ways, so there are
 /// `variants^transports` alternatives (one per skill-selector combination).
-pub fn synthetic_alternatives(locations: &[String], transports: usize, variants: usize, seed: u64) -> Vec<Alternative> {
+pub fn synthetic_alternatives(
+    locations: &[String],
+    transports: usize,
+    variants: usize,
+    seed: u64,
+) -> Vec<Alternative> {
     let mut rng = XorShift::new(seed ^ 0xA17);
     let start = LocationTerm::loc(locations[rng.below(locations.len())].clone());
     let end = LocationTerm::loc(locations[rng.below(locations.len())].clone());
     let transports = transports.max(1);
     let variants = variants.clamp(1, 5);
-    let ops: Vec<&str> = (0..transports).map(|_| OPERATIONS[rng.below(OPERATIONS.len())]).collect();
+    let ops: Vec<&str> = (0..transports)
+        .map(|_| OPERATIONS[rng.below(OPERATIONS.len())])
+        .collect();
     let total = variants.pow(transports as u32);
     (0..total)
         .map(|mut combo| {
@@ -165,14 +209,21 @@ pub fn synthetic_alternatives(locations: &[String], transports: usize, variants:
                 let k = 1 + combo % variants;
                 combo /= variants;
                 label.push(k.to_string());
-                let to = if t + 1 == transports { end.clone() } else { LocationTerm::var(format!("station_{t}")) };
+                let to = if t + 1 == transports {
+                    end.clone()
+                } else {
+                    LocationTerm::var(format!("station_{t}"))
+                };
                 segs.extend(move_variant(k, &from, &to));
                 if t + 1 < transports {
                     segs.push(vec![SimpleRequirement::at(ops[t], to.clone())]);
                 }
                 from = to;
             }
-            Alternative { label: format!("variants {}", label.join("-")), requirement: task_requirement(&segs) }
+            Alternative {
+                label: format!("variants {}", label.join("-")),
+                requirement: task_requirement(&segs),
+            }
         })
         .collect()
 }
@@ -255,13 +306,22 @@ fn report(ms: f64, out: &crate::search::AlternativesOutcome) -> RunReport {
 /// Times default vs exhaustive per size; see [`BenchConfig`].
 pub fn run_bench(config: &BenchConfig) -> Result<BenchReport, SkillsError> {
     if config.sizes.iter().any(|&(r, l)| r == 0 || l == 0) {
-        return Err(SkillsError::InvalidBench { field: "sizes".into(), problem: "robots and locations must be > 0".into() });
+        return Err(SkillsError::InvalidBench {
+            field: "sizes".into(),
+            problem: "robots and locations must be > 0".into(),
+        });
     }
     if !(1..=5).contains(&config.variants) {
-        return Err(SkillsError::InvalidBench { field: "variants".into(), problem: "must be 1 to 5".into() });
+        return Err(SkillsError::InvalidBench {
+            field: "variants".into(),
+            problem: "must be 1 to 5".into(),
+        });
     }
     if config.transports == 0 || config.transports > 4 {
-        return Err(SkillsError::InvalidBench { field: "transports".into(), problem: "must be 1 to 4".into() });
+        return Err(SkillsError::InvalidBench {
+            field: "transports".into(),
+            problem: "must be 1 to 4".into(),
+        });
     }
     let model = CostModel::default();
     let mut rows = Vec::new();
@@ -274,7 +334,12 @@ pub fn run_bench(config: &BenchConfig) -> Result<BenchReport, SkillsError> {
         let fleet = Fleet::new(&robots, &model)?;
         let fleet_ms = t.elapsed().as_secs_f64() * 1e3;
         let domains = Domains::new();
-        let m = Matcher { fleet: &fleet, estimator: &est, check: &accept_all, domains: &domains };
+        let m = Matcher {
+            fleet: &fleet,
+            estimator: &est,
+            check: &accept_all,
+            domains: &domains,
+        };
         let t = Instant::now();
         let fast = search_alternatives(&m, &alts, &SearchOptions::default());
         let default = report(t.elapsed().as_secs_f64() * 1e3, &fast);
@@ -290,11 +355,12 @@ pub fn run_bench(config: &BenchConfig) -> Result<BenchReport, SkillsError> {
         );
         let exhaustive = report(t.elapsed().as_secs_f64() * 1e3, &slow);
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(1.0);
-        let same_cost = (!slow.stopped_at_cap).then(|| match (default.best_cost, exhaustive.best_cost) {
-            (Some(a), Some(b)) => close(a, b),
-            (None, None) => true,
-            _ => false,
-        });
+        let same_cost =
+            (!slow.stopped_at_cap).then(|| match (default.best_cost, exhaustive.best_cost) {
+                (Some(a), Some(b)) => close(a, b),
+                (None, None) => true,
+                _ => false,
+            });
         let default_not_worse = match (default.best_cost, exhaustive.best_cost) {
             (Some(a), Some(b)) => a <= b || close(a, b),
             (_, None) => true,
@@ -312,7 +378,10 @@ pub fn run_bench(config: &BenchConfig) -> Result<BenchReport, SkillsError> {
             default_not_worse,
         });
     }
-    Ok(BenchReport { config: config.clone(), rows })
+    Ok(BenchReport {
+        config: config.clone(),
+        rows,
+    })
 }
 
 #[cfg(test)]
@@ -343,7 +412,14 @@ mod tests {
         assert_eq!(alts[24].requirement.len(), 7);
         let labels: std::collections::BTreeSet<_> = alts.iter().map(|a| &a.label).collect();
         assert_eq!(labels.len(), 25);
-        assert_eq!(alts[0].requirement.variables().into_iter().collect::<Vec<_>>(), ["station_0"]);
+        assert_eq!(
+            alts[0]
+                .requirement
+                .variables()
+                .into_iter()
+                .collect::<Vec<_>>(),
+            ["station_0"]
+        );
     }
 
     #[test]
@@ -361,8 +437,14 @@ mod tests {
             assert_eq!(row.same_cost, Some(true), "{row:?}");
             assert!(row.default.combinations <= row.exhaustive.combinations);
         }
-        assert!(serde_json::to_string(&r).unwrap().contains("\"same_cost\":true"));
-        assert!(run_bench(&BenchConfig { variants: 0, ..Default::default() }).is_err());
+        assert!(serde_json::to_string(&r)
+            .unwrap()
+            .contains("\"same_cost\":true"));
+        assert!(run_bench(&BenchConfig {
+            variants: 0,
+            ..Default::default()
+        })
+        .is_err());
     }
 
     /// `cargo test --release -p skillmesh-skills -- --ignored bench`

@@ -26,7 +26,13 @@ pub struct CostWeights {
 
 impl Default for CostWeights {
     fn default() -> Self {
-        CostWeights { base: 1.0, per_skill: 0.25, unique: 1.0, frequent: 0.5, location: 0.05 }
+        CostWeights {
+            base: 1.0,
+            per_skill: 0.25,
+            unique: 1.0,
+            frequent: 0.5,
+            location: 0.05,
+        }
     }
 }
 
@@ -64,7 +70,10 @@ impl CostModel {
     pub fn validate(&self) -> Result<(), SkillsError> {
         self.weights.validate()?;
         if let Some((c, v)) = self.usage.iter().find(|(_, v)| !v.is_finite() || **v < 0.0) {
-            return Err(SkillsError::InvalidUsage { capability: c.clone(), value: *v });
+            return Err(SkillsError::InvalidUsage {
+                capability: c.clone(),
+                value: *v,
+            });
         }
         Ok(())
     }
@@ -93,7 +102,11 @@ pub struct ValueBreakdown {
 impl ValueBreakdown {
     /// The same value with the location part set (0 or the location weight).
     pub fn with_location(&self, location: f64) -> ValueBreakdown {
-        ValueBreakdown { location, total: self.static_total() + location, ..self.clone() }
+        ValueBreakdown {
+            location,
+            total: self.static_total() + location,
+            ..self.clone()
+        }
     }
 
     /// Everything but the location part; what the search bounds with.
@@ -124,7 +137,10 @@ pub fn robot_values(robots: &[Robot], model: &CostModel) -> Vec<ValueBreakdown> 
                 .map(|c| 1.0 / holders.get(c).copied().unwrap_or(1).max(1) as f64)
                 .sum();
             let frequent: f64 = if max_usage > 0.0 {
-                r.skillset.capabilities().map(|c| model.usage.get(c).copied().unwrap_or(0.0) / max_usage).sum()
+                r.skillset
+                    .capabilities()
+                    .map(|c| model.usage.get(c).copied().unwrap_or(0.0) / max_usage)
+                    .sum()
             } else {
                 0.0
             };
@@ -136,7 +152,10 @@ pub fn robot_values(robots: &[Robot], model: &CostModel) -> Vec<ValueBreakdown> 
                 location: 0.0,
                 total: 0.0,
             };
-            ValueBreakdown { total: v.static_total(), ..v }
+            ValueBreakdown {
+                total: v.static_total(),
+                ..v
+            }
         })
         .collect()
 }

@@ -32,7 +32,9 @@ impl LocSet {
     }
 
     pub fn contains(&self, i: u32) -> bool {
-        self.0.get((i / 64) as usize).is_some_and(|w| w & (1 << (i % 64)) != 0)
+        self.0
+            .get((i / 64) as usize)
+            .is_some_and(|w| w & (1 << (i % 64)) != 0)
     }
 
     pub fn intersect(&mut self, other: &LocSet) {
@@ -97,8 +99,16 @@ impl<'a> Fleet<'a> {
             }
         }
         let locs: Vec<String> = locs.into_iter().map(String::from).collect();
-        let loc_ix: HashMap<String, u32> = locs.iter().enumerate().map(|(i, l)| (l.clone(), i as u32)).collect();
-        let cap_ix: HashMap<String, usize> = caps.iter().enumerate().map(|(i, c)| (c.to_string(), i)).collect();
+        let loc_ix: HashMap<String, u32> = locs
+            .iter()
+            .enumerate()
+            .map(|(i, l)| (l.clone(), i as u32))
+            .collect();
+        let cap_ix: HashMap<String, usize> = caps
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (c.to_string(), i))
+            .collect();
         let mut cap_robots = vec![Vec::new(); cap_ix.len()];
         let skills = robots
             .iter()
@@ -153,7 +163,9 @@ impl<'a> Fleet<'a> {
 
     pub(crate) fn skill(&self, robot: u32, cap: usize) -> Option<&LocSet> {
         let v = &self.skills[robot as usize];
-        v.binary_search_by_key(&cap, |(c, _)| *c).ok().map(|i| &v[i].1)
+        v.binary_search_by_key(&cap, |(c, _)| *c)
+            .ok()
+            .map(|i| &v[i].1)
     }
 }
 
@@ -195,15 +207,24 @@ pub(crate) fn describe(rr: &RobotRequirement) -> String {
 }
 
 /// The robots that take part and those removed, with reasons.
-pub(crate) fn relevant_robots(fleet: &Fleet<'_>, tr: &TaskRequirement) -> (Vec<u32>, Vec<RemovedRobot>) {
+pub(crate) fn relevant_robots(
+    fleet: &Fleet<'_>,
+    tr: &TaskRequirement,
+) -> (Vec<u32>, Vec<RemovedRobot>) {
     let needed = tr.capabilities();
     let mut relevant = Vec::new();
     let mut removed = Vec::new();
     for (i, r) in fleet.robots.iter().enumerate() {
         if !r.in_service {
-            removed.push(RemovedRobot { robot: r.id.clone(), reason: "out of service".into() });
+            removed.push(RemovedRobot {
+                robot: r.id.clone(),
+                reason: "out of service".into(),
+            });
         } else if !r.skillset.capabilities().any(|c| needed.contains(c)) {
-            removed.push(RemovedRobot { robot: r.id.clone(), reason: "none of its skills is needed".into() });
+            removed.push(RemovedRobot {
+                robot: r.id.clone(),
+                reason: "none of its skills is needed".into(),
+            });
         } else {
             relevant.push(i as u32);
         }
@@ -214,7 +235,11 @@ pub(crate) fn relevant_robots(fleet: &Fleet<'_>, tr: &TaskRequirement) -> (Vec<u
 pub(crate) fn prepare(fleet: &Fleet<'_>, tr: &TaskRequirement, domains: &Domains) -> Prepared {
     let n = fleet.locs.len();
     let vars: Vec<String> = tr.variables().into_iter().map(String::from).collect();
-    let var_ix: HashMap<&str, usize> = vars.iter().enumerate().map(|(i, v)| (v.as_str(), i)).collect();
+    let var_ix: HashMap<&str, usize> = vars
+        .iter()
+        .enumerate()
+        .map(|(i, v)| (v.as_str(), i))
+        .collect();
     let mut domain: Vec<LocSet> = vars
         .iter()
         .map(|v| match domains.get(v) {
@@ -237,7 +262,11 @@ pub(crate) fn prepare(fleet: &Fleet<'_>, tr: &TaskRequirement, domains: &Domains
         .iter()
         .map(|rr| {
             let local: Vec<usize> = rr.variables().iter().map(|v| var_ix[v]).collect();
-            let pos = |v: &str| local.binary_search(&var_ix[v]).expect("variable of this requirement");
+            let pos = |v: &str| {
+                local
+                    .binary_search(&var_ix[v])
+                    .expect("variable of this requirement")
+            };
             // Every term must be known; a concrete location no robot offers fails every robot.
             let mut terms: Vec<(usize, Vec<Result<u32, usize>>)> = Vec::new();
             let mut impossible = false;
@@ -261,14 +290,18 @@ pub(crate) fn prepare(fleet: &Fleet<'_>, tr: &TaskRequirement, domains: &Domains
             let mut feasible = Vec::new();
             if !impossible {
                 // Start from the robots having the rarest needed capability.
-                let pool: &[u32] = match terms.iter().min_by_key(|(c, _)| fleet.cap_robots[*c].len()) {
-                    Some((c, _)) => &fleet.cap_robots[*c],
-                    None => &relevant,
-                };
+                let pool: &[u32] =
+                    match terms.iter().min_by_key(|(c, _)| fleet.cap_robots[*c].len()) {
+                        Some((c, _)) => &fleet.cap_robots[*c],
+                        None => &relevant,
+                    };
                 'robots: for &r in pool {
-                    let mut allowed: Vec<LocSet> = local.iter().map(|&v| domain[v].clone()).collect();
+                    let mut allowed: Vec<LocSet> =
+                        local.iter().map(|&v| domain[v].clone()).collect();
                     for (ci, ts) in &terms {
-                        let Some(offered) = fleet.skill(r, *ci) else { continue 'robots };
+                        let Some(offered) = fleet.skill(r, *ci) else {
+                            continue 'robots;
+                        };
                         for t in ts {
                             match t {
                                 Ok(li) if !offered.contains(*li) => continue 'robots,
@@ -283,7 +316,10 @@ pub(crate) fn prepare(fleet: &Fleet<'_>, tr: &TaskRequirement, domains: &Domains
                     feasible.push(Feasible { robot: r, allowed });
                 }
             }
-            PreparedRequirement { vars: local, feasible }
+            PreparedRequirement {
+                vars: local,
+                feasible,
+            }
         })
         .collect();
     // Arc consistency: a variable keeps only values every requirement using it can serve,
@@ -332,5 +368,10 @@ pub(crate) fn prepare(fleet: &Fleet<'_>, tr: &TaskRequirement, domains: &Domains
             prr.feasible.clear();
         }
     }
-    Prepared { vars, rrs, unsatisfiable, removed }
+    Prepared {
+        vars,
+        rrs,
+        unsatisfiable,
+        removed,
+    }
 }

@@ -20,15 +20,19 @@ pub mod term;
 pub use cost::{robot_values, CostBreakdown, CostModel, CostWeights, RobotCost, ValueBreakdown};
 pub use error::SkillsError;
 pub use index::{Fleet, RemovedRobot};
-pub use matching::{candidate_assignments, candidate_collections, Assignment, CollectionCandidate, Enumeration};
+pub use matching::{
+    candidate_assignments, candidate_collections, Assignment, CollectionCandidate, Enumeration,
+};
 pub use oracle::{accept_all, ActionCheck, PerActionEstimator, Query, RuntimeEstimator};
-pub use requirement::{aggregate, RobotCollection, RobotRequirement, SimpleRequirement, TaskRequirement};
+pub use requirement::{
+    aggregate, RobotCollection, RobotRequirement, SimpleRequirement, TaskRequirement,
+};
 pub use robot::{robots_from_yaml, Robot};
 pub use satisfy::{collection_satisfies, satisfying_bindings, skill_satisfies, skillset_satisfies};
 pub use search::{
-    exhaustive, exhaustive_alternatives, search, search_alternatives, Alternative, AlternativeSummary,
-    AlternativesOutcome, Candidate, ExhaustiveOptions, Matcher, Rejection, SearchOptions, SearchOutcome,
-    SearchStats,
+    exhaustive, exhaustive_alternatives, search, search_alternatives, Alternative,
+    AlternativeSummary, AlternativesOutcome, Candidate, ExhaustiveOptions, Matcher, Rejection,
+    SearchOptions, SearchOutcome, SearchStats,
 };
 pub use segments::{segment_groupings, task_requirement, SegmentGrouping};
 pub use skillmesh_proto::{Skill, SkillSet};

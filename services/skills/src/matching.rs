@@ -57,7 +57,12 @@ pub fn candidate_assignments(
     limit: usize,
 ) -> Enumeration {
     let p = prepare(fleet, tr, domains);
-    let mut out = Enumeration { assignments: vec![], rejected: vec![], truncated: false, unsatisfiable: p.unsatisfiable.clone() };
+    let mut out = Enumeration {
+        assignments: vec![],
+        rejected: vec![],
+        truncated: false,
+        unsatisfiable: p.unsatisfiable.clone(),
+    };
     if !p.unsatisfiable.is_empty() {
         return out;
     }
@@ -71,7 +76,10 @@ pub fn candidate_assignments(
             .map(|(v, l)| (v.clone(), fleet.locs[l.expect("bound") as usize].clone()))
             .collect();
         let a = Assignment {
-            robots: assign.iter().map(|&r| fleet.robots[r as usize].id.clone()).collect(),
+            robots: assign
+                .iter()
+                .map(|&r| fleet.robots[r as usize].id.clone())
+                .collect(),
             binding,
         };
         let verdict = check.map_or(Ok(()), |c| {
@@ -79,7 +87,12 @@ pub fn candidate_assignments(
                 let bound: Vec<(&str, &str)> = p.rrs[j]
                     .vars
                     .iter()
-                    .map(|&v| (p.vars[v].as_str(), fleet.locs[bind[v].expect("bound") as usize].as_str()))
+                    .map(|&v| {
+                        (
+                            p.vars[v].as_str(),
+                            fleet.locs[bind[v].expect("bound") as usize].as_str(),
+                        )
+                    })
                     .collect();
                 let q = Query {
                     robot: &fleet.robots[assign[j] as usize],
@@ -87,7 +100,8 @@ pub fn candidate_assignments(
                     requirement: &tr.requirements()[j],
                     bound: &bound,
                 };
-                c.check(&q).map_err(|e| format!("{} for robot requirement #{j}: {e}", q.robot.id))
+                c.check(&q)
+                    .map_err(|e| format!("{} for robot requirement #{j}: {e}", q.robot.id))
             })
         });
         match verdict {
@@ -113,11 +127,21 @@ fn enumerate(
     }
     let prr = &p.rrs[j];
     for f in &prr.feasible {
-        if prr.vars.iter().enumerate().any(|(k, &v)| bind[v].is_some_and(|l| !f.allowed[k].contains(l))) {
+        if prr
+            .vars
+            .iter()
+            .enumerate()
+            .any(|(k, &v)| bind[v].is_some_and(|l| !f.allowed[k].contains(l)))
+        {
             continue;
         }
-        let open: Vec<(usize, usize)> =
-            prr.vars.iter().enumerate().filter(|(_, &v)| bind[v].is_none()).map(|(k, &v)| (k, v)).collect();
+        let open: Vec<(usize, usize)> = prr
+            .vars
+            .iter()
+            .enumerate()
+            .filter(|(_, &v)| bind[v].is_none())
+            .map(|(k, &v)| (k, v))
+            .collect();
         assign.push(f.robot);
         let ok = bind_rec(p, f, &open, 0, j, bind, assign, visit);
         assign.pop();
@@ -163,6 +187,9 @@ pub fn candidate_collections(assignments: &[Assignment]) -> Vec<CollectionCandid
         by.entry((c.len(), c)).or_default().push(a.clone());
     }
     by.into_iter()
-        .map(|((_, collection), assignments)| CollectionCandidate { collection, assignments })
+        .map(|((_, collection), assignments)| CollectionCandidate {
+            collection,
+            assignments,
+        })
         .collect()
 }

@@ -34,7 +34,10 @@ impl<'a> Query<'a> {
     }
 
     pub fn binding(&self) -> Binding {
-        self.bound.iter().map(|(v, l)| (v.to_string(), l.to_string())).collect()
+        self.bound
+            .iter()
+            .map(|(v, l)| (v.to_string(), l.to_string()))
+            .collect()
     }
 
     /// The requirement with this query's binding applied.
@@ -93,13 +96,22 @@ pub struct PerActionEstimator {
 
 impl PerActionEstimator {
     pub fn uniform(seconds: f64) -> Self {
-        PerActionEstimator { per_capability: BTreeMap::new(), default_s: seconds }
+        PerActionEstimator {
+            per_capability: BTreeMap::new(),
+            default_s: seconds,
+        }
     }
 
     fn seconds(&self, requirement: &RobotRequirement) -> f64 {
         requirement
             .entries()
-            .map(|(c, ls)| self.per_capability.get(c).copied().unwrap_or(self.default_s) * ls.len() as f64)
+            .map(|(c, ls)| {
+                self.per_capability
+                    .get(c)
+                    .copied()
+                    .unwrap_or(self.default_s)
+                    * ls.len() as f64
+            })
             .sum()
     }
 }

@@ -6,15 +6,23 @@ use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, BTreeSet};
 
 /// Definition 3: one atomic robot action needs capability `capability` at `locations`.
-#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, JsonSchema)]
+#[derive(
+    Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, JsonSchema,
+)]
 pub struct SimpleRequirement {
     pub capability: String,
     pub locations: BTreeSet<LocationTerm>,
 }
 
 impl SimpleRequirement {
-    pub fn new(capability: impl Into<String>, locations: impl IntoIterator<Item = LocationTerm>) -> Self {
-        SimpleRequirement { capability: capability.into(), locations: locations.into_iter().collect() }
+    pub fn new(
+        capability: impl Into<String>,
+        locations: impl IntoIterator<Item = LocationTerm>,
+    ) -> Self {
+        SimpleRequirement {
+            capability: capability.into(),
+            locations: locations.into_iter().collect(),
+        }
     }
 
     /// The common case of a robot node: one capability used at one location.
@@ -25,7 +33,9 @@ impl SimpleRequirement {
 
 /// Definition 5: what one robot must offer; each capability occurs at most once, which the
 /// map makes structural. Text form: `{grab: [storage, $location_B], store: [storage]}`.
-#[derive(Clone, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, JsonSchema)]
+#[derive(
+    Clone, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, JsonSchema,
+)]
 #[serde(transparent)]
 pub struct RobotRequirement(BTreeMap<String, BTreeSet<LocationTerm>>);
 
@@ -70,11 +80,18 @@ impl RobotRequirement {
 
     /// The simple requirements this robot requirement is made of, one per capability.
     pub fn requirements(&self) -> impl Iterator<Item = SimpleRequirement> + '_ {
-        self.0.iter().map(|(c, l)| SimpleRequirement { capability: c.clone(), locations: l.clone() })
+        self.0.iter().map(|(c, l)| SimpleRequirement {
+            capability: c.clone(),
+            locations: l.clone(),
+        })
     }
 
     pub fn variables(&self) -> BTreeSet<&str> {
-        self.0.values().flatten().filter_map(LocationTerm::variable).collect()
+        self.0
+            .values()
+            .flatten()
+            .filter_map(LocationTerm::variable)
+            .collect()
     }
 
     pub fn len(&self) -> usize {
@@ -155,7 +172,9 @@ impl TaskRequirement {
 
 /// Definition 8, by robot id: the distinct robots that together solve a task requirement.
 /// (The thesis defines it as a list of skillsets; ids are what it lists in §7.4.)
-#[derive(Clone, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, JsonSchema)]
+#[derive(
+    Clone, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, JsonSchema,
+)]
 #[serde(transparent)]
 pub struct RobotCollection(pub BTreeSet<String>);
 

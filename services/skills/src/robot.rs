@@ -24,7 +24,14 @@ impl Robot {
     /// An in-service robot without queued work; mobile iff it has `move`.
     pub fn new(id: impl Into<String>, skillset: SkillSet, location: impl Into<String>) -> Self {
         let mobile = skillset.has("move");
-        Robot { id: id.into(), skillset, location: location.into(), mobile, in_service: true, queued_work_s: 0.0 }
+        Robot {
+            id: id.into(),
+            skillset,
+            location: location.into(),
+            mobile,
+            in_service: true,
+            queued_work_s: 0.0,
+        }
     }
 }
 
@@ -56,8 +63,10 @@ struct RobotsFile {
 /// Parses a robots fixture: `robots: [{id, location, skillset: {grab: [..]}, mobile?,
 /// in_service?, queued_work_s?}]`. `source_name` names the file in errors.
 pub fn robots_from_yaml(source_name: &str, text: &str) -> Result<Vec<Robot>, SkillsError> {
-    let file: RobotsFile = serde_yaml::from_str(text)
-        .map_err(|e| SkillsError::Yaml { source_name: source_name.into(), message: e.to_string() })?;
+    let file: RobotsFile = serde_yaml::from_str(text).map_err(|e| SkillsError::Yaml {
+        source_name: source_name.into(),
+        message: e.to_string(),
+    })?;
     let mut seen = BTreeSet::new();
     let mut robots = Vec::with_capacity(file.robots.len());
     for (index, spec) in file.robots.into_iter().enumerate() {
@@ -78,10 +87,16 @@ pub fn robots_from_yaml(source_name: &str, text: &str) -> Result<Vec<Robot>, Ski
             return Err(bad("location", "must not be empty".into()));
         }
         if !spec.queued_work_s.is_finite() || spec.queued_work_s < 0.0 {
-            return Err(bad("queued_work_s", format!("{} is not a finite number >= 0", spec.queued_work_s)));
+            return Err(bad(
+                "queued_work_s",
+                format!("{} is not a finite number >= 0", spec.queued_work_s),
+            ));
         }
         if let Some((cap, _)) = spec.skillset.0.iter().find(|(_, l)| l.is_empty()) {
-            return Err(bad(&format!("skillset.{cap}"), "a skill needs at least one location".into()));
+            return Err(bad(
+                &format!("skillset.{cap}"),
+                "a skill needs at least one location".into(),
+            ));
         }
         let mobile = spec.mobile.unwrap_or_else(|| spec.skillset.has("move"));
         robots.push(Robot {

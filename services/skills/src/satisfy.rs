@@ -14,7 +14,11 @@ pub fn skill_satisfies(skill: &Skill, requirement: &SimpleRequirement, binding: 
         && locations_cover(&skill.locations, requirement, binding)
 }
 
-fn locations_cover(offered: &BTreeSet<String>, requirement: &SimpleRequirement, binding: &Binding) -> bool {
+fn locations_cover(
+    offered: &BTreeSet<String>,
+    requirement: &SimpleRequirement,
+    binding: &Binding,
+) -> bool {
     requirement
         .locations
         .iter()
@@ -34,10 +38,16 @@ pub fn skillset_satisfies(skillset: &SkillSet, rr: &RobotRequirement, binding: &
 /// Definition 9: every robot requirement is satisfied by at least one skillset of the
 /// collection, all under the same binding. (The thesis's formula reads "sset satisfies tr";
 /// it means the robot requirement `rr`.)
-pub fn collection_satisfies(collection: &[&SkillSet], tr: &TaskRequirement, binding: &Binding) -> bool {
-    tr.requirements()
-        .iter()
-        .all(|rr| collection.iter().any(|s| skillset_satisfies(s, rr, binding)))
+pub fn collection_satisfies(
+    collection: &[&SkillSet],
+    tr: &TaskRequirement,
+    binding: &Binding,
+) -> bool {
+    tr.requirements().iter().all(|rr| {
+        collection
+            .iter()
+            .any(|s| skillset_satisfies(s, rr, binding))
+    })
 }
 
 /// All bindings of the task requirement's variables under which `collection` satisfies it

@@ -107,7 +107,10 @@ pub struct SearchOptions {
 
 impl Default for SearchOptions {
     fn default() -> Self {
-        SearchOptions { upper_bound: f64::INFINITY, max_rejections: 100 }
+        SearchOptions {
+            upper_bound: f64::INFINITY,
+            max_rejections: 100,
+        }
     }
 }
 
@@ -120,7 +123,11 @@ pub struct ExhaustiveOptions {
 
 impl Default for ExhaustiveOptions {
     fn default() -> Self {
-        ExhaustiveOptions { max_combinations: Some(10_000_000), time_limit: None, max_rejections: 100 }
+        ExhaustiveOptions {
+            max_combinations: Some(10_000_000),
+            time_limit: None,
+            max_rejections: 100,
+        }
     }
 }
 
@@ -141,11 +148,21 @@ struct Oracle<'m> {
 }
 
 impl<'m> Oracle<'m> {
-    fn new(m: &'m Matcher<'m>, tr: &'m TaskRequirement, vars: &'m [String], max_rejections: usize) -> Self {
+    fn new(
+        m: &'m Matcher<'m>,
+        tr: &'m TaskRequirement,
+        vars: &'m [String],
+        max_rejections: usize,
+    ) -> Self {
         let rr_vars = tr
             .requirements()
             .iter()
-            .map(|rr| rr.variables().iter().map(|v| vars.binary_search_by(|x| x.as_str().cmp(v)).expect("var")).collect())
+            .map(|rr| {
+                rr.variables()
+                    .iter()
+                    .map(|v| vars.binary_search_by(|x| x.as_str().cmp(v)).expect("var"))
+                    .collect()
+            })
             .collect();
         Oracle {
             m,
@@ -160,7 +177,13 @@ impl<'m> Oracle<'m> {
         }
     }
 
-    fn with_query<T>(&self, robot: u32, rr: u32, values: &[u32], f: impl FnOnce(&Query<'_>) -> T) -> T {
+    fn with_query<T>(
+        &self,
+        robot: u32,
+        rr: u32,
+        values: &[u32],
+        f: impl FnOnce(&Query<'_>) -> T,
+    ) -> T {
         let locs = &self.m.fleet.locs;
         let bound: Vec<(&str, &str)> = self.rr_vars[rr as usize]
             .iter()
@@ -233,7 +256,13 @@ impl<'m> Oracle<'m> {
 }
 
 /// The exact cost of a candidate (shared by both searches so equal candidates cost equal).
-pub(crate) fn price(fleet: &Fleet<'_>, tr: &TaskRequirement, assign: &[u32], est: &[f64], binding: &Binding) -> CostBreakdown {
+pub(crate) fn price(
+    fleet: &Fleet<'_>,
+    tr: &TaskRequirement,
+    assign: &[u32],
+    est: &[f64],
+    binding: &Binding,
+) -> CostBreakdown {
     let mut order: Vec<u32> = Vec::new();
     for &r in assign {
         if !order.contains(&r) {
@@ -252,7 +281,11 @@ pub(crate) fn price(fleet: &Fleet<'_>, tr: &TaskRequirement, assign: &[u32], est
                 .flat_map(|(_, ls)| ls.iter())
                 .any(|t| t.resolve(binding) == Some(robot.location.as_str()))
         });
-        let location = if at_a_used_location { 0.0 } else { fleet.location_weight };
+        let location = if at_a_used_location {
+            0.0
+        } else {
+            fleet.location_weight
+        };
         let value = fleet.values[r as usize].with_location(location);
         let runtime_s = estimated_s + robot.queued_work_s;
         let cost = runtime_s * value.total;
@@ -270,10 +303,23 @@ pub(crate) fn price(fleet: &Fleet<'_>, tr: &TaskRequirement, assign: &[u32], est
     CostBreakdown { robots, total }
 }
 
-fn candidate(fleet: &Fleet<'_>, assign: &[u32], binding: Binding, cost: CostBreakdown) -> Candidate {
-    let assignment: Vec<String> = assign.iter().map(|&r| fleet.robots[r as usize].id.clone()).collect();
+fn candidate(
+    fleet: &Fleet<'_>,
+    assign: &[u32],
+    binding: Binding,
+    cost: CostBreakdown,
+) -> Candidate {
+    let assignment: Vec<String> = assign
+        .iter()
+        .map(|&r| fleet.robots[r as usize].id.clone())
+        .collect();
     let collection = assignment.iter().cloned().collect();
-    Candidate { assignment, binding, collection, cost }
+    Candidate {
+        assignment,
+        binding,
+        collection,
+        cost,
+    }
 }
 
 /// One way to serve a requirement: a robot and values for the requirement's variables.
@@ -281,21 +327,28 @@ fn candidate(fleet: &Fleet<'_>, assign: &[u32], binding: Binding, cost: CostBrea
 struct Opt {
     /// static value × estimate: the part of the cost this choice adds for sure.
     cost: f64,
+    /// `cost` + the robot's fixed charge (value × queued work) split over every robot
+    /// requirement it could serve: the admissible per-requirement share of that charge.
+    share: f64,
     est: f64,
     robot: u32,
     values: Vec<u32>,
 }
 
+/// Options sorted by `share`.
 struct OptList {
     opts: Vec<Opt>,
+    min_cost: f64,
+    min_share: f64,
 }
 
-impl OptList {
-    fn min(&self) -> f64 {
-        self.opts.first().map_or(f64::INFINITY, |o| o.cost)
-    }
-}
-
+/// Two admissible bounds are kept side by side; a branch is cut when either reaches the
+/// best cost. `g` is the exact cost so far with static values (estimates plus the fixed
+/// charge of every robot used); the bound adds each open requirement's cheapest `cost`.
+/// `g_share` counts every robot's fixed charge as `share`s instead: a robot that serves
+/// m <= k requirements pays m/k of its charge there, never more than the real charge, so
+/// `g_share` + each open requirement's cheapest `share` is a lower bound too, and unlike
+/// the first it sees the queued work of robots not chosen yet.
 struct Dfs<'m> {
     p: &'m Prepared,
     o: Oracle<'m>,
@@ -303,11 +356,16 @@ struct Dfs<'m> {
     assign: Vec<Option<(u32, f64)>>,
     uses: HashMap<u32, u32>,
     g: f64,
+    g_share: f64,
     best: f64,
     best_candidate: Option<Candidate>,
     lists: HashMap<(usize, Vec<Option<u32>>), Rc<OptList>>,
     counts: HashMap<(usize, Vec<Option<u32>>), usize>,
-    cheap_lb: Vec<f64>,
+    /// Per fleet robot: fixed charge / number of requirements it could serve.
+    share: Vec<f64>,
+    /// Per requirement, before its variables are bound: the estimator's lower bounds.
+    cheap_cost: Vec<f64>,
+    cheap_share: Vec<f64>,
 }
 
 impl<'m> Dfs<'m> {
@@ -351,7 +409,11 @@ impl<'m> Dfs<'m> {
         let mut opts = Vec::new();
         let p = self.p;
         for f in &p.rrs[j].feasible {
-            if key.iter().enumerate().any(|(k, b)| b.is_some_and(|l| !f.allowed[k].contains(l))) {
+            if key
+                .iter()
+                .enumerate()
+                .any(|(k, b)| b.is_some_and(|l| !f.allowed[k].contains(l)))
+            {
                 continue;
             }
             let choices: Vec<Vec<u32>> = key
@@ -370,7 +432,14 @@ impl<'m> Dfs<'m> {
                     values[k] = c[idx[k]];
                 }
                 if let Ok(est) = self.o.estimate(f.robot, j as u32, &values) {
-                    opts.push(Opt { cost: value * est, est, robot: f.robot, values: values.clone() });
+                    let cost = value * est;
+                    opts.push(Opt {
+                        cost,
+                        share: cost + self.share[f.robot as usize],
+                        est,
+                        robot: f.robot,
+                        values: values.clone(),
+                    });
                 }
                 // odometer
                 let mut k = 0;
@@ -390,15 +459,28 @@ impl<'m> Dfs<'m> {
                 }
             }
         }
-        opts.sort_by(|a, b| a.cost.total_cmp(&b.cost).then(a.robot.cmp(&b.robot)).then(a.values.cmp(&b.values)));
-        let l = Rc::new(OptList { opts });
+        opts.sort_by(|a, b| {
+            a.share
+                .total_cmp(&b.share)
+                .then(a.robot.cmp(&b.robot))
+                .then(a.values.cmp(&b.values))
+        });
+        let min_cost = opts.iter().map(|o| o.cost).fold(f64::INFINITY, f64::min);
+        let min_share = opts.first().map_or(f64::INFINITY, |o| o.share);
+        let l = Rc::new(OptList {
+            opts,
+            min_cost,
+            min_share,
+        });
         self.lists.insert((j, key), l.clone());
         l
     }
 
     fn run(&mut self) {
         self.o.stats.nodes += 1;
-        let open: Vec<usize> = (0..self.assign.len()).filter(|&j| self.assign[j].is_none()).collect();
+        let open: Vec<usize> = (0..self.assign.len())
+            .filter(|&j| self.assign[j].is_none())
+            .collect();
         if open.is_empty() {
             self.leaf();
             return;
@@ -418,8 +500,9 @@ impl<'m> Dfs<'m> {
             }
         }
         let star_list = self.list(star);
-        let mut rest = 0.0;
-        if self.g + star_list.min() >= self.best {
+        let (mut rest_cost, mut rest_share) = (0.0, 0.0);
+        let cut = |d: &Self, c: f64, s: f64| d.g + c >= d.best || d.g_share + s >= d.best;
+        if cut(self, star_list.min_cost, star_list.min_share) {
             self.o.stats.pruned += 1;
             return;
         }
@@ -427,21 +510,38 @@ impl<'m> Dfs<'m> {
             if j == star {
                 continue;
             }
-            let lb = if self.fully_bound(j) || self.lists.contains_key(&(j, self.key(j))) {
-                self.list(j).min()
+            let (c, s) = if self.fully_bound(j) || self.lists.contains_key(&(j, self.key(j))) {
+                let l = self.list(j);
+                (l.min_cost, l.min_share)
             } else {
-                self.cheap_lb[j]
+                (self.cheap_cost[j], self.cheap_share[j])
             };
-            rest += lb;
-            if self.g + star_list.min() + rest >= self.best {
+            rest_cost += c;
+            rest_share += s;
+            if cut(
+                self,
+                star_list.min_cost + rest_cost,
+                star_list.min_share + rest_share,
+            ) {
                 self.o.stats.pruned += 1;
                 return;
             }
         }
         for opt in &star_list.opts {
-            if self.g + opt.cost + rest >= self.best {
+            if self.g_share + opt.share + rest_share >= self.best {
                 self.o.stats.pruned += 1;
                 break;
+            }
+            let r = opt.robot as usize;
+            let new_robot = self.uses.get(&opt.robot).copied().unwrap_or(0) == 0;
+            let fixed = if new_robot {
+                self.o.m.fleet.values[r].static_total() * self.o.m.fleet.robots[r].queued_work_s
+            } else {
+                0.0
+            };
+            if self.g + opt.cost + fixed + rest_cost >= self.best {
+                self.o.stats.pruned += 1;
+                continue;
             }
             if self.o.known_failed(opt.robot, star as u32, &opt.values) {
                 continue;
@@ -453,19 +553,14 @@ impl<'m> Dfs<'m> {
                     newly.push(v);
                 }
             }
-            let uses = self.uses.entry(opt.robot).or_insert(0);
-            let fixed = if *uses == 0 {
-                let r = opt.robot as usize;
-                self.o.m.fleet.values[r].static_total() * self.o.m.fleet.robots[r].queued_work_s
-            } else {
-                0.0
-            };
-            *uses += 1;
+            *self.uses.entry(opt.robot).or_insert(0) += 1;
             self.assign[star] = Some((opt.robot, opt.est));
-            let g = self.g;
+            let (g, g_share) = (self.g, self.g_share);
             self.g += opt.cost + fixed;
+            self.g_share += opt.share;
             self.run();
             self.g = g;
+            self.g_share = g_share;
             self.assign[star] = None;
             *self.uses.get_mut(&opt.robot).expect("used") -= 1;
             for v in newly {
@@ -484,14 +579,23 @@ impl<'m> Dfs<'m> {
             .vars
             .iter()
             .zip(&self.bind)
-            .map(|(v, l)| (v.clone(), self.o.m.fleet.locs[l.expect("bound") as usize].clone()))
+            .map(|(v, l)| {
+                (
+                    v.clone(),
+                    self.o.m.fleet.locs[l.expect("bound") as usize].clone(),
+                )
+            })
             .collect();
         let cost = self.o.price(&assign, &est, &binding);
         if cost.total >= self.best {
             return;
         }
         for (j, &r) in assign.iter().enumerate() {
-            let values: Vec<u32> = self.p.rrs[j].vars.iter().map(|&v| self.bind[v].expect("bound")).collect();
+            let values: Vec<u32> = self.p.rrs[j]
+                .vars
+                .iter()
+                .map(|&v| self.bind[v].expect("bound"))
+                .collect();
             if self.o.check(r, j as u32, &values).is_err() {
                 return;
             }
@@ -516,21 +620,36 @@ pub fn search(m: &Matcher<'_>, tr: &TaskRequirement, opts: &SearchOptions) -> Se
             stopped_at_cap: false,
         };
     }
-    let cheap_lb: Vec<f64> = rrs
-        .iter()
-        .enumerate()
-        .map(|(j, prr)| {
-            prr.feasible
-                .iter()
-                .map(|f| {
-                    let r = f.robot as usize;
-                    let lb = m.estimator.lower_bound(&m.fleet.robots[r], j, &tr.requirements()[j]);
-                    let lb = if lb.is_finite() && lb > 0.0 { lb } else { 0.0 };
-                    m.fleet.values[r].static_total() * lb
-                })
-                .fold(f64::INFINITY, f64::min)
+    // How many requirements each robot could serve: its fixed charge is split over them.
+    let fleet = m.fleet;
+    let mut serves = vec![0u32; fleet.robots.len()];
+    for prr in rrs {
+        for f in &prr.feasible {
+            serves[f.robot as usize] += 1;
+        }
+    }
+    let share: Vec<f64> = (0..fleet.robots.len())
+        .map(|r| match serves[r] {
+            0 => 0.0,
+            k => fleet.values[r].static_total() * fleet.robots[r].queued_work_s / k as f64,
         })
         .collect();
+    let (mut cheap_cost, mut cheap_share) = (Vec::new(), Vec::new());
+    for (j, prr) in rrs.iter().enumerate() {
+        let (mut c, mut s) = (f64::INFINITY, f64::INFINITY);
+        for f in &prr.feasible {
+            let r = f.robot as usize;
+            let lb = m
+                .estimator
+                .lower_bound(&fleet.robots[r], j, &tr.requirements()[j]);
+            let lb = if lb.is_finite() && lb > 0.0 { lb } else { 0.0 };
+            let cost = fleet.values[r].static_total() * lb;
+            c = c.min(cost);
+            s = s.min(cost + share[r]);
+        }
+        cheap_cost.push(c);
+        cheap_share.push(s);
+    }
     let mut dfs = Dfs {
         p: &p,
         o,
@@ -538,11 +657,14 @@ pub fn search(m: &Matcher<'_>, tr: &TaskRequirement, opts: &SearchOptions) -> Se
         assign: vec![None; rrs.len()],
         uses: HashMap::new(),
         g: 0.0,
+        g_share: 0.0,
         best: opts.upper_bound,
         best_candidate: None,
         lists: HashMap::new(),
         counts: HashMap::new(),
-        cheap_lb,
+        share,
+        cheap_cost,
+        cheap_share,
     };
     dfs.run();
     SearchOutcome {
@@ -558,7 +680,11 @@ pub fn search(m: &Matcher<'_>, tr: &TaskRequirement, opts: &SearchOptions) -> Se
 /// The reference: every binding of every variable (its domain, or every location) × every
 /// assignment of a relevant robot to every robot requirement, each tested with Definition 6
 /// per requirement (= Definition 9 for the collection), estimated, checked and priced.
-pub fn exhaustive(m: &Matcher<'_>, tr: &TaskRequirement, opts: &ExhaustiveOptions) -> SearchOutcome {
+pub fn exhaustive(
+    m: &Matcher<'_>,
+    tr: &TaskRequirement,
+    opts: &ExhaustiveOptions,
+) -> SearchOutcome {
     exhaustive_bounded(m, tr, opts, f64::INFINITY, opts.max_combinations)
 }
 
@@ -577,7 +703,10 @@ fn exhaustive_bounded(
     let choices: Vec<Vec<u32>> = vars
         .iter()
         .map(|v| match m.domains.get(v) {
-            Some(d) => d.iter().filter_map(|l| fleet.loc_ix.get(l).copied()).collect(),
+            Some(d) => d
+                .iter()
+                .filter_map(|l| fleet.loc_ix.get(l).copied())
+                .collect(),
             None => (0..fleet.locs.len() as u32).collect(),
         })
         .collect();
@@ -599,7 +728,8 @@ fn exhaustive_bounded(
         loop {
             o.stats.combinations += 1;
             if max_combinations.is_some_and(|cap| o.stats.combinations > cap)
-                || (o.stats.combinations % 4096 == 0 && opts.time_limit.is_some_and(|t| start.elapsed() > t))
+                || (o.stats.combinations % 4096 == 0
+                    && opts.time_limit.is_some_and(|t| start.elapsed() > t))
             {
                 o.stats.combinations -= 1;
                 stopped = true;
@@ -607,18 +737,25 @@ fn exhaustive_bounded(
             }
             let assign: Vec<u32> = aidx.iter().map(|&i| relevant[i]).collect();
             let ok = (0..n).all(|j| {
-                let s = skillset_satisfies(&fleet.robots[assign[j] as usize].skillset, &tr.requirements()[j], &binding);
+                let s = skillset_satisfies(
+                    &fleet.robots[assign[j] as usize].skillset,
+                    &tr.requirements()[j],
+                    &binding,
+                );
                 any_satisfying[j] |= s;
                 s
             });
             if ok {
                 o.stats.satisfying += 1;
-                let values: Vec<Vec<u32>> =
-                    (0..n).map(|j| o.rr_vars[j].iter().map(|&v| bvals[v]).collect()).collect();
-                let est: Result<Vec<f64>, String> =
-                    (0..n).map(|j| o.estimate(assign[j], j as u32, &values[j])).collect();
+                let values: Vec<Vec<u32>> = (0..n)
+                    .map(|j| o.rr_vars[j].iter().map(|&v| bvals[v]).collect())
+                    .collect();
+                let est: Result<Vec<f64>, String> = (0..n)
+                    .map(|j| o.estimate(assign[j], j as u32, &values[j]))
+                    .collect();
                 if let Ok(est) = est {
-                    let checks_pass = (0..n).all(|j| o.check(assign[j], j as u32, &values[j]).is_ok());
+                    let checks_pass =
+                        (0..n).all(|j| o.check(assign[j], j as u32, &values[j]).is_ok());
                     if checks_pass {
                         let cost = o.price(&assign, &est, &binding);
                         if cost.total < best {
@@ -660,7 +797,12 @@ fn exhaustive_bounded(
     } else {
         (0..n)
             .filter(|&j| !any_satisfying[j])
-            .map(|j| format!("robot requirement #{j} {}: no in-service robot offers it", describe(&tr.requirements()[j])))
+            .map(|j| {
+                format!(
+                    "robot requirement #{j} {}: no in-service robot offers it",
+                    describe(&tr.requirements()[j])
+                )
+            })
             .collect()
     };
     SearchOutcome {
@@ -714,11 +856,28 @@ fn summarize(label: &str, out: &SearchOutcome) -> AlternativeSummary {
 
 /// The cheapest candidate over all alternatives; each alternative is searched only for
 /// candidates cheaper than the best so far (the bound is shared). Ties keep the earlier.
-pub fn search_alternatives(m: &Matcher<'_>, alternatives: &[Alternative], opts: &SearchOptions) -> AlternativesOutcome {
+pub fn search_alternatives(
+    m: &Matcher<'_>,
+    alternatives: &[Alternative],
+    opts: &SearchOptions,
+) -> AlternativesOutcome {
     let mut bound = opts.upper_bound;
-    let mut out = AlternativesOutcome { best_label: None, best: None, per_alternative: vec![], stats: SearchStats::default(), stopped_at_cap: false };
+    let mut out = AlternativesOutcome {
+        best_label: None,
+        best: None,
+        per_alternative: vec![],
+        stats: SearchStats::default(),
+        stopped_at_cap: false,
+    };
     for alt in alternatives {
-        let r = search(m, &alt.requirement, &SearchOptions { upper_bound: bound, ..opts.clone() });
+        let r = search(
+            m,
+            &alt.requirement,
+            &SearchOptions {
+                upper_bound: bound,
+                ..opts.clone()
+            },
+        );
         out.stats.add(&r.stats);
         out.per_alternative.push(summarize(&alt.label, &r));
         if let Some(c) = r.best {
@@ -732,18 +891,33 @@ pub fn search_alternatives(m: &Matcher<'_>, alternatives: &[Alternative], opts: 
 
 /// The reference over alternatives: each enumerated exhaustively; `max_combinations` is
 /// the budget for all of them together.
-pub fn exhaustive_alternatives(m: &Matcher<'_>, alternatives: &[Alternative], opts: &ExhaustiveOptions) -> AlternativesOutcome {
-    let mut out = AlternativesOutcome { best_label: None, best: None, per_alternative: vec![], stats: SearchStats::default(), stopped_at_cap: false };
+pub fn exhaustive_alternatives(
+    m: &Matcher<'_>,
+    alternatives: &[Alternative],
+    opts: &ExhaustiveOptions,
+) -> AlternativesOutcome {
+    let mut out = AlternativesOutcome {
+        best_label: None,
+        best: None,
+        per_alternative: vec![],
+        stats: SearchStats::default(),
+        stopped_at_cap: false,
+    };
     let mut bound = f64::INFINITY;
     let started = Instant::now();
     for alt in alternatives {
-        let left = opts.max_combinations.map(|c| c.saturating_sub(out.stats.combinations));
+        let left = opts
+            .max_combinations
+            .map(|c| c.saturating_sub(out.stats.combinations));
         let time_left = opts.time_limit.map(|t| t.saturating_sub(started.elapsed()));
         if left == Some(0) || time_left == Some(Duration::ZERO) {
             out.stopped_at_cap = true;
             break;
         }
-        let o = ExhaustiveOptions { time_limit: time_left, ..opts.clone() };
+        let o = ExhaustiveOptions {
+            time_limit: time_left,
+            ..opts.clone()
+        };
         let r = exhaustive_bounded(m, &alt.requirement, &o, bound, left);
         out.stats.add(&r.stats);
         out.stopped_at_cap |= r.stopped_at_cap;

@@ -37,11 +37,17 @@ pub struct SegmentGrouping {
 /// `2^(k-1)` groupings for `k` non-empty segments, finest split first. Non-consecutive
 /// segments done by one robot are not listed: Definition 9's reuse expresses them.
 /// Returns nothing when there are more than `max_segments` segments (the count explodes).
-pub fn segment_groupings(segments: &[Vec<SimpleRequirement>], max_segments: usize) -> Vec<SegmentGrouping> {
+pub fn segment_groupings(
+    segments: &[Vec<SimpleRequirement>],
+    max_segments: usize,
+) -> Vec<SegmentGrouping> {
     let parts: Vec<RobotRequirement> = task_requirement(segments).0;
     let k = parts.len();
     if k == 0 {
-        return vec![SegmentGrouping { groups: vec![], requirement: TaskRequirement::default() }];
+        return vec![SegmentGrouping {
+            groups: vec![],
+            requirement: TaskRequirement::default(),
+        }];
     }
     if k > max_segments || k > 20 {
         return vec![];
@@ -64,10 +70,16 @@ pub fn segment_groupings(segments: &[Vec<SimpleRequirement>], max_segments: usiz
             let requirement = TaskRequirement(
                 groups
                     .iter()
-                    .map(|g| g.iter().fold(RobotRequirement::new(), |acc, &i| acc.merged(&parts[i])))
+                    .map(|g| {
+                        g.iter()
+                            .fold(RobotRequirement::new(), |acc, &i| acc.merged(&parts[i]))
+                    })
                     .collect(),
             );
-            SegmentGrouping { groups, requirement }
+            SegmentGrouping {
+                groups,
+                requirement,
+            }
         })
         .collect()
 }

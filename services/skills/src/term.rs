@@ -101,9 +101,19 @@ mod tests {
 
     #[test]
     fn text_form_round_trips_and_rejects_empty() {
-        let terms: Vec<LocationTerm> = serde_json::from_str(r#"["storage", "$location_B"]"#).unwrap();
-        assert_eq!(terms, vec![LocationTerm::loc("storage"), LocationTerm::var("location_B")]);
-        assert_eq!(serde_json::to_string(&terms).unwrap(), r#"["storage","$location_B"]"#);
+        let terms: Vec<LocationTerm> =
+            serde_json::from_str(r#"["storage", "$location_B"]"#).unwrap();
+        assert_eq!(
+            terms,
+            vec![
+                LocationTerm::loc("storage"),
+                LocationTerm::var("location_B")
+            ]
+        );
+        assert_eq!(
+            serde_json::to_string(&terms).unwrap(),
+            r#"["storage","$location_B"]"#
+        );
         assert!(serde_json::from_str::<LocationTerm>(r#""$""#).is_err());
         assert!(serde_json::from_str::<LocationTerm>(r#""""#).is_err());
     }
@@ -111,7 +121,10 @@ mod tests {
     #[test]
     fn resolve_uses_binding_only_for_variables() {
         let b: Binding = [("location_B".to_string(), "kuka_cell".to_string())].into();
-        assert_eq!(LocationTerm::var("location_B").resolve(&b), Some("kuka_cell"));
+        assert_eq!(
+            LocationTerm::var("location_B").resolve(&b),
+            Some("kuka_cell")
+        );
         assert_eq!(LocationTerm::var("other").resolve(&b), None);
         assert_eq!(LocationTerm::loc("storage").resolve(&b), Some("storage"));
     }

@@ -14,7 +14,10 @@ fn fixture(b_location: &str) -> (Vec<Robot>, CostModel, TaskRequirement) {
     let mut a = Robot::new("a", sset(&[("grab", &["x"]), ("move", &["x", "y"])]), "x");
     a.queued_work_s = 10.0;
     let b = Robot::new("b", sset(&[("grab", &["y"])]), b_location);
-    let model = CostModel { usage: [("grab".to_string(), 4.0), ("move".to_string(), 2.0)].into(), ..Default::default() };
+    let model = CostModel {
+        usage: [("grab".to_string(), 4.0), ("move".to_string(), 2.0)].into(),
+        ..Default::default()
+    };
     let at = |l: &str| aggregate(&[SimpleRequirement::at("grab", LocationTerm::loc(l))]);
     (vec![a, b], model, TaskRequirement(vec![at("x"), at("y")]))
 }
@@ -36,7 +39,12 @@ fn breakdown_multiplies_runtime_with_value_and_sums() {
     let (robots, model, tr) = fixture("y");
     let fleet = Fleet::new(&robots, &model).unwrap();
     let est = PerActionEstimator::uniform(5.0);
-    let m = Matcher { fleet: &fleet, estimator: &est, check: &accept_all, domains: &Domains::new() };
+    let m = Matcher {
+        fleet: &fleet,
+        estimator: &est,
+        check: &accept_all,
+        domains: &Domains::new(),
+    };
     let c = search(&m, &tr, &SearchOptions::default()).best.unwrap();
     assert_eq!(c.assignment, vec!["a".to_string(), "b".to_string()]);
     let a = &c.cost.robots[0];
@@ -53,7 +61,12 @@ fn a_robot_away_from_its_places_costs_the_location_weight_more() {
     let (robots, model, tr) = fixture("z");
     let fleet = Fleet::new(&robots, &model).unwrap();
     let est = PerActionEstimator::uniform(5.0);
-    let m = Matcher { fleet: &fleet, estimator: &est, check: &accept_all, domains: &Domains::new() };
+    let m = Matcher {
+        fleet: &fleet,
+        estimator: &est,
+        check: &accept_all,
+        domains: &Domains::new(),
+    };
     let c = search(&m, &tr, &SearchOptions::default()).best.unwrap();
     let b = &c.cost.robots[1];
     assert!((b.value.location - 0.05).abs() < 1e-12);
@@ -71,7 +84,12 @@ fn queued_work_can_make_reuse_cheaper() {
     let at = |l: &str| aggregate(&[SimpleRequirement::at("grab", LocationTerm::loc(l))]);
     let tr = TaskRequirement(vec![at("x"), at("y")]);
     let est = PerActionEstimator::uniform(5.0);
-    let m = Matcher { fleet: &fleet, estimator: &est, check: &accept_all, domains: &Domains::new() };
+    let m = Matcher {
+        fleet: &fleet,
+        estimator: &est,
+        check: &accept_all,
+        domains: &Domains::new(),
+    };
     let c = search(&m, &tr, &SearchOptions::default()).best.unwrap();
     assert_eq!(c.assignment, vec!["a".to_string(), "a".to_string()]);
     assert_eq!(c.cost.robots.len(), 1);
@@ -84,7 +102,10 @@ fn weights_deserialize_with_defaults_and_are_validated() {
     let w: CostWeights = serde_yaml::from_str("unique: 2.5").unwrap();
     assert_eq!(w.unique, 2.5);
     assert_eq!(w.base, CostWeights::default().base);
-    assert!(serde_yaml::from_str::<CostWeights>("uniq: 1").is_err(), "unknown fields are typos");
+    assert!(
+        serde_yaml::from_str::<CostWeights>("uniq: 1").is_err(),
+        "unknown fields are typos"
+    );
     let m: CostModel = serde_yaml::from_str("weights: {location: -1}").unwrap();
     let err = m.validate().unwrap_err().to_string();
     assert!(err.contains("location") && err.contains("-1"), "{err}");
@@ -104,23 +125,38 @@ fn an_invalid_estimate_rejects_the_robot_not_the_search() {
     let (robots, model, tr) = fixture("y");
     let fleet = Fleet::new(&robots, &model).unwrap();
     let est = |q: &Query<'_>| if q.robot.id == "b" { f64::NAN } else { 1.0 };
-    let m = Matcher { fleet: &fleet, estimator: &est, check: &accept_all, domains: &Domains::new() };
+    let m = Matcher {
+        fleet: &fleet,
+        estimator: &est,
+        check: &accept_all,
+        domains: &Domains::new(),
+    };
     let out = search(&m, &tr, &SearchOptions::default());
     assert!(out.best.is_none(), "only b can grab at y");
-    assert!(out.rejected.iter().any(|r| r.robot == "b" && r.reason.contains("NaN")));
+    assert!(out
+        .rejected
+        .iter()
+        .any(|r| r.robot == "b" && r.reason.contains("NaN")));
 }
 
 #[test]
 fn robots_yaml_errors_name_the_robot_and_field() {
     let bad = "robots:\n  - {id: r1, location: a, skillset: {grab: [a]}}\n  - {id: r1, location: b, skillset: {}}\n";
     let e = robots_from_yaml("f.yaml", bad).unwrap_err().to_string();
-    assert!(e.contains("f.yaml") && e.contains("#1") && e.contains("`id`") && e.contains("duplicate"), "{e}");
+    assert!(
+        e.contains("f.yaml") && e.contains("#1") && e.contains("`id`") && e.contains("duplicate"),
+        "{e}"
+    );
     let bad = "robots:\n  - {id: r1, location: a, skillset: {grab: []}}\n";
     let e = robots_from_yaml("f.yaml", bad).unwrap_err().to_string();
     assert!(e.contains("skillset.grab"), "{e}");
     let bad = "robots:\n  - {id: r1, location: a, skilset: {}}\n";
     let e = robots_from_yaml("f.yaml", bad).unwrap_err().to_string();
     assert!(e.contains("line 2"), "{e}");
-    let ok = robots_from_yaml("f.yaml", "robots:\n  - {id: r1, location: a, skillset: {move: [a]}, queued_work_s: 3}\n").unwrap();
+    let ok = robots_from_yaml(
+        "f.yaml",
+        "robots:\n  - {id: r1, location: a, skillset: {move: [a]}, queued_work_s: 3}\n",
+    )
+    .unwrap();
     assert!(ok[0].mobile && ok[0].in_service && ok[0].queued_work_s == 3.0);
 }

@@ -23,7 +23,8 @@ fn factory(rng: &mut XorShift) -> (Vec<Robot>, Vec<String>) {
             let mut s = SkillSet::new();
             for c in CAPS {
                 if rng.chance(0.45) {
-                    let ls: Vec<String> = locs.iter().filter(|_| rng.chance(0.6)).cloned().collect();
+                    let ls: Vec<String> =
+                        locs.iter().filter(|_| rng.chance(0.6)).cloned().collect();
                     if !ls.is_empty() {
                         s.add(c, ls);
                     }
@@ -31,7 +32,11 @@ fn factory(rng: &mut XorShift) -> (Vec<Robot>, Vec<String>) {
             }
             let mut r = Robot::new(format!("r{i}"), s, locs[rng.below(nl)].clone());
             r.in_service = rng.chance(0.9);
-            r.queued_work_s = if rng.chance(0.5) { (rng.below(100)) as f64 } else { 0.0 };
+            r.queued_work_s = if rng.chance(0.5) {
+                (rng.below(100)) as f64
+            } else {
+                0.0
+            };
             r
         })
         .collect();
@@ -77,7 +82,9 @@ fn check(q: &Query<'_>) -> Result<(), String> {
 fn same(a: &SearchOutcome, b: &SearchOutcome) -> bool {
     match (&a.best, &b.best) {
         (None, None) => true,
-        (Some(x), Some(y)) => (x.cost.total - y.cost.total).abs() <= 1e-9 * x.cost.total.abs().max(1.0),
+        (Some(x), Some(y)) => {
+            (x.cost.total - y.cost.total).abs() <= 1e-9 * x.cost.total.abs().max(1.0)
+        }
         _ => false,
     }
 }
@@ -92,18 +99,35 @@ fn default_search_equals_exhaustive_on_random_factories() {
         let tr = requirement(&mut rng, &locs);
         let mut domains = Domains::new();
         if rng.chance(0.3) {
-            domains.insert("X".into(), locs.iter().filter(|_| rng.chance(0.5)).cloned().collect());
+            domains.insert(
+                "X".into(),
+                locs.iter().filter(|_| rng.chance(0.5)).cloned().collect(),
+            );
         }
         let model = CostModel {
-            usage: [("grab".to_string(), rng.below(10) as f64), ("move".to_string(), 3.0)].into(),
+            usage: [
+                ("grab".to_string(), rng.below(10) as f64),
+                ("move".to_string(), 3.0),
+            ]
+            .into(),
             ..Default::default()
         };
         let fleet = Fleet::new(&robots, &model).unwrap();
-        let m = Matcher { fleet: &fleet, estimator: &estimate, check: &check, domains: &domains };
+        let m = Matcher {
+            fleet: &fleet,
+            estimator: &estimate,
+            check: &check,
+            domains: &domains,
+        };
         let fast = search(&m, &tr, &SearchOptions::default());
         let slow = exhaustive(&m, &tr, &ExhaustiveOptions::default());
         assert!(!slow.stopped_at_cap);
-        assert!(same(&fast, &slow), "seed {seed}: {:?} vs {:?}\n{tr:?}", fast.best, slow.best);
+        assert!(
+            same(&fast, &slow),
+            "seed {seed}: {:?} vs {:?}\n{tr:?}",
+            fast.best,
+            slow.best
+        );
         if let Some(c) = &fast.best {
             found += 1;
             // The winner satisfies Definition 9 under its binding with its own robots.
@@ -115,7 +139,10 @@ fn default_search_equals_exhaustive_on_random_factories() {
             for (j, rr) in tr.requirements().iter().enumerate() {
                 assert!(skillset_satisfies(sets[j], rr, &c.binding), "seed {seed}");
             }
-            assert!(c.assignment.iter().all(|id| robots.iter().any(|r| &r.id == id && r.in_service)));
+            assert!(c
+                .assignment
+                .iter()
+                .all(|id| robots.iter().any(|r| &r.id == id && r.in_service)));
         }
         rejected += (fast.stats.rejections > 0) as usize;
     }
@@ -130,18 +157,34 @@ fn alternatives_share_the_bound_and_find_the_overall_optimum() {
         let mut rng = XorShift::new(seed);
         let (robots, locs) = factory(&mut rng);
         let alts: Vec<Alternative> = (0..3)
-            .map(|k| Alternative { label: format!("alt{k}"), requirement: requirement(&mut rng, &locs) })
+            .map(|k| Alternative {
+                label: format!("alt{k}"),
+                requirement: requirement(&mut rng, &locs),
+            })
             .collect();
         let fleet = Fleet::new(&robots, &CostModel::default()).unwrap();
         let est = PerActionEstimator::uniform(7.0);
-        let m = Matcher { fleet: &fleet, estimator: &est, check: &check, domains: &Domains::new() };
+        let m = Matcher {
+            fleet: &fleet,
+            estimator: &est,
+            check: &check,
+            domains: &Domains::new(),
+        };
         let fast = search_alternatives(&m, &alts, &SearchOptions::default());
         let slow = exhaustive_alternatives(&m, &alts, &ExhaustiveOptions::default());
         let independent: Vec<Option<f64>> = alts
             .iter()
-            .map(|a| search(&m, &a.requirement, &SearchOptions::default()).best.map(|c| c.cost.total))
+            .map(|a| {
+                search(&m, &a.requirement, &SearchOptions::default())
+                    .best
+                    .map(|c| c.cost.total)
+            })
             .collect();
-        let min = independent.iter().flatten().cloned().fold(f64::INFINITY, f64::min);
+        let min = independent
+            .iter()
+            .flatten()
+            .cloned()
+            .fold(f64::INFINITY, f64::min);
         match (&fast.best, &slow.best) {
             (None, None) => assert!(min.is_infinite()),
             (Some(f), Some(s)) => {

@@ -6,7 +6,10 @@ use skillmesh_skills::*;
 use std::collections::BTreeSet;
 
 fn skill(c: &str, ls: &[&str]) -> Skill {
-    Skill { capability: c.into(), locations: ls.iter().map(|l| l.to_string()).collect() }
+    Skill {
+        capability: c.into(),
+        locations: ls.iter().map(|l| l.to_string()).collect(),
+    }
 }
 
 fn sr(c: &str, ls: &[&str]) -> SimpleRequirement {
@@ -30,7 +33,11 @@ fn definition_4_table_of_section_4_2_2() {
         skill("move", &["location1", "location2", "location3"]),
         skill("move", &["location1", "location3"]),
     ];
-    let r = [sr("grab", &["location1"]), sr("grab", &["location2"]), sr("move", &["location1", "location2"])];
+    let r = [
+        sr("grab", &["location1"]),
+        sr("grab", &["location2"]),
+        sr("move", &["location1", "location2"]),
+    ];
     // The thesis's table: rows r1..r3, columns s1..s5.
     let expected = [
         [true, true, false, false, false],
@@ -39,7 +46,13 @@ fn definition_4_table_of_section_4_2_2() {
     ];
     for (i, ri) in r.iter().enumerate() {
         for (k, sk) in s.iter().enumerate() {
-            assert_eq!(skill_satisfies(sk, ri, &Binding::new()), expected[i][k], "r{} / s{}", i + 1, k + 1);
+            assert_eq!(
+                skill_satisfies(sk, ri, &Binding::new()),
+                expected[i][k],
+                "r{} / s{}",
+                i + 1,
+                k + 1
+            );
         }
     }
 }
@@ -48,7 +61,10 @@ fn definition_4_table_of_section_4_2_2() {
 fn definition_4_with_variables_needs_a_binding() {
     let s = skill("grab", &["storage", "workbench"]);
     let r = sr("grab", &["storage", "$B"]);
-    assert!(!skill_satisfies(&s, &r, &Binding::new()), "unbound variable");
+    assert!(
+        !skill_satisfies(&s, &r, &Binding::new()),
+        "unbound variable"
+    );
     let b: Binding = [("B".to_string(), "workbench".to_string())].into();
     assert!(skill_satisfies(&s, &r, &b));
     let b: Binding = [("B".to_string(), "shipping".to_string())].into();
@@ -60,13 +76,24 @@ fn algorithm_1_reproduces_every_thesis_example() {
     let cases = thesis_cases();
     assert!(cases.len() >= 14);
     for c in cases {
-        assert_eq!(task_requirement(&c.segments), c.expected, "{} ({})", c.name, c.source);
+        assert_eq!(
+            task_requirement(&c.segments),
+            c.expected,
+            "{} ({})",
+            c.name,
+            c.source
+        );
     }
 }
 
 #[test]
 fn algorithm_1_merges_capabilities_and_keeps_definition_5() {
-    let rr = aggregate(&[sr("grab", &["a"]), sr("move", &["a"]), sr("grab", &["b"]), sr("grab", &["a"])]);
+    let rr = aggregate(&[
+        sr("grab", &["a"]),
+        sr("move", &["a"]),
+        sr("grab", &["b"]),
+        sr("grab", &["a"]),
+    ]);
     assert_eq!(rr.len(), 2);
     assert_eq!(rr.locations("grab").unwrap().len(), 2);
     assert_eq!(aggregate(&[]), RobotRequirement::new());
@@ -82,10 +109,18 @@ fn definition_6_skillsets_of_figure_44_against_figure_45() {
     ]);
     let paintrobo = sset(&[("paint", &["location1"]), ("grab", &["location1"])]);
     let rr = &case("fig45_move_object_one_robot").expected.0[0];
-    let b: Binding = [("green".into(), "location1".into()), ("purple".into(), "location3".into())].into();
+    let b: Binding = [
+        ("green".into(), "location1".into()),
+        ("purple".into(), "location3".into()),
+    ]
+    .into();
     assert!(skillset_satisfies(&mobipick, rr, &b));
     assert!(!skillset_satisfies(&paintrobo, rr, &b), "no store, no move");
-    let far: Binding = [("green".into(), "location1".into()), ("purple".into(), "location4".into())].into();
+    let far: Binding = [
+        ("green".into(), "location1".into()),
+        ("purple".into(), "location4".into()),
+    ]
+    .into();
     assert!(!skillset_satisfies(&mobipick, rr, &far));
 }
 
@@ -105,12 +140,20 @@ fn definition_9_figure_46_needs_a_painter_and_one_binding() {
     ]
     .into();
     assert!(collection_satisfies(&[&mobipick, &paintrobo], &tr, &b));
-    assert!(!collection_satisfies(&[&mobipick], &tr, &b), "nobody paints");
+    assert!(
+        !collection_satisfies(&[&mobipick], &tr, &b),
+        "nobody paints"
+    );
     // Bindings: purple must be location1 (only painter); green and blue anywhere MobiPick goes.
     let all = satisfying_bindings(&[&mobipick, &paintrobo], &tr, &Domains::new(), 1000);
     assert_eq!(all.len(), 9);
     assert!(all.iter().all(|b| b["purple"] == "location1"));
-    let restricted = satisfying_bindings(&[&mobipick, &paintrobo], &tr, &dom(&[("blue", &["location3"])]), 1000);
+    let restricted = satisfying_bindings(
+        &[&mobipick, &paintrobo],
+        &tr,
+        &dom(&[("blue", &["location3"])]),
+        1000,
+    );
     assert_eq!(restricted.len(), 3);
 }
 
@@ -119,7 +162,10 @@ fn one_binding_for_the_whole_task_requirement() {
     // Each requirement alone is satisfiable, but B would have to be two places at once.
     let a = sset(&[("grab", &["x"])]);
     let b = sset(&[("inspect", &["y"])]);
-    let tr = TaskRequirement(vec![aggregate(&[sr("grab", &["$B"])]), aggregate(&[sr("inspect", &["$B"])])]);
+    let tr = TaskRequirement(vec![
+        aggregate(&[sr("grab", &["$B"])]),
+        aggregate(&[sr("inspect", &["$B"])]),
+    ]);
     assert!(satisfying_bindings(&[&a, &b], &tr, &Domains::new(), 10).is_empty());
     let c = sset(&[("inspect", &["x"])]);
     let found = satisfying_bindings(&[&a, &b, &c], &tr, &Domains::new(), 10);
@@ -137,21 +183,57 @@ fn figure_57_selector_paths_are_alternatives() {
     let red = task_requirement(&case("fig57_selector_red").segments);
     let green = task_requirement(&case("fig57_selector_green").segments);
     let robots = vec![
-        Robot::new("ab", sset(&[("SkillA", &["bench"]), ("SkillB", &["bench"])]), "bench"),
+        Robot::new(
+            "ab",
+            sset(&[("SkillA", &["bench"]), ("SkillB", &["bench"])]),
+            "bench",
+        ),
         Robot::new("a_only", sset(&[("SkillA", &["bench"])]), "bench"),
-        Robot::new("c", sset(&[("SkillC", &["bench"]), ("SkillD", &["bench"]), ("SkillE", &["bench"])]), "bench"),
+        Robot::new(
+            "c",
+            sset(&[
+                ("SkillC", &["bench"]),
+                ("SkillD", &["bench"]),
+                ("SkillE", &["bench"]),
+            ]),
+            "bench",
+        ),
     ];
     let fleet = Fleet::new(&robots, &CostModel::default()).unwrap();
-    let red_c = candidate_collections(&candidate_assignments(&fleet, &red, &Domains::new(), None, 100).assignments);
-    let green_c = candidate_collections(&candidate_assignments(&fleet, &green, &Domains::new(), None, 100).assignments);
-    assert_eq!(red_c.iter().map(|c| ids(&c.collection)).collect::<Vec<_>>(), vec![vec!["ab"]]);
-    assert_eq!(green_c.iter().map(|c| ids(&c.collection)).collect::<Vec<_>>(), vec![vec!["c"]]);
+    let red_c = candidate_collections(
+        &candidate_assignments(&fleet, &red, &Domains::new(), None, 100).assignments,
+    );
+    let green_c = candidate_collections(
+        &candidate_assignments(&fleet, &green, &Domains::new(), None, 100).assignments,
+    );
+    assert_eq!(
+        red_c.iter().map(|c| ids(&c.collection)).collect::<Vec<_>>(),
+        vec![vec!["ab"]]
+    );
+    assert_eq!(
+        green_c
+            .iter()
+            .map(|c| ids(&c.collection))
+            .collect::<Vec<_>>(),
+        vec![vec!["c"]]
+    );
     // Same runtime per action; the two-skill robot is cheaper than the three-skill one.
     let est = PerActionEstimator::uniform(10.0);
-    let m = Matcher { fleet: &fleet, estimator: &est, check: &accept_all, domains: &Domains::new() };
+    let m = Matcher {
+        fleet: &fleet,
+        estimator: &est,
+        check: &accept_all,
+        domains: &Domains::new(),
+    };
     let alts = vec![
-        Alternative { label: "red".into(), requirement: red },
-        Alternative { label: "green".into(), requirement: green },
+        Alternative {
+            label: "red".into(),
+            requirement: red,
+        },
+        Alternative {
+            label: "green".into(),
+            requirement: green,
+        },
     ];
     let out = search_alternatives(&m, &alts, &SearchOptions::default());
     let ab = fleet.value(0).total * 20.0;
@@ -165,13 +247,24 @@ fn figure_57_selector_paths_are_alternatives() {
 fn figure_67_paths_match_the_robots_that_can_do_them() {
     let engraver = Robot::new(
         "engraver",
-        sset(&[("engrave", &["Location1", "Location2"]), ("move", &["Location1", "Location2", "Storage"])]),
+        sset(&[
+            ("engrave", &["Location1", "Location2"]),
+            ("move", &["Location1", "Location2", "Storage"]),
+        ]),
         "Storage",
     );
-    let painter = Robot::new("painter", sset(&[("paint", &["Location1"]), ("move", &["Storage"])]), "Storage");
+    let painter = Robot::new(
+        "painter",
+        sset(&[("paint", &["Location1"]), ("move", &["Storage"])]),
+        "Storage",
+    );
     let robots = vec![engraver, painter];
     let fleet = Fleet::new(&robots, &CostModel::default()).unwrap();
-    for (path, who) in [("fig67_red_path", "engraver"), ("fig67_green_path", "painter"), ("fig67_purple_path", "engraver")] {
+    for (path, who) in [
+        ("fig67_red_path", "engraver"),
+        ("fig67_green_path", "painter"),
+        ("fig67_purple_path", "engraver"),
+    ] {
         let tr = task_requirement(&case(path).segments);
         let e = candidate_assignments(&fleet, &tr, &Domains::new(), None, 10);
         assert_eq!(e.assignments.len(), 1, "{path}");
@@ -198,16 +291,25 @@ fn merging_at_a_turnover_never_changes_satisfaction() {
         let mut set = SkillSet::new();
         for c in caps {
             if rng.chance(0.8) {
-                set.add(c, locs.iter().filter(|_| rng.chance(0.7)).map(|l| l.to_string()));
+                set.add(
+                    c,
+                    locs.iter()
+                        .filter(|_| rng.chance(0.7))
+                        .map(|l| l.to_string()),
+                );
             }
         }
         let b: Binding = [("X".to_string(), locs[rng.below(4)].to_string())].into();
         let merged = aggregate(&[s1.clone(), s2.clone()].concat());
-        let separately = skillset_satisfies(&set, &aggregate(&s1), &b) && skillset_satisfies(&set, &aggregate(&s2), &b);
+        let separately = skillset_satisfies(&set, &aggregate(&s1), &b)
+            && skillset_satisfies(&set, &aggregate(&s2), &b);
         assert_eq!(skillset_satisfies(&set, &merged, &b), separately);
         both += separately as usize;
     }
-    assert!(both > 20 && both < 380, "the sample must exercise both outcomes, got {both}");
+    assert!(
+        both > 20 && both < 380,
+        "the sample must exercise both outcomes, got {both}"
+    );
 }
 
 #[test]
@@ -218,7 +320,12 @@ fn segment_groupings_list_every_merge_at_turnovers() {
     assert_eq!(g[0].groups, vec![vec![0], vec![1], vec![2]]);
     assert_eq!(g[0].requirement, c.expected);
     let all_in_one = g.iter().find(|x| x.groups.len() == 1).unwrap();
-    assert_eq!(all_in_one.requirement.0[0].capabilities().collect::<BTreeSet<_>>(), ["grab", "inspect", "move", "store"].into());
+    assert_eq!(
+        all_in_one.requirement.0[0]
+            .capabilities()
+            .collect::<BTreeSet<_>>(),
+        ["grab", "inspect", "move", "store"].into()
+    );
     assert!(segment_groupings(&c.segments, 2).is_empty(), "over the cap");
 }
 

@@ -7,7 +7,9 @@ use crate::run::{NodeStatus, Run};
 use std::fmt::Write;
 
 fn esc(s: &str) -> String {
-    s.replace('\\', "\\\\").replace('"', "\\\"").replace('\n', "\\n")
+    s.replace('\\', "\\\\")
+        .replace('"', "\\\"")
+        .replace('\n', "\\n")
 }
 
 /// Shape and fill colour per node type.
@@ -43,12 +45,23 @@ fn status_fill(s: NodeStatus) -> &'static str {
 fn label(n: &Node) -> String {
     let detail = match &n.kind {
         Kind::Robot(r) => format!("{} @ {}", r.skill, r.location),
-        Kind::Say { text, .. } => text.get("en").or_else(|| text.values().next()).cloned().unwrap_or_default(),
-        Kind::Compute { assign, .. } => assign.iter().map(|a| format!("{} := {}", a.var, a.value)).collect::<Vec<_>>().join("\n"),
+        Kind::Say { text, .. } => text
+            .get("en")
+            .or_else(|| text.values().next())
+            .cloned()
+            .unwrap_or_default(),
+        Kind::Compute { assign, .. } => assign
+            .iter()
+            .map(|a| format!("{} := {}", a.var, a.value))
+            .collect::<Vec<_>>()
+            .join("\n"),
         Kind::If { condition, .. } => condition.clone(),
         Kind::Call { task, .. } => format!("call {task}"),
         Kind::Enter { task, .. } => format!("enter {task}"),
-        Kind::Exception { text, .. } => text.get("en").cloned().unwrap_or_else(|| "exception".into()),
+        Kind::Exception { text, .. } => text
+            .get("en")
+            .cloned()
+            .unwrap_or_else(|| "exception".into()),
         Kind::Log { message, .. } => message.clone(),
         Kind::Fail { message } => message.clone(),
         Kind::Selector { .. } => "skill selector".into(),
@@ -80,7 +93,11 @@ fn draw(g: &Graph, out: &mut Out, indent: usize, join: Option<&str>) {
         let (fill, extra) = match out.run {
             Some(r) => {
                 let st = r.node_status(&n.id);
-                let dashed = if st == NodeStatus::Disabled { ", style=\"filled,dashed\", fontcolor=gray50" } else { "" };
+                let dashed = if st == NodeStatus::Disabled {
+                    ", style=\"filled,dashed\", fontcolor=gray50"
+                } else {
+                    ""
+                };
                 (status_fill(st), dashed)
             }
             None => (fill, ""),
@@ -92,14 +109,29 @@ fn draw(g: &Graph, out: &mut Out, indent: usize, join: Option<&str>) {
             esc(&label(n))
         );
         if let Kind::Selector { branches, .. } | Kind::Parallel { branches, .. } = &n.kind {
-            let colour = if matches!(n.kind, Kind::Selector { .. }) { "purple" } else { "teal" };
+            let colour = if matches!(n.kind, Kind::Selector { .. }) {
+                "purple"
+            } else {
+                "teal"
+            };
             for b in branches {
                 out.clusters += 1;
                 let _ = writeln!(out.s, "{pad}subgraph \"cluster_{}\" {{", out.clusters);
-                let _ = writeln!(out.s, "{pad}  label=\"{}: {}\"; style=dashed; color={colour};", esc(&n.id), esc(&b.name));
+                let _ = writeln!(
+                    out.s,
+                    "{pad}  label=\"{}: {}\"; style=dashed; color={colour};",
+                    esc(&n.id),
+                    esc(&b.name)
+                );
                 draw(&b.graph, out, indent + 2, Some(&join_id(&n.id)));
                 let _ = writeln!(out.s, "{pad}}}");
-                let _ = writeln!(out.s, "{pad}\"{}\" -> \"{}\" [style=dashed, color={colour}, label=\"{}\"];", esc(&n.id), esc(&b.graph.start), esc(&b.name));
+                let _ = writeln!(
+                    out.s,
+                    "{pad}\"{}\" -> \"{}\" [style=dashed, color={colour}, label=\"{}\"];",
+                    esc(&n.id),
+                    esc(&b.graph.start),
+                    esc(&b.name)
+                );
             }
             let _ = writeln!(out.s, "{pad}\"{}\" [label=\"join\", shape=circle, width=0.3, fixedsize=true, fontsize=8];", esc(&join_id(&n.id)));
         }
@@ -113,18 +145,31 @@ fn draw(g: &Graph, out: &mut Out, indent: usize, join: Option<&str>) {
             if t.is_empty() {
                 continue;
             }
-            let lab = if l == "next" { String::new() } else { format!(" [label=\"{}\"]", esc(&l)) };
+            let lab = if l == "next" {
+                String::new()
+            } else {
+                format!(" [label=\"{}\"]", esc(&l))
+            };
             let _ = writeln!(out.s, "{pad}\"{}\" -> \"{}\"{lab};", esc(&from), esc(&t));
         }
         if let (Kind::End, Some(j)) = (&n.kind, join) {
-            let _ = writeln!(out.s, "{pad}\"{}\" -> \"{}\" [style=dotted];", esc(&n.id), esc(j));
+            let _ = writeln!(
+                out.s,
+                "{pad}\"{}\" -> \"{}\" [style=dotted];",
+                esc(&n.id),
+                esc(j)
+            );
         }
     }
 }
 
 /// DOT text of a task graph, coloured by the state of `run` when given.
 pub fn to_dot(task: &TaskGraph, run: Option<&Run>) -> String {
-    let mut out = Out { s: String::new(), run, clusters: 0 };
+    let mut out = Out {
+        s: String::new(),
+        run,
+        clusters: 0,
+    };
     let _ = writeln!(out.s, "digraph \"{}\" {{", esc(&task.id));
     let _ = writeln!(out.s, "  rankdir=TB;\n  node [fontname=\"Helvetica\", fontsize=10];\n  edge [fontname=\"Helvetica\", fontsize=9];");
     draw(&task.root, &mut out, 2, None);

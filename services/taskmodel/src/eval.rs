@@ -23,15 +23,18 @@ fn kind(v: &Value) -> &'static str {
 }
 
 fn num(v: &Value, what: &str) -> Result<f64, String> {
-    v.as_f64().ok_or_else(|| format!("{what} must be a number, got {} `{v}`", kind(v)))
+    v.as_f64()
+        .ok_or_else(|| format!("{what} must be a number, got {} `{v}`", kind(v)))
 }
 
 fn boolean(v: &Value, what: &str) -> Result<bool, String> {
-    v.as_bool().ok_or_else(|| format!("{what} must be true/false, got {} `{v}`", kind(v)))
+    v.as_bool()
+        .ok_or_else(|| format!("{what} must be true/false, got {} `{v}`", kind(v)))
 }
 
 fn text<'v>(v: &'v Value, what: &str) -> Result<&'v str, String> {
-    v.as_str().ok_or_else(|| format!("{what} must be text (an id), got {} `{v}`", kind(v)))
+    v.as_str()
+        .ok_or_else(|| format!("{what} must be text (an id), got {} `{v}`", kind(v)))
 }
 
 /// Plain text of a value (strings without quotes).
@@ -62,7 +65,12 @@ pub fn eval(e: &Expr, cx: &Ctx) -> Result<Value, String> {
         Expr::Prop(x, name) => match eval(x, cx)? {
             Value::String(id) => cx.kb.property(&id, name).unwrap_or(Value::Null),
             Value::Object(m) => m.get(name).cloned().unwrap_or(Value::Null),
-            other => return Err(format!("cannot read `{name}` of {} `{other}`", kind(&other))),
+            other => {
+                return Err(format!(
+                    "cannot read `{name}` of {} `{other}`",
+                    kind(&other)
+                ))
+            }
         },
         Expr::Not(x) => Value::Bool(!boolean(&eval(x, cx)?, "the operand of `not`")?),
         Expr::Neg(x) => number(-num(&eval(x, cx)?, "the operand of `-`")?),
@@ -74,7 +82,10 @@ pub fn eval(e: &Expr, cx: &Ctx) -> Result<Value, String> {
         }
         Expr::Bin(op, a, b) => binary(*op, eval(a, cx)?, eval(b, cx)?)?,
         Expr::Call(f, args) => {
-            let vals = args.iter().map(|x| eval(x, cx)).collect::<Result<Vec<_>, _>>()?;
+            let vals = args
+                .iter()
+                .map(|x| eval(x, cx))
+                .collect::<Result<Vec<_>, _>>()?;
             call(f, &vals, cx)?
         }
     })
@@ -100,7 +111,9 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
             })
         }
         Add => match (&a, &b) {
-            (Value::Array(x), Value::Array(y)) => Value::Array(x.iter().chain(y).cloned().collect()),
+            (Value::Array(x), Value::Array(y)) => {
+                Value::Array(x.iter().chain(y).cloned().collect())
+            }
             (Value::String(_), _) | (_, Value::String(_)) => {
                 Value::String(display(&a) + &display(&b))
             }
@@ -123,8 +136,14 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
 fn strings(v: &Value, what: &str) -> Result<Vec<String>, String> {
     match v {
         Value::String(s) => Ok(vec![s.clone()]),
-        Value::Array(xs) => xs.iter().map(|x| text(x, what).map(str::to_string)).collect(),
-        other => Err(format!("{what} must be text or a list of text, got {}", kind(other))),
+        Value::Array(xs) => xs
+            .iter()
+            .map(|x| text(x, what).map(str::to_string))
+            .collect(),
+        other => Err(format!(
+            "{what} must be text or a list of text, got {}",
+            kind(other)
+        )),
     }
 }
 
@@ -135,10 +154,12 @@ fn call(f: &str, a: &[Value], cx: &Ctx) -> Result<Value, String> {
             Value::Null => false,
             v => kb.isa(text(v, "isa's instance")?, text(&a[1], "isa's concept")?),
         }),
-        "prop" => kb.property(text(&a[0], "prop's instance")?, text(&a[1], "prop's path")?)
+        "prop" => kb
+            .property(text(&a[0], "prop's instance")?, text(&a[1], "prop's path")?)
             .unwrap_or(Value::Null),
         "has" => Value::Bool(
-            kb.property(text(&a[0], "has's instance")?, text(&a[1], "has's path")?).is_some(),
+            kb.property(text(&a[0], "has's instance")?, text(&a[1], "has's path")?)
+                .is_some(),
         ),
         "location_of" => match &a[0] {
             Value::Null => Value::Null,
@@ -152,9 +173,16 @@ fn call(f: &str, a: &[Value], cx: &Ctx) -> Result<Value, String> {
             let filters: Vec<(String, Value)> = match a.get(2) {
                 None | Some(Value::Null) => Vec::new(),
                 Some(Value::Object(m)) => m.iter().map(|(k, v)| (k.clone(), v.clone())).collect(),
-                Some(other) => return Err(format!("nearest's filters must be a map, got {}", kind(other))),
+                Some(other) => {
+                    return Err(format!(
+                        "nearest's filters must be a map, got {}",
+                        kind(other)
+                    ))
+                }
             };
-            nearest(kb, &concepts, from, &filters).map(Value::String).unwrap_or(Value::Null)
+            nearest(kb, &concepts, from, &filters)
+                .map(Value::String)
+                .unwrap_or(Value::Null)
         }
         "instances_of" => Value::Array(
             kb.instances_of(text(&a[0], "instances_of's concept")?)
@@ -178,7 +206,12 @@ fn call(f: &str, a: &[Value], cx: &Ctx) -> Result<Value, String> {
         "contains" => Value::Bool(match &a[0] {
             Value::Array(xs) => xs.iter().any(|x| values_equal(x, &a[1])),
             Value::String(s) => s.contains(text(&a[1], "contains' needle")?),
-            other => return Err(format!("contains needs a list or text, got {}", kind(other))),
+            other => {
+                return Err(format!(
+                    "contains needs a list or text, got {}",
+                    kind(other)
+                ))
+            }
         }),
         "first" => match &a[0] {
             Value::Array(xs) => xs.first().cloned().unwrap_or(Value::Null),
@@ -189,17 +222,26 @@ fn call(f: &str, a: &[Value], cx: &Ctx) -> Result<Value, String> {
         "max" => number(num(&a[0], "max")?.max(num(&a[1], "max")?)),
         "text" => Value::String(display(&a[0])),
         "fits" => {
-            let (x, y) = (text(&a[0], "fits' first part")?, text(&a[1], "fits' second part")?);
-            Value::Bool(kb.fits(x, y).ok_or_else(|| format!("the knowledge base cannot tell whether `{x}` fits `{y}`"))?)
+            let (x, y) = (
+                text(&a[0], "fits' first part")?,
+                text(&a[1], "fits' second part")?,
+            );
+            Value::Bool(kb.fits(x, y).ok_or_else(|| {
+                format!("the knowledge base cannot tell whether `{x}` fits `{y}`")
+            })?)
         }
         "fitting" => {
             let concepts = strings(&a[0], "fitting's concepts")?;
             let other = text(&a[1], "fitting's counterpart")?;
-            let Some(first) = concepts.first() else { return Ok(Value::Array(vec![])) };
+            let Some(first) = concepts.first() else {
+                return Ok(Value::Array(vec![]));
+            };
             Value::Array(
                 kb.instances_of(first)
                     .into_iter()
-                    .filter(|i| concepts.iter().all(|c| kb.isa(i, c)) && kb.fits(i, other) == Some(true))
+                    .filter(|i| {
+                        concepts.iter().all(|c| kb.isa(i, c)) && kb.fits(i, other) == Some(true)
+                    })
                     .map(Value::String)
                     .collect(),
             )

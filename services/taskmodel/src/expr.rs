@@ -107,7 +107,9 @@ fn lex(src: &str) -> Result<Vec<(usize, Tok)>, ParseError> {
                 i += 1;
             }
             let text: String = chars[start..i].iter().map(|(_, c)| *c).collect();
-            let n = text.parse::<f64>().map_err(|_| err(pos, format!("bad number `{text}`")))?;
+            let n = text
+                .parse::<f64>()
+                .map_err(|_| err(pos, format!("bad number `{text}`")))?;
             out.push((pos, Tok::Num(n)));
         } else if c == '\'' || c == '"' {
             let mut s = String::new();
@@ -137,12 +139,19 @@ fn lex(src: &str) -> Result<Vec<(usize, Tok)>, ParseError> {
             while i < chars.len() && (chars[i].1.is_alphanumeric() || chars[i].1 == '_') {
                 i += 1;
             }
-            out.push((pos, Tok::Ident(chars[start..i].iter().map(|(_, c)| *c).collect())));
+            out.push((
+                pos,
+                Tok::Ident(chars[start..i].iter().map(|(_, c)| *c).collect()),
+            ));
         } else {
-            let two: String = chars[i..chars.len().min(i + 2)].iter().map(|(_, c)| *c).collect();
+            let two: String = chars[i..chars.len().min(i + 2)]
+                .iter()
+                .map(|(_, c)| *c)
+                .collect();
             const TWO: &[&str] = &["==", "!=", "<=", ">=", "&&", "||"];
-            const ONE: &[&str] =
-                &["<", ">", "+", "-", "*", "/", "%", "!", "(", ")", "[", "]", "{", "}", ",", ".", ":"];
+            const ONE: &[&str] = &[
+                "<", ">", "+", "-", "*", "/", "%", "!", "(", ")", "[", "]", "{", "}", ",", ".", ":",
+            ];
             if let Some(s) = TWO.iter().find(|s| **s == two) {
                 out.push((pos, Tok::Sym(s)));
                 i += 2;
@@ -171,7 +180,10 @@ impl Parser {
         self.toks.get(self.pos).map(|(o, _)| *o).unwrap_or(self.end)
     }
     fn fail<T>(&self, message: impl Into<String>) -> Result<T, ParseError> {
-        Err(ParseError { offset: self.offset(), message: message.into() })
+        Err(ParseError {
+            offset: self.offset(),
+            message: message.into(),
+        })
     }
     fn eat_sym(&mut self, s: &str) -> bool {
         if matches!(self.peek(), Some(Tok::Sym(x)) if *x == s) {
@@ -312,7 +324,11 @@ impl Parser {
                     if args.len() < *min || args.len() > *max {
                         return self.fail(format!(
                             "`{w}` takes {} argument(s), got {}",
-                            if min == max { min.to_string() } else { format!("{min}–{max}") },
+                            if min == max {
+                                min.to_string()
+                            } else {
+                                format!("{min}–{max}")
+                            },
                             args.len()
                         ));
                     }
@@ -358,14 +374,20 @@ pub fn number(n: f64) -> Value {
     if n.fract() == 0.0 && n.abs() < 9.0e15 {
         Value::from(n as i64)
     } else {
-        serde_json::Number::from_f64(n).map(Value::Number).unwrap_or(Value::Null)
+        serde_json::Number::from_f64(n)
+            .map(Value::Number)
+            .unwrap_or(Value::Null)
     }
 }
 
 /// Parses one expression.
 pub fn parse(src: &str) -> Result<Expr, ParseError> {
     let toks = lex(src)?;
-    let mut p = Parser { toks, pos: 0, end: src.len() };
+    let mut p = Parser {
+        toks,
+        pos: 0,
+        end: src.len(),
+    };
     let e = p.or()?;
     if p.pos < p.toks.len() {
         return p.fail("unexpected text after the expression");
@@ -418,7 +440,10 @@ pub fn parse_interpolated(text: &str) -> Result<Vec<Piece>, ParseError> {
             pieces.push(Piece::Text(rest[..open].to_string()));
         }
         let Some(close) = rest[open..].find('}') else {
-            return Err(ParseError { offset: base + open, message: "unclosed `{`".into() });
+            return Err(ParseError {
+                offset: base + open,
+                message: "unclosed `{`".into(),
+            });
         };
         let inner = &rest[open + 1..open + close];
         let e = parse(inner).map_err(|e| ParseError {
@@ -449,25 +474,42 @@ mod tests {
     #[test]
     fn precedence_and_postfix() {
         let e = parse("a + 2 * b.size == 7 && !done").unwrap();
-        let Expr::Bin(BinOp::And, l, r) = e else { panic!("and on top") };
+        let Expr::Bin(BinOp::And, l, r) = e else {
+            panic!("and on top")
+        };
         assert!(matches!(*r, Expr::Not(_)));
-        let Expr::Bin(BinOp::Eq, sum, _) = *l else { panic!("eq below and") };
-        let Expr::Bin(BinOp::Add, _, prod) = *sum else { panic!("add below eq") };
-        let Expr::Bin(BinOp::Mul, _, p) = *prod else { panic!("mul below add") };
-        assert_eq!(*p, Expr::Prop(Box::new(Expr::Var("b".into())), "size".into()));
+        let Expr::Bin(BinOp::Eq, sum, _) = *l else {
+            panic!("eq below and")
+        };
+        let Expr::Bin(BinOp::Add, _, prod) = *sum else {
+            panic!("add below eq")
+        };
+        let Expr::Bin(BinOp::Mul, _, p) = *prod else {
+            panic!("mul below add")
+        };
+        assert_eq!(
+            *p,
+            Expr::Prop(Box::new(Expr::Var("b".into())), "size".into())
+        );
     }
 
     #[test]
     fn collections_and_calls() {
         let e = parse("nearest(['Screw', 'Metal'], workbench, {'fits': target})").unwrap();
-        assert_eq!(e.vars(), vec!["workbench".to_string(), "target".to_string()]);
+        assert_eq!(
+            e.vars(),
+            vec!["workbench".to_string(), "target".to_string()]
+        );
     }
 
     #[test]
     fn errors_point_at_the_problem() {
         let e = parse("a + ").unwrap_err();
         assert_eq!(e.offset, 4);
-        assert!(parse("frobnicate(1)").unwrap_err().message.contains("unknown function"));
+        assert!(parse("frobnicate(1)")
+            .unwrap_err()
+            .message
+            .contains("unknown function"));
         assert!(parse("isa(x)").unwrap_err().message.contains("takes 2"));
         assert!(parse("'open").unwrap_err().message.contains("unterminated"));
         assert!(parse("a b").is_err());

@@ -44,9 +44,19 @@ pub trait KbView {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "op", rename_all = "snake_case")]
 pub enum Effect {
-    SetProperty { instance: String, property: String, value: Value },
-    AddConcept { instance: String, concept: String },
-    RemoveConcept { instance: String, concept: String },
+    SetProperty {
+        instance: String,
+        property: String,
+        value: Value,
+    },
+    AddConcept {
+        instance: String,
+        concept: String,
+    },
+    RemoveConcept {
+        instance: String,
+        concept: String,
+    },
 }
 
 /// A KB that effects can be applied to (a simulation copy, or an overlay).
@@ -60,7 +70,10 @@ pub trait KbWorld: KbView {
 pub fn location_of(kb: &dyn KbView, id: &str) -> Option<String> {
     let mut cur = kb.property(id, "location")?.as_str()?.to_string();
     let mut seen = BTreeSet::from([id.to_string()]);
-    while let Some(next) = kb.property(&cur, "location").and_then(|v| v.as_str().map(str::to_string)) {
+    while let Some(next) = kb
+        .property(&cur, "location")
+        .and_then(|v| v.as_str().map(str::to_string))
+    {
         if !seen.insert(cur.clone()) {
             return None;
         }
@@ -91,11 +104,20 @@ pub fn nearest(
         if !concepts.iter().all(|c| kb.isa(&id, c)) {
             continue;
         }
-        if !filters.iter().all(|(p, v)| kb.property(&id, p).is_some_and(|x| values_equal(&x, v))) {
+        if !filters
+            .iter()
+            .all(|(p, v)| kb.property(&id, p).is_some_and(|x| values_equal(&x, v)))
+        {
             continue;
         }
-        let Some(loc) = location_of(kb, &id) else { continue };
-        let d = if loc == from { 0.0 } else { kb.distance(from, &loc).unwrap_or(f64::MAX / 2.0) };
+        let Some(loc) = location_of(kb, &id) else {
+            continue;
+        };
+        let d = if loc == from {
+            0.0
+        } else {
+            kb.distance(from, &loc).unwrap_or(f64::MAX / 2.0)
+        };
         let better = match &best {
             None => true,
             Some((bd, bid)) => d < *bd || (d == *bd && id < *bid),
@@ -178,20 +200,31 @@ impl KbView for Overlay<'_> {
 impl KbWorld for Overlay<'_> {
     fn apply(&mut self, effect: &Effect) -> Result<(), String> {
         match effect {
-            Effect::SetProperty { instance, property, value } => {
-                self.props.insert((instance.clone(), property.clone()), value.clone());
+            Effect::SetProperty {
+                instance,
+                property,
+                value,
+            } => {
+                self.props
+                    .insert((instance.clone(), property.clone()), value.clone());
             }
             Effect::AddConcept { instance, concept } => {
                 if let Some(r) = self.removed.get_mut(instance) {
                     r.remove(concept);
                 }
-                self.added.entry(instance.clone()).or_default().insert(concept.clone());
+                self.added
+                    .entry(instance.clone())
+                    .or_default()
+                    .insert(concept.clone());
             }
             Effect::RemoveConcept { instance, concept } => {
                 if let Some(a) = self.added.get_mut(instance) {
                     a.remove(concept);
                 }
-                self.removed.entry(instance.clone()).or_default().insert(concept.clone());
+                self.removed
+                    .entry(instance.clone())
+                    .or_default()
+                    .insert(concept.clone());
             }
         }
         self.log.push(effect.clone());

@@ -4,11 +4,12 @@
 
 use crate::model::{Branch, FreeVariable, Graph, Kind, Node, Problem, Problems, TaskGraph};
 use serde_yaml::Value as Yaml;
-use skillmesh_proto::task::{
-    BranchDef, NodeDef, SkillDef, SkillLibraryFile, TaskFile, NODE_TYPES,
-};
+use skillmesh_proto::task::{BranchDef, NodeDef, SkillDef, SkillLibraryFile, TaskFile, NODE_TYPES};
 use std::collections::BTreeMap;
 use std::path::Path;
+
+/// Marker of placeholder nodes for nodes that could not be parsed.
+const BROKEN: &str = "\u{0}broken";
 
 /// File name of the skill declarations inside a scenario folder.
 pub const SKILLS_FILE: &str = "skills.yaml";
@@ -26,8 +27,13 @@ impl TaskLibrary {
     /// Reads `dir/skills.yaml` and every other top-level `*.yaml` file of `dir` as a task.
     pub fn load_dir(dir: &Path) -> Result<TaskLibrary, Problems> {
         let here = dir.display().to_string();
-        let entries = std::fs::read_dir(dir)
-            .map_err(|e| Problems(vec![Problem::new(&here, None, format!("cannot read folder: {e}"))]))?;
+        let entries = std::fs::read_dir(dir).map_err(|e| {
+            Problems(vec![Problem::new(
+                &here,
+                None,
+                format!("cannot read folder: {e}"),
+            )])
+        })?;
         let mut files: Vec<_> = entries
             .filter_map(|e| e.ok())
             .map(|e| e.path())
@@ -50,7 +56,10 @@ impl TaskLibrary {
         if skills.is_none() {
             problems.push(Problem::new(&here, None, format!("missing {SKILLS_FILE}")));
         }
-        let refs: Vec<(&str, &str)> = tasks.iter().map(|(a, b)| (a.as_str(), b.as_str())).collect();
+        let refs: Vec<(&str, &str)> = tasks
+            .iter()
+            .map(|(a, b)| (a.as_str(), b.as_str()))
+            .collect();
         let mut lib = TaskLibrary::from_sources(
             skills.as_ref().map(|(a, b)| (a.as_str(), b.as_str())),
             &refs,
@@ -66,10 +75,13 @@ impl TaskLibrary {
         if let Some((file, text)) = skills {
             match serde_yaml::from_str::<SkillLibraryFile>(text) {
                 Ok(s) => {
-                    lib.load_problems.extend(crate::validate::check_skills(file, &s.skills));
+                    lib.load_problems
+                        .extend(crate::validate::check_skills(file, &s.skills));
                     lib.skills = s.skills;
                 }
-                Err(e) => lib.load_problems.push(Problem::new(file, None, e.to_string())),
+                Err(e) => lib
+                    .load_problems
+                    .push(Problem::new(file, None, e.to_string())),
             }
         }
         for (file, text) in tasks {
@@ -104,7 +116,10 @@ pub fn parse_task(file: &str, text: &str) -> (Option<TaskGraph>, Vec<Problem>) {
         Err(e) => return (None, vec![Problem::new(file, None, e.to_string())]),
     };
     let Some(map) = doc.as_mapping_mut() else {
-        return (None, vec![Problem::new(file, None, "a task file must be a mapping")]);
+        return (
+            None,
+            vec![Problem::new(file, None, "a task file must be a mapping")],
+        );
     };
     let nodes = map.insert(Yaml::from("nodes"), Yaml::Sequence(vec![]));
     let header: TaskFile = match serde_yaml::from_value(doc) {
@@ -113,7 +128,12 @@ pub fn parse_task(file: &str, text: &str) -> (Option<TaskGraph>, Vec<Problem>) {
     };
     let node_values = match nodes {
         Some(Yaml::Sequence(s)) => s,
-        Some(_) => return (None, vec![Problem::new(file, None, "`nodes` must be a list")]),
+        Some(_) => {
+            return (
+                None,
+                vec![Problem::new(file, None, "`nodes` must be a list")],
+            )
+        }
         None => return (None, vec![Problem::new(file, None, "missing `nodes`")]),
     };
     let defs = parse_nodes(file, node_values, &mut problems);
@@ -145,31 +165,49 @@ pub fn parse_task(file: &str, text: &str) -> (Option<TaskGraph>, Vec<Problem>) {
 }
 
 fn node_label(v: &Yaml, index: usize) -> String {
-    v.get("id").and_then(Yaml::as_str).map(str::to_string).unwrap_or_else(|| format!("#{}", index + 1))
+    v.get("id")
+        .and_then(Yaml::as_str)
+        .map(str::to_string)
+        .unwrap_or_else(|| format!("#{}", index + 1))
 }
 
 /// Parses node values one by one; branches of selector/parallel nodes recursively.
 fn parse_nodes(file: &str, values: Vec<Yaml>, problems: &mut Vec<Problem>) -> Vec<NodeDef> {
+    // A node that cannot be parsed stays in the graph as a placeholder (an exception node
+    // marked broken), so that edges to it resolve and it does not cause follow-up problems.
+    let broken = |id: &str| {
+        NodeDef::Exception(skillmesh_proto::task::ExceptionNode {
+            id: id.to_string(),
+            text: [(BROKEN.to_string(), String::new())].into(),
+        })
+    };
     let mut out = Vec::new();
     for (i, mut v) in values.into_iter().enumerate() {
         let label = node_label(&v, i);
         let ty = v.get("type").and_then(Yaml::as_str).map(str::to_string);
         let Some(ty) = ty else {
             problems.push(Problem::new(file, Some(&label), "missing node `type`"));
+            out.push(broken(&label));
             continue;
         };
         if !NODE_TYPES.contains(&ty.as_str()) {
             problems.push(Problem::new(
                 file,
                 Some(&label),
-                format!("unknown node type `{ty}` (known: {})", NODE_TYPES.join(", ")),
+                format!(
+                    "unknown node type `{ty}` (known: {})",
+                    NODE_TYPES.join(", ")
+                ),
             ));
+            out.push(broken(&label));
             continue;
         }
         let mut branches = Vec::new();
         if ty == "selector" || ty == "parallel" {
             if let Some(m) = v.as_mapping_mut() {
-                if let Some(Yaml::Sequence(bs)) = m.insert(Yaml::from("branches"), Yaml::Sequence(vec![])) {
+                if let Some(Yaml::Sequence(bs)) =
+                    m.insert(Yaml::from("branches"), Yaml::Sequence(vec![]))
+                {
                     for (bi, mut b) in bs.into_iter().enumerate() {
                         let bname = b
                             .get("name")
@@ -205,17 +243,30 @@ fn parse_nodes(file: &str, values: Vec<Yaml>, problems: &mut Vec<Problem>) -> Ve
                 }
                 out.push(n)
             }
-            Err(e) => problems.push(Problem::new(file, Some(&label), e.to_string())),
+            Err(e) => {
+                problems.push(Problem::new(file, Some(&label), e.to_string()));
+                out.push(broken(&label));
+            }
         }
     }
     out
 }
 
-fn target(file: &str, id: &str, field: &str, t: &Option<String>, problems: &mut Vec<Problem>) -> String {
+fn target(
+    file: &str,
+    id: &str,
+    field: &str,
+    t: &Option<String>,
+    problems: &mut Vec<Problem>,
+) -> String {
     match t {
         Some(t) => t.clone(),
         None => {
-            problems.push(Problem::new(file, Some(id), format!("missing transition `{field}` (the path ends nowhere)")));
+            problems.push(Problem::new(
+                file,
+                Some(id),
+                format!("missing transition `{field}` (the path ends nowhere)"),
+            ));
             String::new()
         }
     }
@@ -238,25 +289,47 @@ fn compile(
         let kind = match d {
             NodeDef::Entry(e) => {
                 if !top {
-                    p.push(Problem::new(file, Some(&id), "an entry node may only appear at the top of a task, not in a branch"));
+                    p.push(Problem::new(
+                        file,
+                        Some(&id),
+                        "an entry node may only appear at the top of a task, not in a branch",
+                    ));
                 } else if entry.is_some() {
-                    p.push(Problem::new(file, Some(&id), "a task has exactly one entry node; this is a second one"));
+                    p.push(Problem::new(
+                        file,
+                        Some(&id),
+                        "a task has exactly one entry node; this is a second one",
+                    ));
                 } else {
                     entry = Some(e.clone());
                     g.start = id.clone();
                 }
-                Kind::Entry { next: target(file, &id, "next", &e.next, p) }
+                Kind::Entry {
+                    next: target(file, &id, "next", &e.next, p),
+                }
             }
             NodeDef::End(_) => Kind::End,
             NodeDef::Robot(r) => {
                 if r.on.is_empty() {
-                    p.push(Problem::new(file, Some(&id), "robot node has no outcome transitions (`on`)"));
+                    p.push(Problem::new(
+                        file,
+                        Some(&id),
+                        "robot node has no outcome transitions (`on`)",
+                    ));
                 }
                 Kind::Robot(r.clone())
             }
-            NodeDef::Turnover(t) => Kind::Turnover { next: target(file, &id, "next", &t.next, p) },
-            NodeDef::Say(s) => Kind::Say { text: s.text.clone(), next: target(file, &id, "next", &s.next, p) },
-            NodeDef::Compute(c) => Kind::Compute { assign: c.assign.clone(), next: target(file, &id, "next", &c.next, p) },
+            NodeDef::Turnover(t) => Kind::Turnover {
+                next: target(file, &id, "next", &t.next, p),
+            },
+            NodeDef::Say(s) => Kind::Say {
+                text: s.text.clone(),
+                next: target(file, &id, "next", &s.next, p),
+            },
+            NodeDef::Compute(c) => Kind::Compute {
+                assign: c.assign.clone(),
+                next: target(file, &id, "next", &c.next, p),
+            },
             NodeDef::If(i) => Kind::If {
                 condition: i.condition.clone(),
                 then: target(file, &id, "then", &i.then, p),
@@ -282,14 +355,30 @@ fn compile(
                     var: c.exception_var.clone(),
                 }),
             },
-            NodeDef::Exception(e) => Kind::Exception { text: e.text.clone(), handler: None },
-            NodeDef::Log(l) => Kind::Log { message: l.message.clone(), next: target(file, &id, "next", &l.next, p) },
+            NodeDef::Exception(e) if e.text.contains_key(BROKEN) => Kind::Fail {
+                message: "this node could not be loaded".into(),
+            },
+            NodeDef::Exception(e) => Kind::Exception {
+                text: e.text.clone(),
+                handler: None,
+            },
+            NodeDef::Log(l) => Kind::Log {
+                message: l.message.clone(),
+                next: target(file, &id, "next", &l.next, p),
+            },
         };
         if g.nodes.contains_key(&id) {
             problems.push(Problem::new(file, Some(&id), "duplicate node id"));
             continue;
         }
-        g.nodes.insert(id.clone(), Node { id, scope: String::new(), kind });
+        g.nodes.insert(
+            id.clone(),
+            Node {
+                id,
+                scope: String::new(),
+                kind,
+            },
+        );
     }
     if top {
         if entry.is_none() {
@@ -301,11 +390,19 @@ fn compile(
     (g, entry)
 }
 
-fn compile_branches(file: &str, id: &str, defs: &[BranchDef], problems: &mut Vec<Problem>) -> Vec<Branch> {
+fn compile_branches(
+    file: &str,
+    id: &str,
+    defs: &[BranchDef],
+    problems: &mut Vec<Problem>,
+) -> Vec<Branch> {
     if defs.is_empty() {
         problems.push(Problem::new(file, Some(id), "needs at least one branch"));
     }
     defs.iter()
-        .map(|b| Branch { name: b.name.clone(), graph: compile(file, &b.nodes, false, Some(&b.start), problems).0 })
+        .map(|b| Branch {
+            name: b.name.clone(),
+            graph: compile(file, &b.nodes, false, Some(&b.start), problems).0,
+        })
         .collect()
 }

@@ -21,7 +21,11 @@ pub struct Problem {
 
 impl Problem {
     pub fn new(file: &str, node: Option<&str>, message: impl Into<String>) -> Self {
-        Problem { file: file.into(), node: node.map(str::to_string), message: message.into() }
+        Problem {
+            file: file.into(),
+            node: node.map(str::to_string),
+            message: message.into(),
+        }
     }
 }
 
@@ -111,23 +115,53 @@ pub struct Handler {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case")]
 pub enum Kind {
-    Entry { next: String },
+    Entry {
+        next: String,
+    },
     End,
     Robot(RobotNode),
-    Turnover { next: String },
-    Say { text: Texts, next: String },
-    Compute { assign: Vec<Assignment>, next: String },
-    If { condition: String, then: String, otherwise: String },
-    Selector { branches: Vec<Branch>, next: String },
-    Parallel { branches: Vec<Branch>, continues: Option<String>, inherits: Option<String>, next: String },
-    Call { task: String, args: BTreeMap<String, String>, next: String, on_exception: Option<Handler> },
+    Turnover {
+        next: String,
+    },
+    Say {
+        text: Texts,
+        next: String,
+    },
+    Compute {
+        assign: Vec<Assignment>,
+        next: String,
+    },
+    If {
+        condition: String,
+        then: String,
+        otherwise: String,
+    },
+    Selector {
+        branches: Vec<Branch>,
+        next: String,
+    },
+    Parallel {
+        branches: Vec<Branch>,
+        continues: Option<String>,
+        inherits: Option<String>,
+        next: String,
+    },
+    Call {
+        task: String,
+        args: BTreeMap<String, String>,
+        next: String,
+        on_exception: Option<Handler>,
+    },
     Exception {
         text: Texts,
         /// Set by unfolding when an enclosing call handles exceptions.
         #[serde(default)]
         handler: Option<Handler>,
     },
-    Log { message: String, next: String },
+    Log {
+        message: String,
+        next: String,
+    },
     /// Start of an inlined call: clears the callee scope, evaluates `args` in this node's scope
     /// into the callee scope, applies defaults of absent optional parameters and the bindings of
     /// the callee's free variables.
@@ -141,9 +175,13 @@ pub enum Kind {
         on_exception: Option<Handler>,
     },
     /// No-op (an inlined subtask's end, continuing after the call).
-    Pass { next: String },
+    Pass {
+        next: String,
+    },
     /// Reaching it is an error (a call beyond the recursion bound of unfolding).
-    Fail { message: String },
+    Fail {
+        message: String,
+    },
 }
 
 impl Kind {
@@ -180,7 +218,12 @@ impl Kind {
             | Kind::Parallel { next, .. }
             | Kind::Log { next, .. }
             | Kind::Pass { next } => one(next),
-            Kind::Call { next, on_exception, .. } | Kind::Enter { next, on_exception, .. } => {
+            Kind::Call {
+                next, on_exception, ..
+            }
+            | Kind::Enter {
+                next, on_exception, ..
+            } => {
                 let mut v = one(next);
                 if let Some(h) = on_exception {
                     v.push(("exception".into(), h.target.clone()));
@@ -188,8 +231,13 @@ impl Kind {
                 v
             }
             Kind::Robot(r) => r.on.iter().map(|(k, v)| (k.clone(), v.clone())).collect(),
-            Kind::If { then, otherwise, .. } => {
-                vec![("then".into(), then.clone()), ("else".into(), otherwise.clone())]
+            Kind::If {
+                then, otherwise, ..
+            } => {
+                vec![
+                    ("then".into(), then.clone()),
+                    ("else".into(), otherwise.clone()),
+                ]
             }
             Kind::End | Kind::Exception { .. } | Kind::Fail { .. } => vec![],
         }
@@ -206,7 +254,12 @@ impl Kind {
             | Kind::Parallel { next, .. }
             | Kind::Log { next, .. }
             | Kind::Pass { next } => vec![next],
-            Kind::Call { next, on_exception, .. } | Kind::Enter { next, on_exception, .. } => {
+            Kind::Call {
+                next, on_exception, ..
+            }
+            | Kind::Enter {
+                next, on_exception, ..
+            } => {
                 let mut v = vec![next];
                 if let Some(h) = on_exception {
                     v.push(&mut h.target);
@@ -214,7 +267,9 @@ impl Kind {
                 v
             }
             Kind::Robot(r) => r.on.values_mut().collect(),
-            Kind::If { then, otherwise, .. } => vec![then, otherwise],
+            Kind::If {
+                then, otherwise, ..
+            } => vec![then, otherwise],
             Kind::End | Kind::Exception { .. } | Kind::Fail { .. } => vec![],
         }
     }
@@ -248,7 +303,12 @@ impl Graph {
     }
 
     /// This graph as a petgraph graph: node weights are node ids, edge weights transition labels.
-    pub fn to_petgraph(&self) -> (petgraph::graph::DiGraph<String, String>, BTreeMap<String, petgraph::graph::NodeIndex>) {
+    pub fn to_petgraph(
+        &self,
+    ) -> (
+        petgraph::graph::DiGraph<String, String>,
+        BTreeMap<String, petgraph::graph::NodeIndex>,
+    ) {
         let mut g = petgraph::graph::DiGraph::new();
         let mut idx = BTreeMap::new();
         for id in self.nodes.keys() {

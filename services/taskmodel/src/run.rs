@@ -36,7 +36,10 @@ pub struct RunOptions {
 
 impl Default for RunOptions {
     fn default() -> Self {
-        RunOptions { max_steps: DEFAULT_MAX_STEPS, language: "en".into() }
+        RunOptions {
+            max_steps: DEFAULT_MAX_STEPS,
+            language: "en".into(),
+        }
     }
 }
 
@@ -90,7 +93,10 @@ pub struct Completion {
 
 impl Completion {
     pub fn outcome(name: &str) -> Self {
-        Completion { outcome: name.into(), ..Default::default() }
+        Completion {
+            outcome: name.into(),
+            ..Default::default()
+        }
     }
 }
 
@@ -107,16 +113,31 @@ pub struct ExceptionContext {
 #[serde(tag = "step", rename_all = "snake_case")]
 pub enum Step {
     /// Newly issued robot actions; complete each with [`Run::complete`].
-    Robot { actions: Vec<RobotAction> },
-    Say { node_id: String, text: String },
-    Log { node_id: String, message: String },
+    Robot {
+        actions: Vec<RobotAction>,
+    },
+    Say {
+        node_id: String,
+        text: String,
+    },
+    Log {
+        node_id: String,
+        message: String,
+    },
     /// A skill selector without a fixed alternative: call [`Run::choose`].
-    Choose { selector: String, alternatives: Vec<String> },
+    Choose {
+        selector: String,
+        alternatives: Vec<String>,
+    },
     /// Nothing to do until a pending action completes.
-    Waiting { pending: Vec<u64> },
+    Waiting {
+        pending: Vec<u64>,
+    },
     Exception(ExceptionContext),
     Done,
-    Error { message: String },
+    Error {
+        message: String,
+    },
 }
 
 /// Display status of a node (for drawing and events).
@@ -222,19 +243,34 @@ pub fn bind_parameters(
 }
 
 /// Checks arguments against the KB: instance parameters must name instances of their concepts.
-pub fn check_arguments(task: &TaskGraph, args: &BTreeMap<String, Value>, kb: &dyn KbView) -> Vec<String> {
+pub fn check_arguments(
+    task: &TaskGraph,
+    args: &BTreeMap<String, Value>,
+    kb: &dyn KbView,
+) -> Vec<String> {
     let mut out = Vec::new();
     let bound = match bind_parameters(&task.parameters, args, &task.id) {
         Ok(b) => b,
         Err(e) => return vec![e],
     };
     for p in &task.parameters {
-        let Some(Value::String(id)) = bound.get(&p.name) else { continue };
-        if p.concepts.is_empty() && !matches!(p.kind, skillmesh_proto::task::ParamKind::Instance | skillmesh_proto::task::ParamKind::Location) {
+        let Some(Value::String(id)) = bound.get(&p.name) else {
+            continue;
+        };
+        if p.concepts.is_empty()
+            && !matches!(
+                p.kind,
+                skillmesh_proto::task::ParamKind::Instance
+                    | skillmesh_proto::task::ParamKind::Location
+            )
+        {
             continue;
         }
         if !kb.instance_exists(id) {
-            out.push(format!("parameter `{}`: `{id}` is not known to the knowledge base", p.name));
+            out.push(format!(
+                "parameter `{}`: `{id}` is not known to the knowledge base",
+                p.name
+            ));
             continue;
         }
         for c in &p.concepts {
@@ -255,20 +291,42 @@ impl Run {
         options: RunOptions,
     ) -> Result<Run, String> {
         if let Some(id) = has_calls(&task.root) {
-            return Err(format!("task `{}` is not unfolded (call node `{id}`)", task.id));
+            return Err(format!(
+                "task `{}` is not unfolded (call node `{id}`)",
+                task.id
+            ));
         }
         for b in bindings.keys() {
             if !task.free_variables.iter().any(|f| &f.name == b) {
-                return Err(format!("`{b}` is not a free variable of task `{}`", task.id));
+                return Err(format!(
+                    "`{b}` is not a free variable of task `{}`",
+                    task.id
+                ));
             }
         }
         let params = bind_parameters(&task.parameters, &args, &task.id)?;
-        let mut vars: BTreeMap<String, Slot> =
-            params.into_iter().map(|(k, v)| (k, Slot { value: v, origin: None })).collect();
+        let mut vars: BTreeMap<String, Slot> = params
+            .into_iter()
+            .map(|(k, v)| {
+                (
+                    k,
+                    Slot {
+                        value: v,
+                        origin: None,
+                    },
+                )
+            })
+            .collect();
         for f in &task.free_variables {
             if !f.name.contains('/') {
                 if let Some(v) = bindings.get(&f.name) {
-                    vars.insert(f.name.clone(), Slot { value: v.clone(), origin: Some(f.name.clone()) });
+                    vars.insert(
+                        f.name.clone(),
+                        Slot {
+                            value: v.clone(),
+                            origin: Some(f.name.clone()),
+                        },
+                    );
                 }
             }
         }
@@ -293,7 +351,10 @@ impl Run {
             unreported: vec![],
             status: RunStatus::Running,
             next_action: 1,
-            segments: vec![SegmentInfo { id: 0, start: SegmentStart::TaskStart }],
+            segments: vec![SegmentInfo {
+                id: 0,
+                start: SegmentStart::TaskStart,
+            }],
             steps: 0,
             node_status,
             robots_announced: BTreeSet::new(),
@@ -320,7 +381,10 @@ impl Run {
     }
     /// Status of a node (not yet visited nodes are waiting).
     pub fn node_status(&self, id: &str) -> NodeStatus {
-        self.node_status.get(id).copied().unwrap_or(NodeStatus::Waiting)
+        self.node_status
+            .get(id)
+            .copied()
+            .unwrap_or(NodeStatus::Waiting)
     }
     /// A variable by its scoped name (`x`, or `<call id>/x` inside an inlined call).
     pub fn variable(&self, name: &str) -> Option<&Value> {
@@ -336,15 +400,22 @@ impl Run {
 
     /// Fixes the alternative of a skill selector (before or when it is reached).
     pub fn choose(&mut self, selector: &str, branch: &str) -> Result<(), String> {
-        let node = self.task.find(selector).ok_or_else(|| format!("no node `{selector}`"))?;
+        let node = self
+            .task
+            .find(selector)
+            .ok_or_else(|| format!("no node `{selector}`"))?;
         let Kind::Selector { branches, .. } = &node.kind else {
             return Err(format!("node `{selector}` is not a skill selector"));
         };
         if !branches.iter().any(|b| b.name == branch) {
             let names: Vec<&str> = branches.iter().map(|b| b.name.as_str()).collect();
-            return Err(format!("selector `{selector}` has no alternative `{branch}` (has: {})", names.join(", ")));
+            return Err(format!(
+                "selector `{selector}` has no alternative `{branch}` (has: {})",
+                names.join(", ")
+            ));
         }
-        self.choices.insert(selector.to_string(), branch.to_string());
+        self.choices
+            .insert(selector.to_string(), branch.to_string());
         Ok(())
     }
 
@@ -370,14 +441,24 @@ impl Run {
             RunStatus::Error(m) => return Step::Error { message: m.clone() },
         }
         loop {
-            let Some(ti) = self.threads.iter().position(|t| t.state == ThreadState::Ready) else {
+            let Some(ti) = self
+                .threads
+                .iter()
+                .position(|t| t.state == ThreadState::Ready)
+            else {
                 if !self.unreported.is_empty() {
                     let ids = std::mem::take(&mut self.unreported);
-                    let actions = ids.iter().filter_map(|i| self.pending.get(i)).map(|p| p.action.clone()).collect();
+                    let actions = ids
+                        .iter()
+                        .filter_map(|i| self.pending.get(i))
+                        .map(|p| p.action.clone())
+                        .collect();
                     return Step::Robot { actions };
                 }
                 if !self.pending.is_empty() {
-                    return Step::Waiting { pending: self.pending.keys().copied().collect() };
+                    return Step::Waiting {
+                        pending: self.pending.keys().copied().collect(),
+                    };
                 }
                 if self.threads[0].state == ThreadState::Finished {
                     self.status = RunStatus::Done;
@@ -408,12 +489,22 @@ impl Run {
         self.vars.get(&format!("{scope}{name}")).cloned()
     }
 
-    fn eval(&self, scope: &str, src: &str, kb: &dyn KbView) -> Result<(Value, Option<String>), String> {
+    fn eval(
+        &self,
+        scope: &str,
+        src: &str,
+        kb: &dyn KbView,
+    ) -> Result<(Value, Option<String>), String> {
         let e = expr::parse(src).map_err(|e| format!("`{src}`: {e}"))?;
         self.eval_expr(scope, &e, kb)
     }
 
-    fn eval_expr(&self, scope: &str, e: &Expr, kb: &dyn KbView) -> Result<(Value, Option<String>), String> {
+    fn eval_expr(
+        &self,
+        scope: &str,
+        e: &Expr,
+        kb: &dyn KbView,
+    ) -> Result<(Value, Option<String>), String> {
         if let Some(v) = e.as_var() {
             return match self.lookup(scope, v) {
                 Some(s) => Ok((s.value, s.origin)),
@@ -421,7 +512,11 @@ impl Run {
             };
         }
         let get = |n: &str| self.lookup(scope, n).map(|s| s.value);
-        let cx = Ctx { kb, lang: &self.options.language, var: &get };
+        let cx = Ctx {
+            kb,
+            lang: &self.options.language,
+            var: &get,
+        };
         eval::eval(e, &cx).map(|v| (v, None))
     }
 
@@ -434,9 +529,18 @@ impl Run {
         }
     }
 
-    fn render(&self, scope: &str, texts: &BTreeMap<String, String>, kb: &dyn KbView) -> Result<String, String> {
+    fn render(
+        &self,
+        scope: &str,
+        texts: &BTreeMap<String, String>,
+        kb: &dyn KbView,
+    ) -> Result<String, String> {
         let lang = &self.options.language;
-        let Some(t) = texts.get(lang).or_else(|| texts.get("en")).or_else(|| texts.values().next()) else {
+        let Some(t) = texts
+            .get(lang)
+            .or_else(|| texts.get("en"))
+            .or_else(|| texts.values().next())
+        else {
             return Ok(String::new());
         };
         self.render_one(scope, t, kb)
@@ -445,7 +549,11 @@ impl Run {
     fn render_one(&self, scope: &str, t: &str, kb: &dyn KbView) -> Result<String, String> {
         let pieces = expr::parse_interpolated(t).map_err(|e| e.to_string())?;
         let get = |n: &str| self.lookup(scope, n).map(|s| s.value);
-        let cx = Ctx { kb, lang: &self.options.language, var: &get };
+        let cx = Ctx {
+            kb,
+            lang: &self.options.language,
+            var: &get,
+        };
         eval::render(&pieces, &cx)
     }
 
@@ -458,7 +566,8 @@ impl Run {
                 *s = NodeStatus::Finished
             }
         });
-        self.node_status.insert(target.to_string(), NodeStatus::Running);
+        self.node_status
+            .insert(target.to_string(), NodeStatus::Running);
         Ok(())
     }
 
@@ -479,19 +588,27 @@ impl Run {
         match &node.kind {
             Kind::Entry { next } | Kind::Pass { next } => self.goto(ti, next)?,
             Kind::Turnover { next } => {
-                let s = self.new_segment(SegmentStart::Turnover { node: node.id.clone() });
+                let s = self.new_segment(SegmentStart::Turnover {
+                    node: node.id.clone(),
+                });
                 self.threads[ti].segment = s;
                 self.goto(ti, next)?;
             }
             Kind::Say { text, next } => {
                 let text = self.render(scope, text, kb)?;
                 self.goto(ti, next)?;
-                return Ok(Some(Step::Say { node_id: node.id.clone(), text }));
+                return Ok(Some(Step::Say {
+                    node_id: node.id.clone(),
+                    text,
+                }));
             }
             Kind::Log { message, next } => {
                 let message = self.render_one(scope, message, kb)?;
                 self.goto(ti, next)?;
-                return Ok(Some(Step::Log { node_id: node.id.clone(), message }));
+                return Ok(Some(Step::Log {
+                    node_id: node.id.clone(),
+                    message,
+                }));
             }
             Kind::Compute { assign, next } => {
                 for a in assign {
@@ -500,15 +617,25 @@ impl Run {
                 }
                 self.goto(ti, next)?;
             }
-            Kind::If { condition, then, otherwise } => {
+            Kind::If {
+                condition,
+                then,
+                otherwise,
+            } => {
                 let (v, _) = self.eval(scope, condition, kb)?;
                 let Some(b) = v.as_bool() else {
-                    return Err(format!("condition `{condition}` gave `{v}`, not true/false"));
+                    return Err(format!(
+                        "condition `{condition}` gave `{v}`, not true/false"
+                    ));
                 };
                 self.goto(ti, if b { then } else { otherwise })?;
             }
             Kind::Robot(r) => {
-                let skill = self.task.skills.get(&r.skill).ok_or_else(|| format!("unknown skill `{}`", r.skill))?;
+                let skill = self
+                    .task
+                    .skills
+                    .get(&r.skill)
+                    .ok_or_else(|| format!("unknown skill `{}`", r.skill))?;
                 let (loc, origin) = self.eval(scope, &r.location, kb)?;
                 let mut inputs = BTreeMap::new();
                 for (k, d) in &skill.inputs {
@@ -525,7 +652,11 @@ impl Run {
                     action_id: id,
                     node_id: node.id.clone(),
                     skill: r.skill.clone(),
-                    location: LocationTerm { term: r.location.clone(), value: loc, free_variable: origin },
+                    location: LocationTerm {
+                        term: r.location.clone(),
+                        value: loc,
+                        free_variable: origin,
+                    },
                     inputs,
                     segment: t.segment,
                 };
@@ -541,7 +672,10 @@ impl Run {
                         alternatives: branches.iter().map(|b| b.name.clone()).collect(),
                     }));
                 };
-                let idx = branches.iter().position(|b| b.name == choice).ok_or_else(|| format!("no alternative `{choice}`"))?;
+                let idx = branches
+                    .iter()
+                    .position(|b| b.name == choice)
+                    .ok_or_else(|| format!("no alternative `{choice}`"))?;
                 for (i, b) in branches.iter().enumerate() {
                     if i != idx {
                         b.graph.walk(&mut |n| {
@@ -554,17 +688,23 @@ impl Run {
                 self.node_status.insert(start.clone(), NodeStatus::Running);
                 self.threads[ti].node = start;
             }
-            Kind::Parallel { branches, inherits, .. } => {
+            Kind::Parallel {
+                branches, inherits, ..
+            } => {
                 let mut children = Vec::new();
                 for (i, b) in branches.iter().enumerate() {
                     let seg = if inherits.as_deref() == Some(b.name.as_str()) {
                         t.segment
                     } else {
-                        self.new_segment(SegmentStart::ParallelBranch { node: node.id.clone(), branch: b.name.clone() })
+                        self.new_segment(SegmentStart::ParallelBranch {
+                            node: node.id.clone(),
+                            branch: b.name.clone(),
+                        })
                     };
                     let mut path = t.path.clone();
                     path.push((node.id.clone(), i));
-                    self.node_status.insert(b.graph.start.clone(), NodeStatus::Running);
+                    self.node_status
+                        .insert(b.graph.start.clone(), NodeStatus::Running);
                     self.threads.push(Thread {
                         path,
                         node: b.graph.start.clone(),
@@ -577,14 +717,26 @@ impl Run {
                 }
                 self.threads[ti].state = ThreadState::Join { children };
             }
-            Kind::Enter { task, callee_scope, args, parameters, free, next, .. } => {
-                self.vars.retain(|k, _| !k.starts_with(callee_scope.as_str()));
+            Kind::Enter {
+                task,
+                callee_scope,
+                args,
+                parameters,
+                free,
+                next,
+                ..
+            } => {
+                self.vars
+                    .retain(|k, _| !k.starts_with(callee_scope.as_str()));
                 let mut given = BTreeMap::new();
                 for (k, src) in args {
                     let (v, origin) = self.eval(scope, src, kb)?;
                     given.insert(k.clone(), (v, origin));
                 }
-                let plain: BTreeMap<String, Value> = given.iter().map(|(k, (v, _))| (k.clone(), v.clone())).collect();
+                let plain: BTreeMap<String, Value> = given
+                    .iter()
+                    .map(|(k, (v, _))| (k.clone(), v.clone()))
+                    .collect();
                 let bound = bind_parameters(parameters, &plain, task)?;
                 for (k, v) in bound {
                     let origin = given.get(&k).and_then(|(_, o)| o.clone());
@@ -605,7 +757,11 @@ impl Run {
                     self.unwind(ti, h, message)?;
                     return Ok(None);
                 }
-                let ctx = ExceptionContext { node_id: node.id.clone(), message, pending: self.pending() };
+                let ctx = ExceptionContext {
+                    node_id: node.id.clone(),
+                    message,
+                    pending: self.pending(),
+                };
                 self.status = RunStatus::Exception(ctx.clone());
                 return Ok(Some(Step::Exception(ctx)));
             }
@@ -617,7 +773,12 @@ impl Run {
 
     /// An exception handled by an enclosing call: cancels the threads started inside the call
     /// and continues at the handler in the caller's graph.
-    fn unwind(&mut self, ti: usize, h: &crate::model::Handler, message: String) -> Result<(), String> {
+    fn unwind(
+        &mut self,
+        ti: usize,
+        h: &crate::model::Handler,
+        message: String,
+    ) -> Result<(), String> {
         let mut owner = ti;
         while let Some(p) = self.threads[owner].parent {
             if self.threads[p].path.len() >= h.depth {
@@ -633,7 +794,9 @@ impl Run {
                 None => return false,
             }
         };
-        let cancelled: Vec<usize> = (0..self.threads.len()).filter(|t| descends(&self.threads, *t)).collect();
+        let cancelled: Vec<usize> = (0..self.threads.len())
+            .filter(|t| descends(&self.threads, *t))
+            .collect();
         for t in &cancelled {
             self.threads[*t].state = ThreadState::Finished;
         }
@@ -648,7 +811,8 @@ impl Run {
         th.node = h.target.clone();
         th.state = ThreadState::Ready;
         self.node(&self.threads[owner].path, &h.target)?;
-        self.node_status.insert(h.target.clone(), NodeStatus::Running);
+        self.node_status
+            .insert(h.target.clone(), NodeStatus::Running);
         Ok(())
     }
 
@@ -656,7 +820,8 @@ impl Run {
     /// parallel branch's end (join when all siblings are done).
     fn end(&mut self, ti: usize) -> Result<(), String> {
         let t = self.threads[ti].clone();
-        self.node_status.insert(t.node.clone(), NodeStatus::Finished);
+        self.node_status
+            .insert(t.node.clone(), NodeStatus::Finished);
         let Some((container, idx)) = t.path.last().cloned() else {
             self.threads[ti].state = ThreadState::Finished;
             return Ok(());
@@ -670,13 +835,18 @@ impl Run {
                 self.threads[ti].node = container.clone();
                 self.goto(ti, next)?;
             }
-            Kind::Parallel { next, continues, .. } => {
+            Kind::Parallel {
+                next, continues, ..
+            } => {
                 self.threads[ti].state = ThreadState::Finished;
                 let parent = t.parent.ok_or("parallel branch without parent thread")?;
                 let ThreadState::Join { children } = self.threads[parent].state.clone() else {
                     return Err("parallel join without waiting parent".into());
                 };
-                if children.iter().all(|c| self.threads[*c].state == ThreadState::Finished) {
+                if children
+                    .iter()
+                    .all(|c| self.threads[*c].state == ThreadState::Finished)
+                {
                     let seg = match continues {
                         Some(b) => children
                             .iter()
@@ -684,7 +854,9 @@ impl Run {
                             .find(|c| c.branch.as_deref() == Some(b.as_str()))
                             .map(|c| c.segment)
                             .ok_or_else(|| format!("`continues` names unknown branch `{b}`"))?,
-                        None => self.new_segment(SegmentStart::AfterJoin { node: container.clone() }),
+                        None => self.new_segment(SegmentStart::AfterJoin {
+                            node: container.clone(),
+                        }),
                     };
                     self.threads[parent].segment = seg;
                     self.threads[parent].state = ThreadState::Ready;
@@ -704,20 +876,33 @@ impl Run {
         };
         let t = &self.threads[p.thread];
         let node = self.node(&t.path, &p.action.node_id)?.clone();
-        let Kind::Robot(r) = &node.kind else { return Err("action of a non-robot node".into()) };
-        let skill = self.task.skills.get(&r.skill).cloned().ok_or_else(|| format!("unknown skill `{}`", r.skill))?;
+        let Kind::Robot(r) = &node.kind else {
+            return Err("action of a non-robot node".into());
+        };
+        let skill = self
+            .task
+            .skills
+            .get(&r.skill)
+            .cloned()
+            .ok_or_else(|| format!("unknown skill `{}`", r.skill))?;
         if !skill.outcomes.contains(&c.outcome) {
             return Err(format!(
                 "skill `{}` has no outcome `{}` (declared: {})",
-                r.skill, c.outcome, skill.outcomes.join(", ")
+                r.skill,
+                c.outcome,
+                skill.outcomes.join(", ")
             ));
         }
-        let target = r
-            .on
-            .get(&c.outcome)
-            .or_else(|| r.on.get(OTHER_OUTCOME))
-            .cloned()
-            .ok_or_else(|| format!("node {} has no transition for outcome `{}`", node.id, c.outcome))?;
+        let target =
+            r.on.get(&c.outcome)
+                .or_else(|| r.on.get(OTHER_OUTCOME))
+                .cloned()
+                .ok_or_else(|| {
+                    format!(
+                        "node {} has no transition for outcome `{}`",
+                        node.id, c.outcome
+                    )
+                })?;
         // effects
         let mut effects = Vec::new();
         let robot = match &c.robot {
@@ -725,7 +910,10 @@ impl Run {
             None => {
                 let id = format!("robot#{}", p.action.segment);
                 if self.robots_announced.insert(p.action.segment) {
-                    effects.push(Effect::AddConcept { instance: id.clone(), concept: CARRIER_CONCEPT.into() });
+                    effects.push(Effect::AddConcept {
+                        instance: id.clone(),
+                        concept: CARRIER_CONCEPT.into(),
+                    });
                 }
                 id
             }
@@ -736,7 +924,11 @@ impl Run {
         env.insert("location".into(), p.action.location.value.clone());
         let no_kb = NoKb;
         let get = |n: &str| env.get(n).cloned();
-        let cx = Ctx { kb: &no_kb, lang: &self.options.language, var: &get };
+        let cx = Ctx {
+            kb: &no_kb,
+            lang: &self.options.language,
+            var: &get,
+        };
         let ev = |src: &str| -> Result<Value, String> {
             let e = expr::parse(src).map_err(|e| format!("effect `{src}`: {e}"))?;
             eval::eval(&e, &cx).map_err(|e| format!("effect `{src}`: {e}"))
@@ -750,16 +942,31 @@ impl Run {
             let inst = match ev(&d.instance)? {
                 Value::String(s) => s,
                 Value::Null => continue, // nothing to change (e.g. an optional input left out)
-                other => return Err(format!("effect instance `{}` gave {other}, not an id", d.instance)),
+                other => {
+                    return Err(format!(
+                        "effect instance `{}` gave {other}, not an id",
+                        d.instance
+                    ))
+                }
             };
             if let (Some(prop), Some(v)) = (&d.set, &d.value) {
-                effects.push(Effect::SetProperty { instance: inst.clone(), property: prop.clone(), value: ev(v)? });
+                effects.push(Effect::SetProperty {
+                    instance: inst.clone(),
+                    property: prop.clone(),
+                    value: ev(v)?,
+                });
             }
             if let Some(cn) = &d.add_concept {
-                effects.push(Effect::AddConcept { instance: inst.clone(), concept: cn.clone() });
+                effects.push(Effect::AddConcept {
+                    instance: inst.clone(),
+                    concept: cn.clone(),
+                });
             }
             if let Some(cn) = &d.remove_concept {
-                effects.push(Effect::RemoveConcept { instance: inst, concept: cn.clone() });
+                effects.push(Effect::RemoveConcept {
+                    instance: inst,
+                    concept: cn.clone(),
+                });
             }
         }
         // outputs into variables
@@ -773,7 +980,14 @@ impl Run {
         self.threads[ti].state = ThreadState::Ready;
         let success = c.outcome == "success";
         self.goto(ti, &target)?;
-        self.node_status.insert(node.id.clone(), if success { NodeStatus::Finished } else { NodeStatus::Failed });
+        self.node_status.insert(
+            node.id.clone(),
+            if success {
+                NodeStatus::Finished
+            } else {
+                NodeStatus::Failed
+            },
+        );
         Ok(effects)
     }
 }

@@ -23,7 +23,10 @@ pub struct SimOptions {
 
 impl Default for SimOptions {
     fn default() -> Self {
-        SimOptions { run: RunOptions::default(), max_traces: 4096 }
+        SimOptions {
+            run: RunOptions::default(),
+            max_traces: 4096,
+        }
     }
 }
 
@@ -56,20 +59,39 @@ impl Trace {
     pub fn requirements(&self) -> Vec<(SegmentInfo, Vec<&RobotAction>)> {
         self.segments
             .iter()
-            .map(|s| (s.clone(), self.actions.iter().filter(|a| a.segment == s.id).collect::<Vec<_>>()))
+            .map(|s| {
+                (
+                    s.clone(),
+                    self.actions
+                        .iter()
+                        .filter(|a| a.segment == s.id)
+                        .collect::<Vec<_>>(),
+                )
+            })
             .filter(|(_, a)| !a.is_empty())
             .collect()
     }
 
     /// A one-line explanation: choices, bindings, and segment structure.
     pub fn label(&self) -> String {
-        let choices: Vec<String> = self.choices.iter().map(|(k, v)| format!("{k}={v}")).collect();
-        let bindings: Vec<String> = self.bindings.iter().map(|(k, v)| format!("{k}={}", crate::eval::display(v))).collect();
+        let choices: Vec<String> = self
+            .choices
+            .iter()
+            .map(|(k, v)| format!("{k}={v}"))
+            .collect();
+        let bindings: Vec<String> = self
+            .bindings
+            .iter()
+            .map(|(k, v)| format!("{k}={}", crate::eval::display(v)))
+            .collect();
         let segs: Vec<String> = self
             .requirements()
             .iter()
             .map(|(_, acts)| {
-                let skills: Vec<String> = acts.iter().map(|a| format!("{}@{}", a.skill, crate::eval::display(&a.location.value))).collect();
+                let skills: Vec<String> = acts
+                    .iter()
+                    .map(|a| format!("{}@{}", a.skill, crate::eval::display(&a.location.value)))
+                    .collect();
                 format!("[{}]", skills.join(" "))
             })
             .collect();
@@ -95,7 +117,12 @@ pub fn simulate(
     if !problems.is_empty() {
         return Err(problems.join("; "));
     }
-    let run = Run::new(task.clone(), args.clone(), bindings.clone(), opts.run.clone())?;
+    let run = Run::new(
+        task.clone(),
+        args.clone(),
+        bindings.clone(),
+        opts.run.clone(),
+    )?;
     let empty = Trace {
         choices: BTreeMap::new(),
         bindings: bindings.clone(),
@@ -110,7 +137,10 @@ pub fn simulate(
     let mut done = Vec::new();
     while let Some((mut run, mut world, mut trace)) = stack.pop() {
         if done.len() + stack.len() >= opts.max_traces {
-            return Err(format!("more than {} execution paths; simulation stopped", opts.max_traces));
+            return Err(format!(
+                "more than {} execution paths; simulation stopped",
+                opts.max_traces
+            ));
         }
         let end = loop {
             match run.step(&world) {
@@ -120,9 +150,18 @@ pub fn simulate(
                         let outputs = task
                             .skills
                             .get(&a.skill)
-                            .map(|s| s.outputs.iter().map(|(k, o)| (k.clone(), o.simulated.clone())).collect())
+                            .map(|s| {
+                                s.outputs
+                                    .iter()
+                                    .map(|(k, o)| (k.clone(), o.simulated.clone()))
+                                    .collect()
+                            })
                             .unwrap_or_default();
-                        let c = Completion { outcome: "success".into(), robot: None, outputs };
+                        let c = Completion {
+                            outcome: "success".into(),
+                            robot: None,
+                            outputs,
+                        };
                         trace.actions.push(a.clone());
                         match run.complete(a.action_id, c) {
                             Ok(effects) => {
@@ -142,7 +181,10 @@ pub fn simulate(
                 }
                 Step::Say { text, .. } => trace.said.push(text),
                 Step::Log { message, .. } => trace.logs.push(message),
-                Step::Choose { selector, alternatives } => {
+                Step::Choose {
+                    selector,
+                    alternatives,
+                } => {
                     for alt in alternatives.iter().rev() {
                         let mut r = run.clone();
                         if let Err(m) = r.choose(&selector, alt) {
@@ -155,9 +197,16 @@ pub fn simulate(
                     break None; // forked: the alternatives continue on the stack
                 }
                 Step::Waiting { .. } => {
-                    break Some(TraceEnd::Error { message: "waiting with nothing pending".into() })
+                    break Some(TraceEnd::Error {
+                        message: "waiting with nothing pending".into(),
+                    })
                 }
-                Step::Exception(c) => break Some(TraceEnd::Exception { node: c.node_id, message: c.message }),
+                Step::Exception(c) => {
+                    break Some(TraceEnd::Exception {
+                        node: c.node_id,
+                        message: c.message,
+                    })
+                }
                 Step::Done => break Some(TraceEnd::Done),
                 Step::Error { message } => break Some(TraceEnd::Error { message }),
             }
@@ -229,7 +278,9 @@ pub fn free_variable_uses(task: &TaskGraph) -> Vec<FreeVariableUse> {
                         }
                     }
                 }
-                Kind::Enter { callee_scope, args, .. } => {
+                Kind::Enter {
+                    callee_scope, args, ..
+                } => {
                     for (p, v) in args {
                         if aliases.contains(&format!("{}{}", n.scope, v.trim())) {
                             aliases.insert(format!("{callee_scope}{p}"));
@@ -247,7 +298,15 @@ pub fn free_variable_uses(task: &TaskGraph) -> Vec<FreeVariableUse> {
             if let Kind::Robot(r) = &n.kind {
                 let uses = std::iter::once(&r.location)
                     .chain(r.inputs.values())
-                    .any(|src| crate::expr::parse(src).map(|e| e.vars().iter().any(|v| aliases.contains(&format!("{}{v}", n.scope)))).unwrap_or(false));
+                    .any(|src| {
+                        crate::expr::parse(src)
+                            .map(|e| {
+                                e.vars()
+                                    .iter()
+                                    .any(|v| aliases.contains(&format!("{}{v}", n.scope)))
+                            })
+                            .unwrap_or(false)
+                    });
                 if uses {
                     by.push((n.id.clone(), r.skill.clone()));
                 }

@@ -26,7 +26,15 @@ pub fn unfold_task(task: &TaskGraph, lib: &TaskLibrary) -> Result<TaskGraph, Pro
     let mut out = task.clone();
     let mut free = out.free_variables.clone();
     let mut problems = Vec::new();
-    expand(&mut out.root, 0, 0, lib, &mut free, &mut problems, &task.source);
+    expand(
+        &mut out.root,
+        0,
+        0,
+        lib,
+        &mut free,
+        &mut problems,
+        &task.source,
+    );
     if let Some(p) = problems.into_iter().next() {
         return Err(p);
     }
@@ -38,7 +46,10 @@ pub fn unfold_task(task: &TaskGraph, lib: &TaskLibrary) -> Result<TaskGraph, Pro
 }
 
 fn rename(g: &Graph, prefix: &str) -> Graph {
-    let mut out = Graph { start: format!("{prefix}{}", g.start), nodes: Default::default() };
+    let mut out = Graph {
+        start: format!("{prefix}{}", g.start),
+        nodes: Default::default(),
+    };
     for n in g.nodes.values() {
         let mut kind = n.kind.clone();
         for t in kind.targets_mut() {
@@ -53,7 +64,9 @@ fn rename(g: &Graph, prefix: &str) -> Graph {
                 }
             }
             Kind::Robot(r) => r.id = format!("{prefix}{}", r.id),
-            Kind::Enter { callee_scope, free, .. } => {
+            Kind::Enter {
+                callee_scope, free, ..
+            } => {
                 *callee_scope = format!("{prefix}{callee_scope}");
                 for f in free.iter_mut() {
                     *f = format!("{prefix}{f}");
@@ -62,14 +75,25 @@ fn rename(g: &Graph, prefix: &str) -> Graph {
             _ => {}
         }
         let id = format!("{prefix}{}", n.id);
-        out.nodes.insert(id.clone(), Node { id, scope: format!("{prefix}{}", n.scope), kind });
+        out.nodes.insert(
+            id.clone(),
+            Node {
+                id,
+                scope: format!("{prefix}{}", n.scope),
+                kind,
+            },
+        );
     }
     out
 }
 
 fn set_handlers(g: &mut Graph, h: &Handler) {
     for n in g.nodes.values_mut() {
-        if let Kind::Exception { handler: handler @ None, .. } = &mut n.kind {
+        if let Kind::Exception {
+            handler: handler @ None,
+            ..
+        } = &mut n.kind
+        {
             *handler = Some(h.clone());
         }
         if let Kind::Selector { branches, .. } | Kind::Parallel { branches, .. } = &mut n.kind {
@@ -104,35 +128,69 @@ fn expand(
         .map(|n| n.id.clone())
         .collect();
     for cid in calls {
-        let Some(node) = g.nodes.remove(&cid) else { continue };
-        let Kind::Call { task, args, next, on_exception } = node.kind else { continue };
+        let Some(node) = g.nodes.remove(&cid) else {
+            continue;
+        };
+        let Kind::Call {
+            task,
+            args,
+            next,
+            on_exception,
+        } = node.kind
+        else {
+            continue;
+        };
         let on_exception = on_exception.map(|h| Handler {
             target: h.target,
             depth: level,
             var: h.var.map(|v| format!("{}{v}", node.scope)),
         });
-        let fail = |message: String| Node { id: cid.clone(), scope: node.scope.clone(), kind: Kind::Fail { message } };
+        let fail = |message: String| Node {
+            id: cid.clone(),
+            scope: node.scope.clone(),
+            kind: Kind::Fail { message },
+        };
         if depth >= MAX_CALL_DEPTH {
-            g.nodes.insert(cid.clone(), fail(format!(
-                "call of `{task}` exceeds the recursion bound of {MAX_CALL_DEPTH} nested calls"
-            )));
+            g.nodes.insert(
+                cid.clone(),
+                fail(format!(
+                    "call of `{task}` exceeds the recursion bound of {MAX_CALL_DEPTH} nested calls"
+                )),
+            );
             continue;
         }
         let Some(callee) = lib.tasks.get(&task) else {
-            problems.push(Problem::new(file, Some(&cid), format!("calls unknown task `{task}`")));
-            g.nodes.insert(cid.clone(), fail(format!("unknown task `{task}`")));
+            problems.push(Problem::new(
+                file,
+                Some(&cid),
+                format!("calls unknown task `{task}`"),
+            ));
+            g.nodes
+                .insert(cid.clone(), fail(format!("unknown task `{task}`")));
             continue;
         };
         let prefix = format!("{cid}/");
         let mut sub = rename(&callee.root, &prefix);
-        expand(&mut sub, depth + 1, level, lib, free, problems, &callee.source);
+        expand(
+            &mut sub,
+            depth + 1,
+            level,
+            lib,
+            free,
+            problems,
+            &callee.source,
+        );
         if let Some(h) = &on_exception {
             set_handlers(&mut sub, h);
         }
         let entry_next = match sub.nodes.remove(&sub.start).map(|n| n.kind) {
             Some(Kind::Entry { next }) => next,
             _ => {
-                problems.push(Problem::new(&callee.source, None, "the task has no entry node"));
+                problems.push(Problem::new(
+                    &callee.source,
+                    None,
+                    "the task has no entry node",
+                ));
                 String::new()
             }
         };
@@ -141,8 +199,11 @@ fn expand(
                 n.kind = Kind::Pass { next: next.clone() };
             }
         }
-        let callee_free: Vec<String> =
-            callee.free_variables.iter().map(|f| format!("{prefix}{}", f.name)).collect();
+        let callee_free: Vec<String> = callee
+            .free_variables
+            .iter()
+            .map(|f| format!("{prefix}{}", f.name))
+            .collect();
         free.extend(callee.free_variables.iter().map(|f| FreeVariable {
             name: format!("{prefix}{}", f.name),
             declared_in: f.declared_in.clone(),

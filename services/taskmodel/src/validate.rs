@@ -46,14 +46,25 @@ pub fn check_skills(file: &str, skills: &BTreeMap<String, SkillDef>) -> Vec<Prob
                 p(format!("effects for undeclared outcome `{outcome}`"));
             }
             for (i, e) in effects.iter().enumerate() {
-                let ops = [e.set.is_some(), e.add_concept.is_some(), e.remove_concept.is_some()];
+                let ops = [
+                    e.set.is_some(),
+                    e.add_concept.is_some(),
+                    e.remove_concept.is_some(),
+                ];
                 if ops.iter().filter(|x| **x).count() != 1 {
                     p(format!("effect {} of `{outcome}` needs exactly one of set, add_concept, remove_concept", i + 1));
                 }
                 if e.set.is_some() != e.value.is_some() {
-                    p(format!("effect {} of `{outcome}`: `set` and `value` go together", i + 1));
+                    p(format!(
+                        "effect {} of `{outcome}`: `set` and `value` go together",
+                        i + 1
+                    ));
                 }
-                for (field, src) in [("instance", Some(&e.instance)), ("value", e.value.as_ref()), ("when", e.when.as_ref())] {
+                for (field, src) in [
+                    ("instance", Some(&e.instance)),
+                    ("value", e.value.as_ref()),
+                    ("when", e.when.as_ref()),
+                ] {
                     let Some(src) = src else { continue };
                     match expr::parse(src) {
                         Err(err) => p(format!("effect {} of `{outcome}`, {field}: {err}", i + 1)),
@@ -94,7 +105,13 @@ impl Cx<'_> {
 
 /// Validates one task against the library (skills, subtasks) and the KB concept names.
 pub fn validate_task(task: &TaskGraph, lib: &TaskLibrary, checks: &Checks) -> Vec<Problem> {
-    let mut cx = Cx { task, lib, checks, out: Vec::new(), home: BTreeMap::new() };
+    let mut cx = Cx {
+        task,
+        lib,
+        checks,
+        out: Vec::new(),
+        home: BTreeMap::new(),
+    };
     let mut counts = BTreeMap::new();
     index_homes(&task.root, &mut Vec::new(), &mut cx.home, &mut counts);
     for (id, n) in counts {
@@ -143,25 +160,40 @@ fn check_parameters(cx: &mut Cx) {
         if t.callable {
             for l in LANGUAGES {
                 if !p.ask.contains_key(*l) {
-                    cx.err(at, format!("parameter `{}` has no question for language `{l}`", p.name));
+                    cx.err(
+                        at,
+                        format!("parameter `{}` has no question for language `{l}`", p.name),
+                    );
                 }
             }
         }
     }
     for f in &t.free_variables {
         if !seen.insert(f.name.clone()) {
-            cx.err(None, format!("free variable `{}` clashes with a parameter or another free variable", f.name));
+            cx.err(
+                None,
+                format!(
+                    "free variable `{}` clashes with a parameter or another free variable",
+                    f.name
+                ),
+            );
         }
         for c in &f.concepts {
             if !(cx.checks.concept_exists)(c) {
-                cx.err(None, format!("free variable `{}` names unknown concept `{c}`", f.name));
+                cx.err(
+                    None,
+                    format!("free variable `{}` names unknown concept `{c}`", f.name),
+                );
             }
         }
     }
     if t.callable {
         for l in LANGUAGES {
             if t.templates.get(*l).is_none_or(|v| v.is_empty()) {
-                cx.err(at, format!("callable task has no sentence templates for language `{l}`"));
+                cx.err(
+                    at,
+                    format!("callable task has no sentence templates for language `{l}`"),
+                );
             }
         }
     }
@@ -173,7 +205,10 @@ fn check_parameters(cx: &mut Cx) {
                 Ok(slots) => {
                     for s in slots {
                         if !names.contains(s.as_str()) {
-                            cx.err(at, format!("template ({lang}) `{tpl}` names unknown parameter `{s}`"));
+                            cx.err(
+                                at,
+                                format!("template ({lang}) `{tpl}` names unknown parameter `{s}`"),
+                            );
                         }
                     }
                 }
@@ -185,7 +220,10 @@ fn check_parameters(cx: &mut Cx) {
 fn check_param_def(cx: &mut Cx, at: Option<&str>, p: &ParameterDef) {
     for c in &p.concepts {
         if !(cx.checks.concept_exists)(c) {
-            cx.err(at, format!("parameter `{}` names unknown concept `{c}`", p.name));
+            cx.err(
+                at,
+                format!("parameter `{}` names unknown concept `{c}`", p.name),
+            );
         }
     }
     match p.kind {
@@ -193,7 +231,13 @@ fn check_param_def(cx: &mut Cx, at: Option<&str>, p: &ParameterDef) {
             cx.err(at, format!("choice parameter `{}` lists no values", p.name))
         }
         ParamKind::Instance | ParamKind::Location => {}
-        _ if !p.concepts.is_empty() => cx.err(at, format!("parameter `{}`: concepts only apply to instance and location parameters", p.name)),
+        _ if !p.concepts.is_empty() => cx.err(
+            at,
+            format!(
+                "parameter `{}`: concepts only apply to instance and location parameters",
+                p.name
+            ),
+        ),
         _ => {}
     }
     if let Some(d) = &p.default {
@@ -210,7 +254,9 @@ pub fn literal_mismatch(p: &ParameterDef, v: &Value) -> Option<String> {
         (ParamKind::Number, Value::Number(_)) => None,
         (ParamKind::Boolean, Value::Bool(_)) => None,
         (ParamKind::Choice, Value::String(s)) if p.values.contains(s) => None,
-        (ParamKind::Choice, Value::String(s)) => Some(format!("`{s}` is not one of {}", p.values.join(", "))),
+        (ParamKind::Choice, Value::String(s)) => {
+            Some(format!("`{s}` is not one of {}", p.values.join(", ")))
+        }
         (ParamKind::Instance | ParamKind::Location | ParamKind::Text, Value::String(_)) => None,
         (k, v) => Some(format!("{v} is not a {k:?} value").to_lowercase()),
     }
@@ -271,11 +317,20 @@ fn check_concept_literals(cx: &mut Cx, node: &str, e: &Expr) {
     }
 }
 
-fn check_texts(cx: &mut Cx, node: &str, field: &str, texts: &BTreeMap<String, String>, need_languages: bool) {
+fn check_texts(
+    cx: &mut Cx,
+    node: &str,
+    field: &str,
+    texts: &BTreeMap<String, String>,
+    need_languages: bool,
+) {
     if need_languages {
         for l in LANGUAGES {
             if !texts.contains_key(*l) {
-                cx.err(Some(node), format!("{field} has no text for language `{l}`"));
+                cx.err(
+                    Some(node),
+                    format!("{field} has no text for language `{l}`"),
+                );
             }
         }
     }
@@ -290,7 +345,10 @@ fn check_graph(cx: &mut Cx, g: &Graph, path: &[(String, String)]) {
     let in_branch = !path.is_empty();
     if in_branch && !g.nodes.contains_key(&g.start) {
         let (c, b) = path.last().cloned().unwrap_or_default();
-        cx.err(Some(&c), format!("branch `{b}` starts at unknown node `{}`", g.start));
+        cx.err(
+            Some(&c),
+            format!("branch `{b}` starts at unknown node `{}`", g.start),
+        );
     }
     for (id, n) in &g.nodes {
         // transitions
@@ -300,12 +358,20 @@ fn check_graph(cx: &mut Cx, g: &Graph, path: &[(String, String)]) {
             }
             if g.nodes.contains_key(&t) {
                 if t == cx.task.root.start && !in_branch {
-                    cx.err(Some(&t), format!("the entry node has an incoming edge (`{label}` of node `{id}`)"));
+                    cx.err(
+                        Some(&t),
+                        format!("the entry node has an incoming edge (`{label}` of node `{id}`)"),
+                    );
                 }
                 continue;
             }
             match cx.home.get(&t).cloned() {
-                None => cx.err(Some(id), format!("transition `{label}` targets unknown node `{t}` (the path ends nowhere)")),
+                None => cx.err(
+                    Some(id),
+                    format!(
+                        "transition `{label}` targets unknown node `{t}` (the path ends nowhere)"
+                    ),
+                ),
                 Some(other) => {
                     let msg = cross_message(path, &other);
                     cx.err(Some(id), format!("transition `{label}` to `{t}` {msg}"));
@@ -326,7 +392,12 @@ fn check_graph(cx: &mut Cx, g: &Graph, path: &[(String, String)]) {
                     cx.err(Some(id), "computation node assigns nothing");
                 }
                 for a in assign {
-                    if expr::parse(&a.var).ok().and_then(|e| e.as_var().map(str::to_string)).as_deref() != Some(a.var.as_str()) {
+                    if expr::parse(&a.var)
+                        .ok()
+                        .and_then(|e| e.as_var().map(str::to_string))
+                        .as_deref()
+                        != Some(a.var.as_str())
+                    {
                         cx.err(Some(id), format!("`{}` is not a variable name", a.var));
                     }
                     parse_in(cx, id, &format!("value of `{}`", a.var), &a.value);
@@ -349,7 +420,12 @@ fn check_graph(cx: &mut Cx, g: &Graph, path: &[(String, String)]) {
                         cx.err(Some(id), format!("branch `{}` has no end node", b.name));
                     }
                 }
-                if let Kind::Parallel { continues, inherits, .. } = &n.kind {
+                if let Kind::Parallel {
+                    continues,
+                    inherits,
+                    ..
+                } = &n.kind
+                {
                     for (field, v) in [("continues", continues), ("inherits", inherits)] {
                         if let Some(c) = v {
                             if !names.contains(c) {
@@ -382,9 +458,22 @@ fn check_robot(cx: &mut Cx, id: &str, r: &skillmesh_proto::task::RobotNode) {
     for (k, v) in &r.inputs {
         parse_in(cx, id, &format!("input `{k}`"), v);
     }
-    let Some(skill) = cx.task.skills.get(&r.skill).or_else(|| cx.lib.skills.get(&r.skill)).cloned() else {
+    let Some(skill) = cx
+        .task
+        .skills
+        .get(&r.skill)
+        .or_else(|| cx.lib.skills.get(&r.skill))
+        .cloned()
+    else {
         let known: Vec<&str> = cx.lib.skills.keys().map(String::as_str).collect();
-        cx.err(Some(id), format!("unknown skill `{}` (declared: {})", r.skill, known.join(", ")));
+        cx.err(
+            Some(id),
+            format!(
+                "unknown skill `{}` (declared: {})",
+                r.skill,
+                known.join(", ")
+            ),
+        );
         return;
     };
     for k in r.inputs.keys() {
@@ -394,26 +483,50 @@ fn check_robot(cx: &mut Cx, id: &str, r: &skillmesh_proto::task::RobotNode) {
     }
     for (k, d) in &skill.inputs {
         if d.required && d.default.is_none() && !r.inputs.contains_key(k) {
-            cx.err(Some(id), format!("missing input `{k}` of skill `{}`", r.skill));
+            cx.err(
+                Some(id),
+                format!("missing input `{k}` of skill `{}`", r.skill),
+            );
         }
     }
     for (o, var) in &r.outputs {
         if !skill.outputs.contains_key(o) {
             cx.err(Some(id), format!("skill `{}` has no output `{o}`", r.skill));
         }
-        if expr::parse(var).ok().and_then(|e| e.as_var().map(str::to_string)).as_deref() != Some(var.as_str()) {
-            cx.err(Some(id), format!("output `{o}` must go to a variable name, not `{var}`"));
+        if expr::parse(var)
+            .ok()
+            .and_then(|e| e.as_var().map(str::to_string))
+            .as_deref()
+            != Some(var.as_str())
+        {
+            cx.err(
+                Some(id),
+                format!("output `{o}` must go to a variable name, not `{var}`"),
+            );
         }
     }
     for o in r.on.keys() {
         if o != OTHER_OUTCOME && !skill.outcomes.contains(o) {
-            cx.err(Some(id), format!("outcome `{o}` is not declared by skill `{}` (declared: {})", r.skill, skill.outcomes.join(", ")));
+            cx.err(
+                Some(id),
+                format!(
+                    "outcome `{o}` is not declared by skill `{}` (declared: {})",
+                    r.skill,
+                    skill.outcomes.join(", ")
+                ),
+            );
         }
     }
     if !r.on.contains_key(OTHER_OUTCOME) {
         for o in &skill.outcomes {
             if !r.on.contains_key(o) {
-                cx.err(Some(id), format!("missing transition for outcome `{o}` of skill `{}`", r.skill));
+                cx.err(
+                    Some(id),
+                    format!(
+                        "missing transition for outcome `{o}` of skill `{}`",
+                        r.skill
+                    ),
+                );
             }
         }
     }
@@ -431,7 +544,13 @@ fn check_call(cx: &mut Cx, id: &str, task: &str, args: &BTreeMap<String, String>
     for (k, e) in &parsed {
         let Some(p) = callee.parameters.iter().find(|p| &p.name == k) else {
             let names: Vec<&str> = callee.parameters.iter().map(|p| p.name.as_str()).collect();
-            cx.err(Some(id), format!("task `{task}` has no parameter `{k}` (parameters: {})", names.join(", ")));
+            cx.err(
+                Some(id),
+                format!(
+                    "task `{task}` has no parameter `{k}` (parameters: {})",
+                    names.join(", ")
+                ),
+            );
             continue;
         };
         match e {
@@ -455,19 +574,28 @@ fn check_call(cx: &mut Cx, id: &str, task: &str, args: &BTreeMap<String, String>
     }
     for p in &callee.parameters {
         if p.required && p.default.is_none() && !args.contains_key(&p.name) {
-            cx.err(Some(id), format!("call of `{task}` lacks required parameter `{}`", p.name));
+            cx.err(
+                Some(id),
+                format!("call of `{task}` lacks required parameter `{}`", p.name),
+            );
         }
     }
 }
 
 fn kinds_compatible(given: ParamKind, wanted: ParamKind) -> bool {
     use ParamKind::*;
-    given == wanted || matches!((given, wanted), (Location, Instance) | (Instance, Location) | (Choice, Text) | (Text, Choice))
+    given == wanted
+        || matches!(
+            (given, wanted),
+            (Location, Instance) | (Instance, Location) | (Choice, Text) | (Text, Choice)
+        )
 }
 
 fn check_reachability(cx: &mut Cx, g: &Graph, path: &[(String, String)]) {
     let (pg, idx) = g.to_petgraph();
-    let Some(&start) = idx.get(&g.start) else { return };
+    let Some(&start) = idx.get(&g.start) else {
+        return;
+    };
     let mut reach = BTreeSet::new();
     let mut dfs = Dfs::new(&pg, start);
     while let Some(n) = dfs.next(&pg) {
@@ -476,7 +604,18 @@ fn check_reachability(cx: &mut Cx, g: &Graph, path: &[(String, String)]) {
     let mut finishes = BTreeSet::new();
     let rev = Reversed(&pg);
     for (id, n) in &g.nodes {
-        if matches!(n.kind, Kind::End | Kind::Exception { .. } | Kind::Fail { .. }) {
+        // a node with a broken transition is already reported; do not blame its predecessors
+        let broken = n
+            .kind
+            .successors()
+            .iter()
+            .any(|(_, t)| !g.nodes.contains_key(t));
+        if broken
+            || matches!(
+                n.kind,
+                Kind::End | Kind::Exception { .. } | Kind::Fail { .. }
+            )
+        {
             let mut dfs = Dfs::new(rev, idx[id]);
             while let Some(x) = dfs.next(rev) {
                 finishes.insert(pg[x].clone());
@@ -491,7 +630,10 @@ fn check_reachability(cx: &mut Cx, g: &Graph, path: &[(String, String)]) {
         if !reach.contains(id) {
             cx.err(Some(id), format!("unreachable from {where_}"));
         } else if !finishes.contains(id) {
-            cx.err(Some(id), "no path from here reaches an end node (the path ends nowhere)");
+            cx.err(
+                Some(id),
+                "no path from here reaches an end node (the path ends nowhere)",
+            );
         }
     }
 }
@@ -501,7 +643,10 @@ fn writes(kind: &Kind) -> Vec<String> {
     match kind {
         Kind::Compute { assign, .. } => assign.iter().map(|a| a.var.clone()).collect(),
         Kind::Robot(r) => r.outputs.values().cloned().collect(),
-        Kind::Call { on_exception: Some(h), .. } => h.var.iter().cloned().collect(),
+        Kind::Call {
+            on_exception: Some(h),
+            ..
+        } => h.var.iter().cloned().collect(),
         _ => vec![],
     }
 }
@@ -592,7 +737,10 @@ fn check_reads(cx: &mut Cx, g: &Graph, ins: &BTreeMap<String, BTreeSet<String>>)
                 for a in assign {
                     for v in reads_of(&a.value) {
                         if !have.contains(&v) {
-                            cx.err(Some(id), format!("reads variable `{v}` before any path writes it"));
+                            cx.err(
+                                Some(id),
+                                format!("reads variable `{v}` before any path writes it"),
+                            );
                         }
                     }
                     have.insert(a.var.clone());
@@ -603,8 +751,18 @@ fn check_reads(cx: &mut Cx, g: &Graph, ins: &BTreeMap<String, BTreeSet<String>>)
         let mut seen = BTreeSet::new();
         for v in reads {
             if !have.contains(&v) && seen.insert(v.clone()) {
-                cx.err(Some(id), format!("reads variable `{v}` before any path writes it"));
+                cx.err(
+                    Some(id),
+                    format!("reads variable `{v}` before any path writes it"),
+                );
             }
         }
     }
+}
+
+/// Slot names of a sentence template, parsed by the NLU engine's template parser.
+pub fn nlu_template_slots(template: &str) -> Result<Vec<String>, String> {
+    skillmesh_nlu_engine::template::parse(template)
+        .map(|t| t.slots())
+        .map_err(|e| e.to_string())
 }

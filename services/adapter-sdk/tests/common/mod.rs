@@ -41,17 +41,34 @@ pub struct TestDriver {
 impl RobotDriver for TestDriver {
     async fn check(&self, robot: &RobotCtx, action: &RobotAction) -> Result<(), String> {
         if action.skill == "grab" {
-            let object = action.inputs.get("object").and_then(|v| v.as_str()).unwrap_or("");
-            let weight = action.objects.get(object).and_then(|p| p.get("weight")).and_then(|w| w.as_f64()).unwrap_or(0.0);
+            let object = action
+                .inputs
+                .get("object")
+                .and_then(|v| v.as_str())
+                .unwrap_or("");
+            let weight = action
+                .objects
+                .get(object)
+                .and_then(|p| p.get("weight"))
+                .and_then(|w| w.as_f64())
+                .unwrap_or(0.0);
             let limit = robot.robot.number("max_payload").unwrap_or(f64::INFINITY);
             if weight > limit {
-                return Err(format!("{object} weighs {weight} g, {} carries {limit} g", robot.robot.id));
+                return Err(format!(
+                    "{object} weighs {weight} g, {} carries {limit} g",
+                    robot.robot.id
+                ));
             }
         }
         Ok(())
     }
 
-    async fn estimate(&self, robot: &RobotCtx, from: &str, actions: &[RobotAction]) -> Result<f64, String> {
+    async fn estimate(
+        &self,
+        robot: &RobotCtx,
+        from: &str,
+        actions: &[RobotAction],
+    ) -> Result<f64, String> {
         let mut at = from.to_string();
         let mut total = 0.0;
         for a in actions {
@@ -61,9 +78,19 @@ impl RobotDriver for TestDriver {
         Ok(total)
     }
 
-    async fn execute(&self, _robot: &RobotCtx, command: &CommandRequest, run: Execution) -> Outcome {
+    async fn execute(
+        &self,
+        _robot: &RobotCtx,
+        command: &CommandRequest,
+        run: Execution,
+    ) -> Outcome {
         self.executions.fetch_add(1, Ordering::SeqCst);
-        let ms = command.action.inputs.get("ms").and_then(|v| v.as_u64()).unwrap_or(50);
+        let ms = command
+            .action
+            .inputs
+            .get("ms")
+            .and_then(|v| v.as_u64())
+            .unwrap_or(50);
         for step in 1..=5 {
             if !run.sleep(Duration::from_millis(ms / 5)).await {
                 return Outcome::failed(outcomes::ERROR, "aborted");
@@ -80,7 +107,12 @@ impl RobotDriver for TestDriver {
 }
 
 pub fn action(skill: &str, location: &str) -> RobotAction {
-    RobotAction { skill: skill.into(), location: location.into(), inputs: BTreeMap::new(), objects: BTreeMap::new() }
+    RobotAction {
+        skill: skill.into(),
+        location: location.into(),
+        inputs: BTreeMap::new(),
+        objects: BTreeMap::new(),
+    }
 }
 
 pub fn slow(mut a: RobotAction, ms: u64) -> RobotAction {
@@ -89,12 +121,23 @@ pub fn slow(mut a: RobotAction, ms: u64) -> RobotAction {
 }
 
 pub fn command(robot: &str, action: RobotAction) -> CommandRequest {
-    CommandRequest { command_id: Uuid::new_v4(), robot: robot.into(), job_id: Uuid::new_v4(), node_id: "n1".into(), action }
+    CommandRequest {
+        command_id: Uuid::new_v4(),
+        robot: robot.into(),
+        job_id: Uuid::new_v4(),
+        node_id: "n1".into(),
+        action,
+    }
 }
 
 /// The next decoded sample within `WAIT`.
 pub async fn next<T: serde::de::DeserializeOwned>(sub: &Subscription<T>) -> T {
-    tokio::time::timeout(WAIT, sub.recv()).await.expect("a sample in time").expect("session open").msg.expect("well-formed")
+    tokio::time::timeout(WAIT, sub.recv())
+        .await
+        .expect("a sample in time")
+        .expect("session open")
+        .msg
+        .expect("well-formed")
 }
 
 /// Polls `cond` until it holds or `WAIT` passes.

@@ -5,7 +5,11 @@ use serde::Deserialize;
 use skillmesh_skills::*;
 
 pub fn mrk40_robots() -> Vec<Robot> {
-    robots_from_yaml("fixtures/mrk40_robots.yaml", include_str!("../../fixtures/mrk40_robots.yaml")).expect("fixture")
+    robots_from_yaml(
+        "fixtures/mrk40_robots.yaml",
+        include_str!("../../fixtures/mrk40_robots.yaml"),
+    )
+    .expect("fixture")
 }
 
 pub struct Case {
@@ -30,7 +34,8 @@ struct Cases {
 }
 
 pub fn thesis_cases() -> Vec<Case> {
-    let c: Cases = serde_yaml::from_str(include_str!("../../fixtures/thesis_requirements.yaml")).expect("fixture");
+    let c: Cases = serde_yaml::from_str(include_str!("../../fixtures/thesis_requirements.yaml"))
+        .expect("fixture");
     c.cases
         .into_iter()
         .map(|r| Case {
@@ -39,7 +44,11 @@ pub fn thesis_cases() -> Vec<Case> {
             segments: r
                 .segments
                 .into_iter()
-                .map(|s| s.into_iter().map(|(c, ls)| SimpleRequirement::new(c, ls)).collect())
+                .map(|s| {
+                    s.into_iter()
+                        .map(|(c, ls)| SimpleRequirement::new(c, ls))
+                        .collect()
+                })
                 .collect(),
             expected: r.expected,
         })
@@ -47,11 +56,17 @@ pub fn thesis_cases() -> Vec<Case> {
 }
 
 pub fn case(name: &str) -> Case {
-    thesis_cases().into_iter().find(|c| c.name == name).unwrap_or_else(|| panic!("no case {name}"))
+    thesis_cases()
+        .into_iter()
+        .find(|c| c.name == name)
+        .unwrap_or_else(|| panic!("no case {name}"))
 }
 
 pub fn dom(pairs: &[(&str, &[&str])]) -> Domains {
-    pairs.iter().map(|(v, ls)| (v.to_string(), ls.iter().map(|l| l.to_string()).collect())).collect()
+    pairs
+        .iter()
+        .map(|(v, ls)| (v.to_string(), ls.iter().map(|l| l.to_string()).collect()))
+        .collect()
 }
 
 pub fn ids(c: &RobotCollection) -> Vec<&str> {

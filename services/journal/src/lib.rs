@@ -1,23 +1,17 @@
-//! Durable change sets: an append-only JSON-lines file, one applied change set per
-//! line, fsynced before the update is acknowledged.
+//! A durable append-only JSON-lines file: one entry per line, fsynced before the
+//! caller acknowledges anything that depends on it. The KB service journals change
+//! sets with it, the executor its jobs.
 //!
 //! After `kill -9` the file ends either with a complete line (acknowledged or not —
-//! an unacknowledged but complete line is a change the client may retry, and the
-//! expected-revision check makes that retry safe) or with a torn line, which was
-//! never acknowledged and is cut off on open.
+//! callers make re-applying such a line safe) or with a torn line, which was never
+//! acknowledged and is cut off on open. A corrupt line in the middle stops the
+//! replay; it and everything after it are moved aside, never silently dropped.
 
-use serde::{Deserialize, Serialize};
-use skillmesh_proto::kb::ChangeSet;
+use serde::de::DeserializeOwned;
+use serde::Serialize;
 use std::fs::{File, OpenOptions};
 use std::io::{BufRead, BufReader, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
-
-#[derive(Debug, Serialize, Deserialize)]
-pub struct Entry {
-    /// The revision the change set produced.
-    pub revision: u64,
-    pub changes: ChangeSet,
-}
 
 pub struct Journal {
     file: File,
@@ -25,8 +19,8 @@ pub struct Journal {
 }
 
 /// What was found on open.
-pub struct Recovered {
-    pub entries: Vec<Entry>,
+pub struct Recovered<T> {
+    pub entries: Vec<T>,
     /// Bytes cut off the end (a torn, never-acknowledged write).
     pub truncated_bytes: u64,
     /// Lines after a corrupt line, moved aside to this file.
@@ -34,10 +28,18 @@ pub struct Recovered {
 }
 
 impl Journal {
-    pub fn open(dir: &Path) -> std::io::Result<(Journal, Recovered)> {
+    /// Opens (or creates) `dir/name.jsonl` and reads back every complete entry.
+    pub fn open<T: DeserializeOwned>(
+        dir: &Path,
+        name: &str,
+    ) -> std::io::Result<(Journal, Recovered<T>)> {
         std::fs::create_dir_all(dir)?;
-        let path = dir.join("kb-journal.jsonl");
-        let mut file = OpenOptions::new().create(true).read(true).append(true).open(&path)?;
+        let path = dir.join(format!("{name}.jsonl"));
+        let mut file = OpenOptions::new()
+            .create(true)
+            .read(true)
+            .append(true)
+            .open(&path)?;
         let mut entries = Vec::new();
         let mut good_len: u64 = 0;
         let mut rest: Vec<String> = Vec::new();
@@ -58,7 +60,7 @@ impl Journal {
                     rest.push(line.clone());
                     continue;
                 }
-                match serde_json::from_str::<Entry>(line.trim_end()) {
+                match serde_json::from_str::<T>(line.trim_end()) {
                     Ok(e) => {
                         entries.push(e);
                         good_len += n as u64;
@@ -73,7 +75,7 @@ impl Journal {
         let total = file.metadata()?.len();
         let mut quarantined = None;
         if !rest.is_empty() {
-            let q = dir.join(format!("kb-journal.corrupt-{}.jsonl", std::process::id()));
+            let q = dir.join(format!("{name}.corrupt-{}.jsonl", std::process::id()));
             std::fs::write(&q, rest.concat())?;
             quarantined = Some(q);
         }
@@ -83,11 +85,18 @@ impl Journal {
             file.sync_all()?;
             file.seek(SeekFrom::End(0))?;
         }
-        Ok((Journal { file, path }, Recovered { entries, truncated_bytes, quarantined }))
+        Ok((
+            Journal { file, path },
+            Recovered {
+                entries,
+                truncated_bytes,
+                quarantined,
+            },
+        ))
     }
 
     /// Appends one entry and returns only once it is on disk.
-    pub fn append(&mut self, entry: &Entry) -> std::io::Result<()> {
+    pub fn append<T: Serialize>(&mut self, entry: &T) -> std::io::Result<()> {
         let mut line = serde_json::to_vec(entry).expect("journal entries serialize");
         line.push(b'\n');
         self.file.write_all(&line)?;
@@ -102,20 +111,27 @@ impl Journal {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use skillmesh_proto::kb::Change;
+
+    #[derive(serde::Serialize, serde::Deserialize, Debug)]
+    struct Entry {
+        revision: u64,
+        text: String,
+    }
 
     fn entry(rev: u64) -> Entry {
         Entry {
             revision: rev,
-            changes: ChangeSet {
-                expected_revision: None,
-                changes: vec![Change::SetProperty { id: "x".into(), property: "p".into(), value: rev.into() }],
-            },
+            text: format!("change {rev}"),
         }
     }
 
+    fn open(dir: &Path) -> (Journal, Recovered<Entry>) {
+        Journal::open(dir, "kb-journal").unwrap()
+    }
+
     fn tmp(name: &str) -> PathBuf {
-        let d = std::env::temp_dir().join(format!("skillmesh-journal-{name}-{}", std::process::id()));
+        let d =
+            std::env::temp_dir().join(format!("skillmesh-journal-{name}-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&d);
         d
     }
@@ -124,35 +140,47 @@ mod tests {
     fn entries_survive_reopen_and_a_torn_tail_is_cut() {
         let dir = tmp("torn");
         {
-            let (mut j, rec) = Journal::open(&dir).unwrap();
+            let (mut j, rec) = open(&dir);
             assert!(rec.entries.is_empty());
             j.append(&entry(1)).unwrap();
             j.append(&entry(2)).unwrap();
         }
         // A write interrupted by kill -9: half a line, no newline.
-        std::fs::OpenOptions::new().append(true).open(dir.join("kb-journal.jsonl")).unwrap().write_all(b"{\"revision\":3,\"cha").unwrap();
-        let (mut j, rec) = Journal::open(&dir).unwrap();
-        assert_eq!(rec.entries.iter().map(|e| e.revision).collect::<Vec<_>>(), vec![1, 2]);
+        std::fs::OpenOptions::new()
+            .append(true)
+            .open(dir.join("kb-journal.jsonl"))
+            .unwrap()
+            .write_all(b"{\"revision\":3,\"cha")
+            .unwrap();
+        let (mut j, rec) = open(&dir);
+        assert_eq!(
+            rec.entries.iter().map(|e| e.revision).collect::<Vec<_>>(),
+            vec![1, 2]
+        );
         assert_eq!(rec.truncated_bytes, 18);
         j.append(&entry(3)).unwrap();
         drop(j);
-        let (_j, rec) = Journal::open(&dir).unwrap();
-        assert_eq!(rec.entries.iter().map(|e| e.revision).collect::<Vec<_>>(), vec![1, 2, 3]);
+        let (_j, rec) = open(&dir);
+        assert_eq!(
+            rec.entries.iter().map(|e| e.revision).collect::<Vec<_>>(),
+            vec![1, 2, 3]
+        );
     }
 
     #[test]
     fn a_corrupt_line_stops_replay_and_is_moved_aside() {
         let dir = tmp("corrupt");
         {
-            let (mut j, _) = Journal::open(&dir).unwrap();
+            let (mut j, _) = open(&dir);
             j.append(&entry(1)).unwrap();
         }
         let p = dir.join("kb-journal.jsonl");
         let mut f = std::fs::OpenOptions::new().append(true).open(&p).unwrap();
         f.write_all(b"garbage\n").unwrap();
-        f.write_all(&(serde_json::to_string(&entry(2)).unwrap() + "\n").into_bytes()).unwrap();
+        f.write_all(&(serde_json::to_string(&entry(2)).unwrap() + "\n").into_bytes())
+            .unwrap();
         drop(f);
-        let (_j, rec) = Journal::open(&dir).unwrap();
+        let (_j, rec) = open(&dir);
         assert_eq!(rec.entries.len(), 1);
         let q = rec.quarantined.expect("quarantine file");
         assert!(std::fs::read_to_string(q).unwrap().starts_with("garbage\n"));

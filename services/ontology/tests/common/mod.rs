@@ -5,7 +5,9 @@ use skillmesh_ontology::{load_dir, KnowledgeBase};
 use std::path::PathBuf;
 
 pub fn kb_path(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../kb").join(rel)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../kb")
+        .join(rel)
 }
 
 pub fn load(rel: &str) -> KnowledgeBase {
@@ -13,7 +15,10 @@ pub fn load(rel: &str) -> KnowledgeBase {
         Ok(kb) => kb,
         Err(errs) => panic!(
             "{rel} does not load:\n{}",
-            errs.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n")
+            errs.iter()
+                .map(|e| e.to_string())
+                .collect::<Vec<_>>()
+                .join("\n")
         ),
     }
 }

@@ -1,0 +1,446 @@
+//! `skillmesh up` / `down`: the whole mesh on one host, every service its own process,
+//! on an embedded router (no zenohd needed), supervised with restart and back-off.
+
+use crate::args::{init_logging, shutdown_signal};
+use clap::Args;
+use skillmesh_bus::{Bus, BusConfig};
+use skillmesh_proto::keys;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{ExitCode, Stdio};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Duration;
+use tokio::process::{Child, Command};
+
+#[derive(Args, Clone, Debug)]
+pub struct UpArgs {
+    /// Which scenario's KB and tasks to use by default.
+    #[arg(long, default_value = "mrk40")]
+    pub scenario: String,
+    /// Knowledge-base folder (default kb/<scenario>).
+    #[arg(long)]
+    pub kb: Option<PathBuf>,
+    /// Task folder (default tasks/<scenario>).
+    #[arg(long)]
+    pub tasks: Option<PathBuf>,
+    /// Where the embedded router listens; services and clients connect here.
+    #[arg(long, default_value = "tcp/127.0.0.1:7447")]
+    pub listen: String,
+    /// Journals, logs and the pid file of this mesh.
+    #[arg(long, default_value = "state")]
+    pub state_dir: PathBuf,
+    /// Simulated robots run this many times faster than real time (0 = no waiting).
+    #[arg(long, default_value_t = 1.0)]
+    pub sim_speed: f64,
+    /// Return once the mesh is ready; `skillmesh down` stops it.
+    #[arg(long)]
+    pub detach: bool,
+    /// Without --detach: supervise only, do not open the chat console.
+    #[arg(long)]
+    pub no_chat: bool,
+    /// Print one JSON object for the ready line.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args, Clone, Debug)]
+pub struct DownArgs {
+    #[arg(long, default_value = "state")]
+    pub state_dir: PathBuf,
+}
+
+/// A folder given relative to the working directory, else relative to the repository
+/// the binary was built from (so `skillmesh up` works from anywhere in a checkout).
+fn resolve(path: &Path) -> PathBuf {
+    if path.exists() || path.is_absolute() {
+        return path.to_path_buf();
+    }
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(path);
+    if repo.exists() {
+        repo
+    } else {
+        path.to_path_buf()
+    }
+}
+
+/// One supervised service process.
+#[derive(Clone, Debug)]
+struct ServiceSpec {
+    name: String,
+    args: Vec<String>,
+}
+
+/// What the mesh consists of for this KB: the services, and one simulated adapter
+/// process per robot type.
+fn plan_services(
+    a: &UpArgs,
+    kb_dir: &Path,
+    tasks_dir: &Path,
+    robot_types: &[String],
+) -> Vec<ServiceSpec> {
+    let state = a.state_dir.display().to_string();
+    let s = |name: &str, args: &[&str]| ServiceSpec {
+        name: name.to_string(),
+        args: args.iter().map(|s| s.to_string()).collect(),
+    };
+    let kb = kb_dir.display().to_string();
+    let tasks = tasks_dir.display().to_string();
+    let mut out = vec![
+        s(
+            "kb",
+            &[
+                "service",
+                "kb",
+                "--kb",
+                &kb,
+                "--state-dir",
+                &format!("{state}/kb"),
+            ],
+        ),
+        s(
+            "executor",
+            &[
+                "service",
+                "executor",
+                "--state-dir",
+                &format!("{state}/executor"),
+            ],
+        ),
+    ];
+    let _ = &tasks;
+    for t in robot_types {
+        out.push(ServiceSpec {
+            name: format!("sim-{t}"),
+            args: [
+                "service",
+                "sim-robot",
+                "--type",
+                t,
+                "--sim-speed",
+                &a.sim_speed.to_string(),
+            ]
+            .iter()
+            .map(|s| s.to_string())
+            .collect(),
+        });
+    }
+    out
+}
+
+/// Robot types (the concept each robot instance is declared with) and their robots.
+fn robot_types(kb: &skillmesh_ontology::KnowledgeBase) -> BTreeMap<String, Vec<String>> {
+    let mut types: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for r in kb.robots() {
+        if let Some(inst) = kb.instance(&r) {
+            if let Some(c) = inst.concepts.first() {
+                types.entry(c.clone()).or_default().push(r.clone());
+            }
+        }
+    }
+    types
+}
+
+struct Supervisor {
+    bin: PathBuf,
+    endpoint: String,
+    log_dir: PathBuf,
+    stopping: Arc<AtomicBool>,
+}
+
+impl Supervisor {
+    fn spawn(&self, spec: &ServiceSpec) -> std::io::Result<Child> {
+        let log = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(self.log_dir.join(format!("{}.log", spec.name)))?;
+        Command::new(&self.bin)
+            .args(&spec.args)
+            .arg("--connect")
+            .arg(&self.endpoint)
+            .env("SKILLMESH_INSTANCE", &spec.name)
+            .stdin(Stdio::null())
+            .stdout(log.try_clone()?)
+            .stderr(log)
+            .kill_on_drop(true)
+            .spawn()
+    }
+
+    /// Keeps one service running: restarts it with back-off when it exits.
+    async fn supervise(
+        self: Arc<Self>,
+        spec: ServiceSpec,
+        mut stop: tokio::sync::watch::Receiver<bool>,
+    ) {
+        let mut backoff = Duration::from_millis(250);
+        loop {
+            let started = tokio::time::Instant::now();
+            let mut child = match self.spawn(&spec) {
+                Ok(c) => c,
+                Err(e) => {
+                    tracing::error!(service = %spec.name, "cannot start: {e}");
+                    return;
+                }
+            };
+            let pid = child.id().unwrap_or(0);
+            tracing::debug!(service = %spec.name, pid, "started");
+            tokio::select! {
+                status = child.wait() => {
+                    if self.stopping.load(Ordering::SeqCst) { return; }
+                    if started.elapsed() > Duration::from_secs(30) { backoff = Duration::from_millis(250); }
+                    tracing::warn!(service = %spec.name, pid, status = ?status.ok(), "service exited; restarting in {} ms", backoff.as_millis());
+                    tokio::time::sleep(backoff).await;
+                    backoff = (backoff * 2).min(Duration::from_secs(10));
+                }
+                _ = stop.changed() => {
+                    terminate(&mut child, &spec.name).await;
+                    return;
+                }
+            }
+        }
+    }
+}
+
+/// SIGTERM, then SIGKILL after a grace period.
+async fn terminate(child: &mut Child, name: &str) {
+    if let Some(pid) = child.id() {
+        let _ = std::process::Command::new("kill")
+            .arg("-TERM")
+            .arg(pid.to_string())
+            .status();
+        if tokio::time::timeout(Duration::from_secs(5), child.wait())
+            .await
+            .is_err()
+        {
+            tracing::warn!(service = name, "did not stop within 5 s; killing");
+            let _ = child.kill().await;
+        }
+    }
+}
+
+pub async fn up(a: UpArgs) -> anyhow::Result<ExitCode> {
+    init_logging();
+    let kb_dir = resolve(
+        a.kb.as_deref()
+            .unwrap_or(Path::new(&format!("kb/{}", a.scenario))),
+    );
+    let tasks_dir = resolve(
+        a.tasks
+            .as_deref()
+            .unwrap_or(Path::new(&format!("tasks/{}", a.scenario))),
+    );
+    let kb = skillmesh_ontology::fs::load_dir(&kb_dir).map_err(|errs| {
+        anyhow::anyhow!(
+            "{} does not load:\n  {}",
+            kb_dir.display(),
+            errs.iter()
+                .map(|e| e.to_string())
+                .collect::<Vec<_>>()
+                .join("\n  ")
+        )
+    })?;
+    let types = robot_types(&kb);
+    std::fs::create_dir_all(a.state_dir.join("logs"))?;
+
+    if a.detach {
+        return detach(&a).await;
+    }
+    let pid_file = a.state_dir.join("mesh.pid");
+    std::fs::write(&pid_file, std::process::id().to_string())?;
+
+    let router = Bus::open(&BusConfig::router(&a.listen)).await?;
+    let stopping = Arc::new(AtomicBool::new(false));
+    let sup = Arc::new(Supervisor {
+        bin: std::env::current_exe()?,
+        endpoint: a.listen.clone(),
+        log_dir: a.state_dir.join("logs"),
+        stopping: stopping.clone(),
+    });
+    let specs = plan_services(
+        &a,
+        &kb_dir,
+        &tasks_dir,
+        &types.keys().cloned().collect::<Vec<_>>(),
+    );
+    let (stop_tx, stop_rx) = tokio::sync::watch::channel(false);
+    let mut handles = Vec::new();
+    for spec in &specs {
+        handles.push(tokio::spawn(
+            sup.clone().supervise(spec.clone(), stop_rx.clone()),
+        ));
+    }
+
+    // Ready once every service and every robot holds its liveliness token.
+    let robots: Vec<String> = types.values().flatten().cloned().collect();
+    let services: Vec<String> = specs
+        .iter()
+        .filter(|s| !s.name.starts_with("sim-"))
+        .map(|s| s.name.clone())
+        .collect();
+    let ready = wait_ready(&router, &services, &robots, Duration::from_secs(120)).await;
+    match &ready {
+        Ok(()) => {
+            let line = serde_json::json!({
+                "ready": true, "endpoint": a.listen, "scenario": a.scenario,
+                "services": services, "robots": robots, "state_dir": a.state_dir.display().to_string(),
+            });
+            if a.json {
+                println!("{line}");
+            } else {
+                println!(
+                    "skillmesh ready on {}: {} services, {} robots ({}); logs in {}",
+                    a.listen,
+                    services.len(),
+                    robots.len(),
+                    a.scenario,
+                    a.state_dir.join("logs").display()
+                );
+            }
+            let _ = std::fs::write(a.state_dir.join("mesh.ready"), line.to_string());
+        }
+        Err(missing) => eprintln!(
+            "skillmesh: not everything came up: {missing}; see {}",
+            a.state_dir.join("logs").display()
+        ),
+    }
+
+    shutdown_signal().await;
+    eprintln!("skillmesh: stopping");
+    stopping.store(true, Ordering::SeqCst);
+    let _ = stop_tx.send(true);
+    for h in handles {
+        let _ = h.await;
+    }
+    let _ = std::fs::remove_file(&pid_file);
+    let _ = std::fs::remove_file(a.state_dir.join("mesh.ready"));
+    router.close().await;
+    Ok(if ready.is_ok() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+async fn wait_ready(
+    bus: &Bus,
+    services: &[String],
+    robots: &[String],
+    within: Duration,
+) -> Result<(), String> {
+    let start = tokio::time::Instant::now();
+    loop {
+        let alive = bus
+            .alive("skillmesh/**", Duration::from_millis(300))
+            .await
+            .unwrap_or_default();
+        let missing: Vec<String> = services
+            .iter()
+            .filter(|s| {
+                !alive
+                    .iter()
+                    .any(|k| k.starts_with(&format!("skillmesh/service/{s}/")))
+            })
+            .cloned()
+            .chain(
+                robots
+                    .iter()
+                    .filter(|r| !alive.contains(&keys::robot_alive(r)))
+                    .cloned(),
+            )
+            .collect();
+        if missing.is_empty() {
+            return Ok(());
+        }
+        if start.elapsed() > within {
+            return Err(format!(
+                "missing after {} s: {}",
+                within.as_secs(),
+                missing.join(", ")
+            ));
+        }
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+}
+
+/// Starts the supervisor in the background and returns once it says ready.
+async fn detach(a: &UpArgs) -> anyhow::Result<ExitCode> {
+    use std::os::unix::process::CommandExt;
+    let ready_file = a.state_dir.join("mesh.ready");
+    let _ = std::fs::remove_file(&ready_file);
+    let mut args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|x| x != "--detach")
+        .collect();
+    args.push("--no-chat".into());
+    let log = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(a.state_dir.join("logs/launcher.log"))?;
+    let mut child = std::process::Command::new(std::env::current_exe()?)
+        .args(&args)
+        .stdin(Stdio::null())
+        .stdout(log.try_clone()?)
+        .stderr(log)
+        .process_group(0)
+        .spawn()?;
+    let start = std::time::Instant::now();
+    loop {
+        if let Ok(text) = std::fs::read_to_string(&ready_file) {
+            if a.json {
+                println!("{text}");
+            } else {
+                println!(
+                    "skillmesh ready on {} (pid {}); stop it with `skillmesh down --state-dir {}`",
+                    a.listen,
+                    child.id(),
+                    a.state_dir.display()
+                );
+            }
+            return Ok(ExitCode::SUCCESS);
+        }
+        if let Some(status) = child.try_wait()? {
+            anyhow::bail!(
+                "the mesh exited before it was ready ({status}); see {}",
+                a.state_dir.join("logs/launcher.log").display()
+            );
+        }
+        if start.elapsed() > Duration::from_secs(150) {
+            anyhow::bail!(
+                "the mesh was not ready within 150 s; see {}",
+                a.state_dir.join("logs").display()
+            );
+        }
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+}
+
+pub async fn down(a: DownArgs) -> anyhow::Result<ExitCode> {
+    let pid_file = a.state_dir.join("mesh.pid");
+    let pid = std::fs::read_to_string(&pid_file).map_err(|_| {
+        anyhow::anyhow!(
+            "no mesh is running with state dir {} (no {})",
+            a.state_dir.display(),
+            pid_file.display()
+        )
+    })?;
+    let pid = pid.trim().to_string();
+    let _ = std::process::Command::new("kill")
+        .arg("-TERM")
+        .arg(&pid)
+        .status();
+    let start = std::time::Instant::now();
+    while Path::new(&format!("/proc/{pid}")).exists() && start.elapsed() < Duration::from_secs(15) {
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+    if Path::new(&format!("/proc/{pid}")).exists() {
+        let _ = std::process::Command::new("kill")
+            .arg("-KILL")
+            .arg(&pid)
+            .status();
+    }
+    let _ = std::fs::remove_file(&pid_file);
+    println!("skillmesh stopped (pid {pid})");
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,88 @@
+//! Plans and refusals in words: who does what (thesis §5.2.6 — the worker can plan their time)
+//! and why a request cannot be done (§5.2.3 — caught before any robot moves).
+
+use crate::ctx::DialogueContext;
+use crate::lang::Lang;
+use crate::phrases;
+use skillmesh_proto::planner::{Plan, PlannedAction, Refusal};
+
+/// Skills that only carry things around; a run of them is said as "brings X to L".
+const TRANSPORT: [&str; 4] = ["grab", "move", "store", "place"];
+/// Input names that hold the object a skill works on, in order of preference.
+const OBJECT_INPUTS: [&str; 4] = ["object", "part", "piece", "target"];
+
+fn label(ctx: &dyn DialogueContext, id: &str, lang: Lang) -> String {
+    ctx.label(id, lang).unwrap_or_else(|| id.to_string())
+}
+
+fn object_of(ctx: &dyn DialogueContext, a: &PlannedAction) -> Option<String> {
+    let named = OBJECT_INPUTS.iter().filter_map(|k| a.inputs.get(*k)).filter_map(|v| v.as_str());
+    let any = a.inputs.values().filter_map(|v| v.as_str());
+    named
+        .chain(any)
+        .find(|v| ctx.is_instance(v) && !ctx.isa(v, "LocationEntity") && !ctx.isa(v, "Location"))
+        .map(str::to_string)
+}
+
+/// One sentence part per robot segment and piece of work.
+pub fn segments(ctx: &dyn DialogueContext, plan: &Plan, lang: Lang) -> Vec<String> {
+    let mut out = vec![];
+    let mut run: Vec<&PlannedAction> = vec![];
+    let flush = |run: &mut Vec<&PlannedAction>, out: &mut Vec<String>| {
+        let (Some(first), Some(last)) = (run.first(), run.last()) else { return };
+        let robot = label(ctx, &first.robot, lang);
+        let object = run.iter().find_map(|a| object_of(ctx, a)).map(|o| label(ctx, &o, lang));
+        let place = label(ctx, &last.location, lang);
+        let s = match object {
+            Some(o) if first.location != last.location || run.len() > 1 => phrases::segment_bring(lang, &robot, &o, &place),
+            o => phrases::segment_skill(lang, &robot, &last.skill, o.as_deref(), &place),
+        };
+        if out.last() != Some(&s) {
+            out.push(s);
+        }
+        run.clear();
+    };
+    for a in &plan.actions {
+        if run.first().is_some_and(|f| f.robot != a.robot) {
+            flush(&mut run, &mut out);
+        }
+        if TRANSPORT.contains(&a.skill.as_str()) {
+            run.push(a);
+        } else {
+            flush(&mut run, &mut out);
+            let robot = label(ctx, &a.robot, lang);
+            let object = object_of(ctx, a).map(|o| label(ctx, &o, lang));
+            out.push(phrases::segment_skill(lang, &robot, &a.skill, object.as_deref(), &label(ctx, &a.location, lang)));
+        }
+    }
+    flush(&mut run, &mut out);
+    out
+}
+
+/// "Okay: mobipick_1 brings the EdelGold B- to the workbench. That takes about 40 seconds."
+pub fn announce(ctx: &dyn DialogueContext, plan: &Plan, phrase: &str, lang: Lang) -> String {
+    let parts = segments(ctx, plan, lang);
+    if parts.is_empty() {
+        return phrases::announce_nothing(lang, phrase);
+    }
+    let seconds: f64 = plan.actions.iter().map(|a| a.estimate_s).sum();
+    phrases::announce(lang, &parts, seconds)
+}
+
+/// The planner's refusal as a sentence in the session language.
+pub fn refusal_text(refusal: &Refusal, lang: Lang) -> String {
+    if let Some(m) = refusal.messages.get(lang.code()).filter(|m| !m.trim().is_empty()) {
+        return m.clone();
+    }
+    if lang == Lang::En && !refusal.message.trim().is_empty() {
+        return refusal.message.clone();
+    }
+    if let Some(m) = phrases::refusal_by_cause(lang, &refusal.cause, refusal.parameter.as_deref()) {
+        return m;
+    }
+    if refusal.message.trim().is_empty() {
+        phrases::refusal_generic(lang)
+    } else {
+        refusal.message.clone()
+    }
+}

@@ -1,0 +1,1 @@
+//! skillmesh-dialogue (being written)

@@ -1,0 +1,280 @@
+//! The executor's side of the robots: who is alive, one command per robot at a time
+//! (central planning, §6.4.1), outcomes routed back by command id, and the work queued
+//! per robot for the planner's cost.
+
+use skillmesh_bus::zenoh::sample::SampleKind;
+use skillmesh_bus::Bus;
+use skillmesh_proto::keys;
+use skillmesh_proto::robot::{CommandEvent, CommandReply, CommandRequest, CommandState};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+use tokio::sync::oneshot;
+use uuid::Uuid;
+
+/// Outcome names the executor itself produces when a robot cannot report one.
+pub const ROBOT_LOST: &str = "robot_lost";
+pub const DEADLINE_MISSED: &str = "deadline_missed";
+pub const REJECTED: &str = "rejected";
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outcome {
+    pub outcome: String,
+    pub message: Option<String>,
+}
+
+impl Outcome {
+    fn new(outcome: &str, message: impl Into<String>) -> Self {
+        Outcome {
+            outcome: outcome.into(),
+            message: Some(message.into()),
+        }
+    }
+    /// Whether the executor made this outcome up because the robot could not answer.
+    pub fn is_fault(&self) -> bool {
+        matches!(
+            self.outcome.as_str(),
+            ROBOT_LOST | DEADLINE_MISSED | REJECTED
+        )
+    }
+}
+
+#[derive(Default)]
+struct Shared {
+    alive: BTreeSet<String>,
+    waiters: HashMap<Uuid, oneshot::Sender<Outcome>>,
+    locks: HashMap<String, Arc<tokio::sync::Mutex<()>>>,
+    queued: BTreeMap<String, f64>,
+}
+
+#[derive(Clone)]
+pub struct RobotPool {
+    bus: Bus,
+    shared: Arc<Mutex<Shared>>,
+    _tasks: Arc<Vec<tokio::task::JoinHandle<()>>>,
+}
+
+impl RobotPool {
+    pub async fn start(bus: &Bus) -> anyhow::Result<RobotPool> {
+        let shared = Arc::new(Mutex::new(Shared::default()));
+        let alive = bus.watch_alive(keys::ROBOT_ALIVE_ANY).await?;
+        let s = shared.clone();
+        let t1 = tokio::spawn(async move {
+            while let Ok(sample) = alive.recv_async().await {
+                let key = sample.key_expr().to_string();
+                let Some(robot) = keys::robot_id_of(&key) else {
+                    continue;
+                };
+                let mut g = s.lock().unwrap();
+                match sample.kind() {
+                    SampleKind::Put => {
+                        if g.alive.insert(robot.to_string()) {
+                            tracing::info!(robot, "robot adapter alive");
+                        }
+                    }
+                    SampleKind::Delete => {
+                        g.alive.remove(robot);
+                        tracing::warn!(robot, "robot adapter lost its liveliness token");
+                    }
+                }
+            }
+        });
+        let outcomes = bus
+            .subscribe::<CommandEvent>(keys::ROBOT_OUTCOME_ANY)
+            .await?;
+        let s = shared.clone();
+        let t2 = tokio::spawn(async move {
+            while let Some(incoming) = outcomes.recv().await {
+                let Ok(ev) = incoming.msg else { continue };
+                if let CommandState::Done { outcome, message } = ev.state {
+                    if let Some(tx) = s.lock().unwrap().waiters.remove(&ev.command_id) {
+                        let _ = tx.send(Outcome { outcome, message });
+                    }
+                }
+            }
+        });
+        Ok(RobotPool {
+            bus: bus.clone(),
+            shared,
+            _tasks: Arc::new(vec![t1, t2]),
+        })
+    }
+
+    pub fn is_alive(&self, robot: &str) -> bool {
+        self.shared.lock().unwrap().alive.contains(robot)
+    }
+
+    pub fn alive(&self) -> BTreeSet<String> {
+        self.shared.lock().unwrap().alive.clone()
+    }
+
+    /// Estimated seconds of work queued or running per robot.
+    pub fn queued(&self) -> BTreeMap<String, f64> {
+        self.shared
+            .lock()
+            .unwrap()
+            .queued
+            .iter()
+            .filter(|(_, s)| **s > 1e-9)
+            .map(|(k, v)| (k.clone(), *v))
+            .collect()
+    }
+
+    fn robot_lock(&self, robot: &str) -> Arc<tokio::sync::Mutex<()>> {
+        self.shared
+            .lock()
+            .unwrap()
+            .locks
+            .entry(robot.to_string())
+            .or_default()
+            .clone()
+    }
+
+    fn add_queued(&self, robot: &str, s: f64) {
+        *self
+            .shared
+            .lock()
+            .unwrap()
+            .queued
+            .entry(robot.to_string())
+            .or_default() += s;
+    }
+
+    /// Runs one command to its end: waits for the robot's turn, sends it, waits for the
+    /// outcome. A command id already known to the adapter is never executed again — this
+    /// is also how in-flight commands are recovered after an executor restart.
+    /// `on_sent` is called once the adapter accepted the command (the node is running).
+    pub async fn execute(
+        &self,
+        req: CommandRequest,
+        estimate_s: f64,
+        deadline: Duration,
+        on_sent: impl FnOnce(),
+    ) -> Outcome {
+        let robot = req.robot.clone();
+        self.add_queued(&robot, estimate_s);
+        let lock = self.robot_lock(&robot);
+        let outcome = {
+            let _turn = lock.lock().await;
+            self.execute_now(&req, deadline, on_sent).await
+        };
+        self.add_queued(&robot, -estimate_s);
+        outcome
+    }
+
+    async fn execute_now(
+        &self,
+        req: &CommandRequest,
+        deadline: Duration,
+        on_sent: impl FnOnce(),
+    ) -> Outcome {
+        let robot = req.robot.as_str();
+        let (tx, mut rx) = oneshot::channel();
+        self.shared
+            .lock()
+            .unwrap()
+            .waiters
+            .insert(req.command_id, tx);
+        let cleanup = |pool: &RobotPool| {
+            pool.shared.lock().unwrap().waiters.remove(&req.command_id);
+        };
+        let start = tokio::time::Instant::now();
+        // Send (retrying while the robot is busy with a command we do not know of).
+        let mut on_sent = Some(on_sent);
+        loop {
+            if !self.is_alive(robot) && start.elapsed() > Duration::from_millis(500) {
+                cleanup(self);
+                return Outcome::new(ROBOT_LOST, format!("{robot} is not on the bus"));
+            }
+            match self
+                .bus
+                .query::<_, CommandReply>(&keys::robot_command(robot), req, Duration::from_secs(2))
+                .await
+            {
+                Ok(reply) => match reply.state {
+                    CommandState::Done { outcome, message } => {
+                        cleanup(self);
+                        if let Some(f) = on_sent.take() {
+                            f();
+                        }
+                        return Outcome { outcome, message };
+                    }
+                    CommandState::Running { .. } => break,
+                    CommandState::Rejected { reason }
+                        if reason.contains("busy") && start.elapsed() < deadline =>
+                    {
+                        tokio::time::sleep(Duration::from_millis(50)).await;
+                    }
+                    CommandState::Rejected { reason } => {
+                        cleanup(self);
+                        return Outcome::new(
+                            REJECTED,
+                            format!("{robot} refused the command: {reason}"),
+                        );
+                    }
+                },
+                Err(e) if start.elapsed() < Duration::from_secs(4) => {
+                    tracing::warn!(robot, "command not accepted yet: {e}");
+                    tokio::time::sleep(Duration::from_millis(100)).await;
+                }
+                Err(e) => {
+                    cleanup(self);
+                    return Outcome::new(
+                        ROBOT_LOST,
+                        format!("{robot} did not take the command: {e}"),
+                    );
+                }
+            }
+        }
+        if let Some(f) = on_sent.take() {
+            f();
+        }
+        // Wait for the outcome; watch liveliness; poll the command state now and then in
+        // case an outcome sample was missed.
+        let mut last_poll = tokio::time::Instant::now();
+        loop {
+            tokio::select! {
+                got = &mut rx => {
+                    if let Ok(o) = got { return o; }
+                    return Outcome::new(ROBOT_LOST, "outcome channel closed");
+                }
+                _ = tokio::time::sleep(Duration::from_millis(50)) => {}
+            }
+            if !self.is_alive(robot) {
+                cleanup(self);
+                return Outcome::new(
+                    ROBOT_LOST,
+                    format!("{robot} lost its liveliness token while executing"),
+                );
+            }
+            if start.elapsed() > deadline {
+                cleanup(self);
+                return Outcome::new(
+                    DEADLINE_MISSED,
+                    format!(
+                        "{robot} did not finish within {:.1} s",
+                        deadline.as_secs_f64()
+                    ),
+                );
+            }
+            if last_poll.elapsed() > Duration::from_secs(2) {
+                last_poll = tokio::time::Instant::now();
+                if let Ok(CommandReply {
+                    state: CommandState::Done { outcome, message },
+                    ..
+                }) = self
+                    .bus
+                    .query::<_, CommandReply>(
+                        &keys::robot_command(robot),
+                        req,
+                        Duration::from_secs(1),
+                    )
+                    .await
+                {
+                    cleanup(self);
+                    return Outcome { outcome, message };
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,809 @@
+//! Bus wiring and the job loop.
+
+use crate::job::{now_ms, InFlight, Job, JobRecord};
+use crate::robots::{Outcome, RobotPool};
+use skillmesh_bus::{announce, Bus, QueryCtx};
+use skillmesh_journal::Journal;
+use skillmesh_kb_client::{action_objects, effects_to_changes, KbMirror, OntologyView};
+use skillmesh_proto::executor::{
+    ControlAction, JobControl, JobEvent, JobEventKind, JobException, JobList, JobState, JobView,
+    NodeState, NodeStatus, QueueReply, SubmitReply, SubmitRequest,
+};
+use skillmesh_proto::kb::ChangeSet;
+use skillmesh_proto::planner::{PlanReply, PlanRequest};
+use skillmesh_proto::robot::{CommandRequest, RobotAction as WireAction};
+use skillmesh_proto::{keys, Empty, ErrorReply};
+use skillmesh_taskmodel::{Completion, Step};
+use std::collections::{BTreeMap, HashMap};
+use std::future::Future;
+use std::path::PathBuf;
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+use tokio::sync::{mpsc, Notify};
+use tracing::Instrument;
+use uuid::Uuid;
+
+#[derive(Clone, Debug)]
+pub struct ExecutorConfig {
+    pub state_dir: PathBuf,
+    /// How many times the rest of a job may be re-planned before it fails.
+    pub max_replans: u32,
+    /// A command may take this many times its estimate (plus `deadline_slack`) before it fails.
+    pub deadline_factor: f64,
+    pub deadline_slack: Duration,
+}
+
+impl Default for ExecutorConfig {
+    fn default() -> Self {
+        ExecutorConfig {
+            state_dir: "state/executor".into(),
+            max_replans: 3,
+            deadline_factor: 3.0,
+            deadline_slack: Duration::from_secs(15),
+        }
+    }
+}
+
+enum Msg {
+    Completed { action_id: u64, outcome: Outcome },
+    Sent { action_id: u64 },
+}
+
+struct JobHandle {
+    job: Arc<Mutex<Job>>,
+    wake: Arc<Notify>,
+}
+
+struct Exec {
+    bus: Bus,
+    kb: KbMirror,
+    robots: RobotPool,
+    journal: Mutex<Journal>,
+    jobs: Mutex<HashMap<Uuid, JobHandle>>,
+    cfg: ExecutorConfig,
+}
+
+impl Exec {
+    fn persist(&self, job: &mut Job) {
+        let rec = job.record();
+        if let Err(e) = self.journal.lock().unwrap().append(&rec) {
+            tracing::error!(job = %job.id, "could not journal the job: {e}");
+        }
+    }
+
+    async fn publish(&self, job: &Arc<Mutex<Job>>, kind: JobEventKind) {
+        let ev = {
+            let mut j = job.lock().unwrap();
+            j.seq += 1;
+            JobEvent {
+                job_id: j.id,
+                seq: j.seq,
+                session: j.plan.call.session.clone(),
+                kind,
+            }
+        };
+        if let Err(e) = self
+            .bus
+            .publish(&keys::executor_events(&ev.job_id.to_string()), &ev)
+            .await
+        {
+            tracing::warn!("could not publish job event: {e}");
+        }
+    }
+
+    async fn set_node(
+        &self,
+        job: &Arc<Mutex<Job>>,
+        node_id: &str,
+        state: NodeState,
+        robot: Option<String>,
+        skill: Option<String>,
+        outcome: Option<String>,
+        command_id: Option<Uuid>,
+    ) {
+        {
+            let mut j = job.lock().unwrap();
+            let entry = j.nodes.entry(node_id.to_string()).or_insert(NodeStatus {
+                node_id: node_id.to_string(),
+                state,
+                robot: None,
+                skill: None,
+            });
+            entry.state = state;
+            if robot.is_some() {
+                entry.robot = robot.clone();
+            }
+            if skill.is_some() {
+                entry.skill = skill.clone();
+            }
+        }
+        self.publish(
+            job,
+            JobEventKind::Node {
+                node_id: node_id.to_string(),
+                state,
+                robot,
+                skill,
+                outcome,
+                command_id,
+            },
+        )
+        .await;
+    }
+
+    async fn set_state(&self, job: &Arc<Mutex<Job>>, state: JobState, reason: Option<String>) {
+        {
+            let mut j = job.lock().unwrap();
+            j.state = state;
+            j.reason = reason.clone();
+            if state.is_final() {
+                j.finished_ms = Some(now_ms());
+            }
+            self.persist(&mut j);
+        }
+        tracing::info!(state = ?state, reason = reason.as_deref().unwrap_or(""), "job state");
+        self.publish(job, JobEventKind::Job { state, reason }).await;
+    }
+
+    /// Sends one command in the background; its outcome comes back on `tx`.
+    fn dispatch(
+        self: &Arc<Self>,
+        job: &Arc<Mutex<Job>>,
+        f: InFlight,
+        tx: mpsc::UnboundedSender<Msg>,
+    ) {
+        let deadline = Duration::from_secs_f64(f.estimate_s * self.cfg.deadline_factor)
+            + self.cfg.deadline_slack;
+        let req = CommandRequest {
+            command_id: f.command_id,
+            robot: f.robot.clone(),
+            job_id: job.lock().unwrap().id,
+            node_id: f.node_id.clone(),
+            action: f.action.clone(),
+        };
+        let me = self.clone();
+        let span = tracing::info_span!("command", robot = %f.robot, command = %f.command_id, node = %f.node_id);
+        tokio::spawn(
+            async move {
+                let tx2 = tx.clone();
+                let action_id = f.action_id;
+                let outcome = me
+                    .robots
+                    .execute(req, f.estimate_s, deadline, move || {
+                        let _ = tx2.send(Msg::Sent { action_id });
+                    })
+                    .await;
+                tracing::info!(outcome = %outcome.outcome, "command ended");
+                let _ = tx.send(Msg::Completed {
+                    action_id: f.action_id,
+                    outcome,
+                });
+            }
+            .instrument(span),
+        );
+    }
+
+    /// The job loop: step the interpreter, send commands, feed back outcomes.
+    async fn drive(self: Arc<Self>, job: Arc<Mutex<Job>>, wake: Arc<Notify>) {
+        let (tx, mut rx) = mpsc::unbounded_channel::<Msg>();
+        // Commands in flight when we (re)started: ask about them by id.
+        let recovering: Vec<InFlight> = job.lock().unwrap().in_flight.values().cloned().collect();
+        for f in recovering {
+            tracing::info!(command = %f.command_id, robot = %f.robot, "asking about a command in flight before the restart");
+            self.dispatch(&job, f, tx.clone());
+        }
+        if job.lock().unwrap().state == JobState::Queued {
+            self.set_state(&job, JobState::Running, None).await;
+        }
+        loop {
+            let (state, paused) = {
+                let j = job.lock().unwrap();
+                (j.state, j.paused)
+            };
+            if state.is_final() {
+                break;
+            }
+            if state == JobState::Cancelled || paused {
+                // Let running commands end; dispatch nothing new.
+                tokio::select! {
+                    Some(msg) = rx.recv() => { self.handle_msg(&job, msg).await; }
+                    _ = wake.notified() => {}
+                }
+                continue;
+            }
+            let step = {
+                let kb = self.kb.current();
+                let mut j = job.lock().unwrap();
+                j.run.step(&OntologyView(&kb))
+            };
+            match step {
+                Step::Robot { actions } => {
+                    for a in actions {
+                        if let Err(reason) = self.issue(&job, &a, &tx).await {
+                            self.replan(&job, reason, None, &mut rx).await;
+                            break;
+                        }
+                    }
+                }
+                Step::Say { text, .. } => self.publish(&job, JobEventKind::Say { text }).await,
+                Step::Log { message, node_id } => {
+                    tracing::info!(node = %node_id, "{message}");
+                    self.publish(&job, JobEventKind::Log { text: message })
+                        .await;
+                }
+                Step::Choose {
+                    selector,
+                    alternatives,
+                } => {
+                    let chosen = {
+                        let mut j = job.lock().unwrap();
+                        let choice = j
+                            .plan
+                            .selector_choices
+                            .get(&selector)
+                            .cloned()
+                            .unwrap_or_else(|| alternatives[0].clone());
+                        j.run.choose(&selector, &choice)
+                    };
+                    if let Err(e) = chosen {
+                        self.set_state(
+                            &job,
+                            JobState::Failed,
+                            Some(format!("selector {selector}: {e}")),
+                        )
+                        .await;
+                    }
+                }
+                Step::Waiting { .. } => {
+                    tokio::select! {
+                        Some(msg) = rx.recv() => { self.handle_msg(&job, msg).await; }
+                        _ = wake.notified() => {}
+                    }
+                }
+                Step::Exception(ctx) => {
+                    let id = job.lock().unwrap().id;
+                    let ex = JobException {
+                        job_id: id,
+                        node_id: ctx.node_id.clone(),
+                        message: ctx.message.clone(),
+                        context: Default::default(),
+                    };
+                    if let Err(e) = self.bus.publish(keys::EXECUTOR_EXCEPTIONS, &ex).await {
+                        tracing::warn!("could not publish exception: {e}");
+                    }
+                    self.set_node(
+                        &job,
+                        &ctx.node_id,
+                        NodeState::Failed,
+                        None,
+                        None,
+                        None,
+                        None,
+                    )
+                    .await;
+                    self.set_state(&job, JobState::Exception, Some(ctx.message))
+                        .await;
+                }
+                Step::Done => self.set_state(&job, JobState::Succeeded, None).await,
+                Step::Error { message } => {
+                    self.set_state(&job, JobState::Failed, Some(message)).await
+                }
+            }
+        }
+    }
+
+    /// Checks a robot action against the world and the robots, journals it, sends it.
+    async fn issue(
+        self: &Arc<Self>,
+        job: &Arc<Mutex<Job>>,
+        a: &skillmesh_taskmodel::RobotAction,
+        tx: &mpsc::UnboundedSender<Msg>,
+    ) -> Result<(), String> {
+        let (robot, deviation, estimate) = {
+            let j = job.lock().unwrap();
+            let est = j
+                .plan
+                .actions
+                .iter()
+                .find(|p| p.node_id == a.node_id)
+                .map(|p| p.estimate_s)
+                .unwrap_or(30.0);
+            (j.robot_for(a), j.deviation(a), est)
+        };
+        let robot = robot.ok_or_else(|| format!("the plan puts no robot on node {}", a.node_id))?;
+        if let Some(d) = deviation {
+            return Err(format!("the world changed since planning: {d}"));
+        }
+        if !self.robots.is_alive(&robot) {
+            job.lock().unwrap().excluded.push(robot.clone());
+            return Err(format!("{robot} is not available"));
+        }
+        let kb = self.kb.current();
+        let location = a.location.value.as_str().unwrap_or_default().to_string();
+        let action = WireAction {
+            skill: a.skill.clone(),
+            location,
+            inputs: a.inputs.clone(),
+            objects: action_objects(&kb, &a.inputs),
+        };
+        let f = InFlight {
+            action_id: a.action_id,
+            command_id: Uuid::new_v4(),
+            robot: robot.clone(),
+            node_id: a.node_id.clone(),
+            action,
+            estimate_s: estimate,
+        };
+        {
+            let mut j = job.lock().unwrap();
+            j.in_flight.insert(a.action_id, f.clone());
+            // Journal before sending: after a crash we ask about this id instead of sending anew.
+            self.persist(&mut j);
+        }
+        self.set_node(
+            job,
+            &a.node_id,
+            NodeState::Waiting,
+            Some(robot),
+            Some(a.skill.clone()),
+            None,
+            Some(f.command_id),
+        )
+        .await;
+        self.dispatch(job, f, tx.clone());
+        Ok(())
+    }
+
+    async fn handle_msg(self: &Arc<Self>, job: &Arc<Mutex<Job>>, msg: Msg) {
+        match msg {
+            Msg::Sent { action_id } => {
+                let f = job.lock().unwrap().in_flight.get(&action_id).cloned();
+                if let Some(f) = f {
+                    self.set_node(
+                        job,
+                        &f.node_id,
+                        NodeState::Running,
+                        Some(f.robot.clone()),
+                        Some(f.action.skill.clone()),
+                        None,
+                        Some(f.command_id),
+                    )
+                    .await;
+                }
+            }
+            Msg::Completed { action_id, outcome } => self.completed(job, action_id, outcome).await,
+        }
+    }
+
+    async fn completed(self: &Arc<Self>, job: &Arc<Mutex<Job>>, action_id: u64, outcome: Outcome) {
+        let Some(f) = job.lock().unwrap().in_flight.get(&action_id).cloned() else {
+            return;
+        };
+        let for_run = job
+            .lock()
+            .unwrap()
+            .outcome_for_run(&f.node_id, &f.action.skill, &outcome);
+        let Some(run_outcome) = for_run else {
+            // Not modelled by the task: re-plan the rest without this robot.
+            job.lock().unwrap().in_flight.remove(&action_id);
+            self.set_node(
+                job,
+                &f.node_id,
+                NodeState::Failed,
+                Some(f.robot.clone()),
+                Some(f.action.skill.clone()),
+                Some(outcome.outcome.clone()),
+                Some(f.command_id),
+            )
+            .await;
+            let reason = format!(
+                "{} reported `{}`{}",
+                f.robot,
+                outcome.outcome,
+                outcome
+                    .message
+                    .map(|m| format!(": {m}"))
+                    .unwrap_or_default()
+            );
+            let (tx, mut rx) = mpsc::unbounded_channel();
+            drop(tx);
+            self.replan(job, reason, Some(f.robot.clone()), &mut rx)
+                .await;
+            return;
+        };
+        let effects = {
+            let mut j = job.lock().unwrap();
+            j.run.complete(
+                action_id,
+                Completion {
+                    outcome: run_outcome.clone(),
+                    robot: Some(f.robot.clone()),
+                    outputs: Default::default(),
+                },
+            )
+        };
+        match effects {
+            Ok(effects) => {
+                if !effects.is_empty() {
+                    let cs = ChangeSet {
+                        expected_revision: None,
+                        changes: effects_to_changes(&effects),
+                    };
+                    if let Err(e) = self.kb.update(cs).await {
+                        tracing::error!(node = %f.node_id, "could not write the effects of {} to the KB: {e}", f.action.skill);
+                    }
+                }
+                let state = if run_outcome == "success" {
+                    NodeState::Finished
+                } else {
+                    NodeState::Failed
+                };
+                {
+                    let mut j = job.lock().unwrap();
+                    j.in_flight.remove(&action_id);
+                    self.persist(&mut j);
+                }
+                self.set_node(
+                    job,
+                    &f.node_id,
+                    state,
+                    Some(f.robot.clone()),
+                    Some(f.action.skill.clone()),
+                    Some(run_outcome),
+                    Some(f.command_id),
+                )
+                .await;
+            }
+            Err(e) => {
+                job.lock().unwrap().in_flight.remove(&action_id);
+                self.set_state(
+                    job,
+                    JobState::Failed,
+                    Some(format!("node {}: {e}", f.node_id)),
+                )
+                .await;
+            }
+        }
+    }
+
+    /// Re-plans the rest of the job from the current world, without `exclude`.
+    async fn replan(
+        self: &Arc<Self>,
+        job: &Arc<Mutex<Job>>,
+        reason: String,
+        exclude: Option<String>,
+        rx: &mut mpsc::UnboundedReceiver<Msg>,
+    ) {
+        tracing::warn!(reason = %reason, "re-planning the rest of the job");
+        self.set_state(job, JobState::Replanning, Some(reason.clone()))
+            .await;
+        // Let commands still running end first, so the KB shows where things are.
+        while !job.lock().unwrap().in_flight.is_empty() {
+            match tokio::time::timeout(Duration::from_secs(120), rx.recv()).await {
+                Ok(Some(Msg::Completed { action_id, outcome })) => {
+                    let effects = {
+                        let mut j = job.lock().unwrap();
+                        match j.in_flight.remove(&action_id) {
+                            Some(f) => {
+                                let out = j
+                                    .outcome_for_run(&f.node_id, &f.action.skill, &outcome)
+                                    .unwrap_or_else(|| "error".into());
+                                j.run
+                                    .complete(
+                                        action_id,
+                                        Completion {
+                                            outcome: out,
+                                            robot: Some(f.robot.clone()),
+                                            outputs: Default::default(),
+                                        },
+                                    )
+                                    .ok()
+                            }
+                            None => None,
+                        }
+                    };
+                    if let Some(effects) = effects.filter(|e| !e.is_empty()) {
+                        let cs = ChangeSet {
+                            expected_revision: None,
+                            changes: effects_to_changes(&effects),
+                        };
+                        let _ = self.kb.update(cs).await;
+                    }
+                }
+                Ok(Some(Msg::Sent { .. })) => {}
+                _ => {
+                    job.lock().unwrap().in_flight.clear();
+                }
+            }
+        }
+        let (call, excluded, replans) = {
+            let mut j = job.lock().unwrap();
+            if let Some(r) = exclude {
+                if !j.excluded.contains(&r) {
+                    j.excluded.push(r);
+                }
+            }
+            (j.plan.call.clone(), j.excluded.clone(), j.replans)
+        };
+        if replans >= self.cfg.max_replans {
+            self.set_state(
+                job,
+                JobState::Failed,
+                Some(format!("{reason}; gave up after {replans} re-plans")),
+            )
+            .await;
+            return;
+        }
+        let req = PlanRequest {
+            call,
+            exclude_robots: excluded,
+            exhaustive: false,
+        };
+        match self
+            .bus
+            .query::<_, PlanReply>(keys::PLANNER_PLAN, &req, Duration::from_secs(20))
+            .await
+        {
+            Ok(PlanReply::Planned { plan }) => {
+                let started = crate::job::start_run(&plan);
+                let failed = {
+                    let mut j = job.lock().unwrap();
+                    match started {
+                        Ok(run) => {
+                            j.run = run;
+                            j.plan = *plan;
+                            j.plan_dirty = true;
+                            j.replans += 1;
+                            j.state = JobState::Running;
+                            for a in j.plan.actions.clone() {
+                                j.nodes
+                                    .entry(a.node_id.clone())
+                                    .or_insert(NodeStatus {
+                                        node_id: a.node_id.clone(),
+                                        state: NodeState::Waiting,
+                                        robot: None,
+                                        skill: None,
+                                    })
+                                    .robot = Some(a.robot.clone());
+                            }
+                            self.persist(&mut j);
+                            tracing::info!(robots = ?j.plan.chosen.robots, "re-planned");
+                            None
+                        }
+                        Err(e) => Some(e),
+                    }
+                };
+                if let Some(e) = failed {
+                    self.set_state(
+                        job,
+                        JobState::Failed,
+                        Some(format!("{reason}; the new plan does not start: {e}")),
+                    )
+                    .await;
+                    return;
+                }
+                self.publish(
+                    job,
+                    JobEventKind::Job {
+                        state: JobState::Running,
+                        reason: Some(format!("re-planned after: {reason}")),
+                    },
+                )
+                .await;
+            }
+            Ok(PlanReply::Refused { refusal }) => {
+                self.set_state(
+                    job,
+                    JobState::Failed,
+                    Some(format!("{reason}; no other way: {}", refusal.message)),
+                )
+                .await;
+            }
+            Err(e) => {
+                self.set_state(
+                    job,
+                    JobState::Failed,
+                    Some(format!("{reason}; re-planning failed: {e}")),
+                )
+                .await;
+            }
+        }
+    }
+
+    fn start(self: &Arc<Self>, job: Job) -> Uuid {
+        let id = job.id;
+        let span = tracing::info_span!("job", job = %id, session = job.plan.call.session.as_deref().unwrap_or(""), task = %job.plan.call.task);
+        let job = Arc::new(Mutex::new(job));
+        let wake = Arc::new(Notify::new());
+        self.jobs.lock().unwrap().insert(
+            id,
+            JobHandle {
+                job: job.clone(),
+                wake: wake.clone(),
+            },
+        );
+        tokio::spawn(self.clone().drive(job, wake).instrument(span));
+        id
+    }
+
+    fn view(&self, id: &Uuid) -> Option<JobView> {
+        self.jobs
+            .lock()
+            .unwrap()
+            .get(id)
+            .map(|h| h.job.lock().unwrap().view())
+    }
+}
+
+fn recover(journal_dir: &std::path::Path) -> anyhow::Result<(Journal, Vec<Job>)> {
+    let (journal, rec) = Journal::open::<JobRecord>(journal_dir, "executor-journal")?;
+    let mut by_job: BTreeMap<Uuid, Vec<JobRecord>> = BTreeMap::new();
+    for r in rec.entries {
+        by_job.entry(r.job_id).or_default().push(r);
+    }
+    let mut jobs = Vec::new();
+    for (id, records) in by_job {
+        match Job::from_records(&records) {
+            Ok(job) => jobs.push(job),
+            Err(e) => tracing::error!(job = %id, "journaled job does not restore: {e}"),
+        }
+    }
+    Ok((journal, jobs))
+}
+
+/// Runs the executor until `shutdown` resolves.
+pub async fn run(
+    cfg: ExecutorConfig,
+    bus: Bus,
+    shutdown: impl Future<Output = ()>,
+) -> anyhow::Result<()> {
+    let kb = KbMirror::connect(&bus, Duration::from_secs(30)).await?;
+    let robots = RobotPool::start(&bus).await?;
+    let (journal, recovered) = recover(&cfg.state_dir)?;
+    let exec = Arc::new(Exec {
+        bus: bus.clone(),
+        kb,
+        robots,
+        journal: Mutex::new(journal),
+        jobs: Mutex::new(HashMap::new()),
+        cfg,
+    });
+    // Give adapters' liveliness tokens a moment to arrive before resuming jobs.
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    for job in recovered {
+        let state = job.state;
+        if state.is_final() {
+            let id = job.id;
+            let wake = Arc::new(Notify::new());
+            exec.jobs.lock().unwrap().insert(
+                id,
+                JobHandle {
+                    job: Arc::new(Mutex::new(job)),
+                    wake,
+                },
+            );
+        } else {
+            tracing::info!(job = %job.id, state = ?state, in_flight = job.in_flight.len(), "resuming job");
+            exec.start(job);
+        }
+    }
+
+    let e = exec.clone();
+    let _submit = bus
+        .serve(keys::EXECUTOR_SUBMIT, move |_ctx, req: SubmitRequest| {
+            let e = e.clone();
+            async move {
+                let mut job = Job::new(req.plan).map_err(|m| {
+                    ErrorReply::invalid(format!("plan refused: {m}")).with_field("plan")
+                })?;
+                e.persist(&mut job);
+                let id = e.start(job);
+                Ok(SubmitReply { job_id: id })
+            }
+        })
+        .await?;
+    let e = exec.clone();
+    let _job = bus
+        .serve(
+            &keys::executor_job("*"),
+            move |ctx: QueryCtx, _req: Empty| {
+                let e = e.clone();
+                async move {
+                    let id: Uuid = ctx.last_chunk().parse().map_err(|_| {
+                        ErrorReply::bad_request(format!("`{}` is not a job id", ctx.last_chunk()))
+                    })?;
+                    e.view(&id)
+                        .ok_or_else(|| ErrorReply::not_found(format!("no job {id}")))
+                }
+            },
+        )
+        .await?;
+    let e = exec.clone();
+    let _jobs = bus
+        .serve(keys::EXECUTOR_JOBS, move |_ctx, _req: Empty| {
+            let e = e.clone();
+            async move {
+                let mut jobs: Vec<JobView> = e
+                    .jobs
+                    .lock()
+                    .unwrap()
+                    .values()
+                    .map(|h| h.job.lock().unwrap().view())
+                    .collect();
+                jobs.sort_by_key(|j| j.created_ms);
+                Ok(JobList { jobs })
+            }
+        })
+        .await?;
+    let e = exec.clone();
+    let _control = bus
+        .serve(keys::EXECUTOR_CONTROL, move |_ctx, c: JobControl| {
+            let e = e.clone();
+            async move {
+                let (job, wake) = {
+                    let jobs = e.jobs.lock().unwrap();
+                    let h = jobs
+                        .get(&c.job_id)
+                        .ok_or_else(|| ErrorReply::not_found(format!("no job {}", c.job_id)))?;
+                    (h.job.clone(), h.wake.clone())
+                };
+                let state = { job.lock().unwrap().state };
+                if state.is_final() {
+                    return Err(ErrorReply::new(
+                        skillmesh_proto::ErrorCode::Conflict,
+                        format!("job {} already ended ({state:?})", c.job_id),
+                    ));
+                }
+                match c.action {
+                    ControlAction::Pause => {
+                        job.lock().unwrap().paused = true;
+                        e.set_state(&job, JobState::Paused, None).await;
+                    }
+                    ControlAction::Resume => {
+                        job.lock().unwrap().paused = false;
+                        e.set_state(&job, JobState::Running, None).await;
+                    }
+                    ControlAction::Cancel => {
+                        e.set_state(
+                            &job,
+                            JobState::Cancelled,
+                            Some("cancelled by request".into()),
+                        )
+                        .await
+                    }
+                }
+                wake.notify_one();
+                let v = job.lock().unwrap().view();
+                Ok(v)
+            }
+        })
+        .await?;
+    let e = exec.clone();
+    let _queue = bus
+        .serve(keys::EXECUTOR_QUEUE, move |_ctx, _req: Empty| {
+            let e = e.clone();
+            async move {
+                Ok(QueueReply {
+                    queued_s: e.robots.queued(),
+                })
+            }
+        })
+        .await?;
+    let e = exec.clone();
+    let _presence = announce(&bus, "executor", move || {
+        let jobs = e.jobs.lock().unwrap();
+        let running = jobs
+            .values()
+            .filter(|h| !h.job.lock().unwrap().state.is_final())
+            .count();
+        let mut m = serde_json::Map::new();
+        m.insert("jobs".into(), jobs.len().into());
+        m.insert("running".into(), running.into());
+        m.insert("robots_alive".into(), e.robots.alive().len().into());
+        m
+    })
+    .await?;
+    shutdown.await;
+    tracing::info!("executor stopping");
+    Ok(())
+}
