@@ -7,6 +7,7 @@
 # and `joined_by` (glue | screw); the workpiece records `last_added`. The snake
 # rule: the new piece goes next to `last_added` in the asked `Direction`
 # (dx/dy), skipping cells already occupied (see skillmesh_ontology::grid).
+# An attached piece's `location` is the workpiece, so it travels with it.
 
 Colour:
   properties:

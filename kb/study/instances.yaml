@@ -39,7 +39,7 @@ workpiece_1:
 start_piece:
   concepts: [StartPiece]
   labels: {en: [start piece, grey start piece], de: [Anfangsstück, graues Anfangsstück]}
-  properties: {location: workbench, attached_to: workpiece_1, grid_x: 0, grid_y: 0}
+  properties: {location: workpiece_1, attached_to: workpiece_1, grid_x: 0, grid_y: 0}
 
 # Only black balls and cubes in the warehouse.
 ball_1: {concepts: [Ball], labels: {en: [ball 1], de: [Kugel 1]}, properties: {location: warehouse}}

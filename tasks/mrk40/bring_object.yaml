@@ -38,7 +38,7 @@ nodes:
   - id: locate
     type: compute
     assign:
-      - {var: here, value: "'workbench'"}
+      - {var: here, value: "default(context('worker_location'), 'workbench')"}
       - {var: A, value: "location_of(object)"}
     next: in_stock
   - id: in_stock

@@ -11,7 +11,7 @@ nodes:
         ask: {en: "What should I paint?", de: "Was soll ich anmalen?"}
       - name: colour
         type: choice
-        values: [red, green, blue, yellow, white, orange, purple, black]
+        values: [red, green, blue, yellow, white, black, grey]
         ask: {en: "Which colour?", de: "In welcher Farbe?"}
     templates:
       en:
@@ -37,8 +37,10 @@ nodes:
         - "ich möchte [das|den|die] {object} in {colour}"
         - "würdest du bitte [das|den|die|ein|eine|einen] {object} {colour} anmalen"
     next: to_paint
-  - {id: to_paint, type: call, task: move_object, args: {object: object, destination: "'paint_station'"}, next: paint}
-  - {id: paint, type: robot, skill: paint, location: "'paint_station'", inputs: {object: object, colour: colour}, on: {success: back, error: failed}}
+  - {id: to_paint, type: call, task: move_object, args: {object: object, destination: "'paint_station'"}, next: turn_1}
+  - {id: turn_1, type: turnover, next: paint}
+  - {id: paint, type: robot, skill: paint, location: "'paint_station'", inputs: {object: object, colour: colour}, on: {success: turn_2, error: failed}}
+  - {id: turn_2, type: turnover, next: back}
   - id: failed
     type: exception
     text: {en: "Painting {object} failed.", de: "Das Anmalen von {object} ist fehlgeschlagen."}

@@ -2,7 +2,7 @@ id: screw_object
 description: >
   Screw a ball or cube to the workpiece, left/right/top/bottom of the piece added last. The
   dialogue resolves the grid cell by the snake rule (skipping occupied cells) and passes it as
-  `cell` ("x,y"); `direction` is what the worker said.
+  `grid_x`/`grid_y` (the KB's grid fields); `direction` is what the worker said.
 callable: true
 nodes:
   - id: start
@@ -16,10 +16,16 @@ nodes:
         type: choice
         values: [left, right, top, bottom]
         ask: {en: "Where should it go: left, right, top or bottom?", de: "Wohin soll es: links, rechts, oben oder unten?"}
-      - name: cell
-        type: text
+      - name: grid_x
+        type: number
         required: false
-        ask: {en: "Which cell of the workpiece?", de: "Welche Zelle des Werkstücks?"}
+        description: column of the target cell (filled by the dialogue's snake rule)
+        ask: {en: "In which column of the workpiece?", de: "In welcher Spalte des Werkstücks?"}
+      - name: grid_y
+        type: number
+        required: false
+        description: row of the target cell (filled by the dialogue's snake rule)
+        ask: {en: "In which row of the workpiece?", de: "In welcher Zeile des Werkstücks?"}
     templates:
       en:
         - "screw {object} {direction}"
@@ -60,7 +66,7 @@ nodes:
     type: robot
     skill: screw
     location: at
-    inputs: {part: object, target: workpiece, cell: "text(cell)"}
+    inputs: {part: object, target: workpiece, grid_x: grid_x, grid_y: grid_y}
     on: {success: tell, error: failed}
   - id: failed
     type: exception

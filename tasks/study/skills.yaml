@@ -1,6 +1,7 @@
 # Skills of the chapter-8 virtual workbench: two robots that move, grab, store, paint and
-# join balls and cubes to the workpiece. `cell` is the workpiece grid cell ("x,y") the dialogue
-# resolved from the direction by the snake rule.
+# join balls and cubes to the workpiece. A joined piece gets the KB's grid fields
+# (kb/study/concepts.yaml): location and attached_to = the workpiece, grid_x/grid_y = the cell
+# the dialogue resolved by the snake rule, joined_by; the workpiece records last_added.
 skills:
   move:
     outcomes: [success, navigation_error, error]
@@ -26,7 +27,7 @@ skills:
   paint:
     inputs:
       object: {type: instance}
-      colour: {type: choice, values: [red, green, blue, yellow, white, orange, purple, black]}
+      colour: {type: choice, values: [red, green, blue, yellow, white, black, grey]}
     outcomes: [success, error]
     effects:
       success:
@@ -35,21 +36,29 @@ skills:
     inputs:
       part: {type: instance}
       target: {type: instance}
-      cell: {type: text}
+      grid_x: {type: number, required: false}
+      grid_y: {type: number, required: false}
     outcomes: [success, error]
     effects:
       success:
         - {instance: part, set: location, value: target}
-        - {instance: part, set: cell, value: cell}
+        - {instance: part, set: attached_to, value: target}
+        - {instance: part, set: grid_x, value: grid_x}
+        - {instance: part, set: grid_y, value: grid_y}
         - {instance: part, set: joined_by, value: "'glue'"}
+        - {instance: target, set: last_added, value: part}
   screw:
     inputs:
       part: {type: instance}
       target: {type: instance}
-      cell: {type: text}
+      grid_x: {type: number, required: false}
+      grid_y: {type: number, required: false}
     outcomes: [success, error]
     effects:
       success:
         - {instance: part, set: location, value: target}
-        - {instance: part, set: cell, value: cell}
+        - {instance: part, set: attached_to, value: target}
+        - {instance: part, set: grid_x, value: grid_x}
+        - {instance: part, set: grid_y, value: grid_y}
         - {instance: part, set: joined_by, value: "'screw'"}
+        - {instance: target, set: last_added, value: part}

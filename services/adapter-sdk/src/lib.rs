@@ -8,6 +8,21 @@
 //! failure injection and graceful shutdown. [`kb`] finds the robots of a type in the
 //! knowledge base and follows its change events, so robots added at run time are
 //! served without a restart.
+//!
+//! ```text
+//! struct Conveyor;
+//! impl RobotDriver for Conveyor {
+//!     async fn check(&self, r: &RobotCtx, a: &RobotAction) -> Result<(), String> { ... }
+//!     async fn estimate(&self, r: &RobotCtx, from: &str, a: &[RobotAction]) -> Result<f64, String> { ... }
+//!     async fn execute(&self, r: &RobotCtx, c: &CommandRequest, run: Execution) -> Outcome { ... }
+//! }
+//! let adapter = Adapter::start(bus, AdapterConfig::new("Conveyor"), Conveyor).await?;
+//! follow_kb(&adapter, "Conveyor", Duration::from_secs(3), shutdown).await?; // until shutdown
+//! adapter.shutdown().await;                                                 // graceful
+//! ```
+//!
+//! A shutdown signal is any `Future<Output = ()>`; [`CancellationToken`] is re-exported
+//! for callers that want one (`token.cancelled_owned()`).
 
 mod adapter;
 mod driver;

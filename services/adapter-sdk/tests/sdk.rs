@@ -615,3 +615,60 @@ async fn shutdown_aborts_a_long_command_publishes_its_outcome_and_refuses_new_on
     eventually("token gone", || gone(&client, keys::ROBOT_ALIVE_ANY)).await;
     close([client, abus, router]).await;
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn concurrent_sends_of_one_command_id_start_it_once() {
+    let (router, abus, client) = mesh().await;
+    let a = adapter(&abus, &["bot_1"]).await;
+    let _: RobotState = client
+        .query(&keys::robot_state("bot_1"), &Empty {}, WAIT)
+        .await
+        .unwrap();
+    let cmd = command("bot_1", slow(action("move", "workbench"), 300));
+    let sends: Vec<_> = (0..6)
+        .map(|_| {
+            let client = client.clone();
+            let cmd = cmd.clone();
+            tokio::spawn(async move { send(&client, &cmd).await })
+        })
+        .collect();
+    let mut fresh = 0;
+    for s in sends {
+        let r = s.await.unwrap();
+        assert!(
+            matches!(r.state, CommandState::Running { .. }),
+            "never rejected as busy with itself: {r:?}"
+        );
+        fresh += usize::from(!r.duplicate);
+    }
+    assert_eq!(fresh, 1, "exactly one send started it");
+    eventually("done", || async { !a.state("bot_1").unwrap().busy }).await;
+    assert_eq!(a.driver().executions.load(Ordering::SeqCst), 1);
+    a.shutdown().await;
+    close([client, abus, router]).await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn removing_a_busy_robot_aborts_its_command_with_an_outcome() {
+    let (router, abus, client) = mesh().await;
+    let a = adapter(&abus, &["bot_1"]).await;
+    let outcomes = client
+        .subscribe::<CommandEvent>(&keys::robot_outcome("bot_1"))
+        .await
+        .unwrap();
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let cmd = command("bot_1", slow(action("move", "workbench"), 20_000));
+    send(&client, &cmd).await;
+    tokio::time::sleep(Duration::from_millis(100)).await;
+    assert!(a.remove_robot("bot_1").await);
+    let outcome = loop {
+        let ev = next(&outcomes).await;
+        if let CommandState::Done { outcome, .. } = ev.state {
+            assert_eq!(ev.command_id, cmd.command_id);
+            break outcome;
+        }
+    };
+    assert_eq!(outcome, "error");
+    a.shutdown().await;
+    close([client, abus, router]).await;
+}

@@ -3,6 +3,7 @@
 //! Keeping one binary keeps builds and deployment cheap on small machines.
 
 mod args;
+mod exec_cmd;
 mod kb_cmd;
 mod output;
 mod service_cmd;
@@ -32,6 +33,16 @@ enum Command {
     Up(up::UpArgs),
     /// Stop a mesh started with `up --detach`.
     Down(up::DownArgs),
+    /// Plan a task call: the cheapest feasible robot plan, or why there is none.
+    Plan(exec_cmd::PlanArgs),
+    /// Plan, submit and follow a task call to its end (exit 0 only on success).
+    Run(exec_cmd::RunArgs),
+    /// The executor's jobs.
+    Jobs(exec_cmd::ListArgs),
+    /// One job with its nodes.
+    Job(exec_cmd::JobArgs),
+    /// Robots whose adapters are alive, with their state.
+    Robots(exec_cmd::ListArgs),
 }
 
 fn main() -> std::process::ExitCode {
@@ -46,6 +57,11 @@ fn main() -> std::process::ExitCode {
             Command::Kb(c) => kb_cmd::run(c).await,
             Command::Up(a) => up::up(a).await,
             Command::Down(a) => up::down(a).await,
+            Command::Plan(a) => exec_cmd::plan(a).await,
+            Command::Run(a) => exec_cmd::run(a).await,
+            Command::Jobs(a) => exec_cmd::jobs(a).await,
+            Command::Job(a) => exec_cmd::job(a).await,
+            Command::Robots(a) => exec_cmd::robots(a).await,
         }
     });
     match result {

@@ -32,6 +32,16 @@ enum Service {
         #[command(flatten)]
         bus: ServiceBusArgs,
     },
+    /// The task generator and assigner.
+    Planner {
+        #[arg(long, default_value = "tasks/mrk40")]
+        tasks: PathBuf,
+        /// Cost weights and seeded skill usage (YAML), see skillmesh_skills::CostModel.
+        #[arg(long)]
+        cost: Option<PathBuf>,
+        #[command(flatten)]
+        bus: ServiceBusArgs,
+    },
     /// A simulated adapter serving every robot of one robot type in the KB.
     SimRobot {
         /// The KB robot concept (`MobiPick`, `YuMi`, ...).
@@ -73,6 +83,26 @@ pub async fn run(args: ServiceArgs) -> anyhow::Result<ExitCode> {
                 ..Default::default()
             };
             let result = skillmesh_executor::run(cfg, bus.clone(), shutdown_signal()).await;
+            bus.close().await;
+            result?;
+        }
+        Service::Planner { tasks, cost, bus } => {
+            let cost = match cost {
+                Some(path) => {
+                    let text = std::fs::read_to_string(&path)
+                        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+                    serde_yaml::from_str(&text)
+                        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?
+                }
+                None => Default::default(),
+            };
+            let bus = Bus::open(&bus.config()).await?;
+            let cfg = skillmesh_planner::PlannerConfig {
+                tasks_dir: tasks,
+                cost,
+                robot_deadline: std::time::Duration::from_secs(1),
+            };
+            let result = skillmesh_planner::run(cfg, bus.clone(), shutdown_signal()).await;
             bus.close().await;
             result?;
         }

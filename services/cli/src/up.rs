@@ -100,6 +100,7 @@ fn plan_services(
                 &format!("{state}/kb"),
             ],
         ),
+        s("planner", &["service", "planner", "--tasks", &tasks]),
         s(
             "executor",
             &[
@@ -110,7 +111,6 @@ fn plan_services(
             ],
         ),
     ];
-    let _ = &tasks;
     for t in robot_types {
         out.push(ServiceSpec {
             name: format!("sim-{t}"),

@@ -16,7 +16,10 @@ fn label(ctx: &dyn DialogueContext, id: &str, lang: Lang) -> String {
 }
 
 fn object_of(ctx: &dyn DialogueContext, a: &PlannedAction) -> Option<String> {
-    let named = OBJECT_INPUTS.iter().filter_map(|k| a.inputs.get(*k)).filter_map(|v| v.as_str());
+    let named = OBJECT_INPUTS
+        .iter()
+        .filter_map(|k| a.inputs.get(*k))
+        .filter_map(|v| v.as_str());
     let any = a.inputs.values().filter_map(|v| v.as_str());
     named
         .chain(any)
@@ -29,12 +32,19 @@ pub fn segments(ctx: &dyn DialogueContext, plan: &Plan, lang: Lang) -> Vec<Strin
     let mut out = vec![];
     let mut run: Vec<&PlannedAction> = vec![];
     let flush = |run: &mut Vec<&PlannedAction>, out: &mut Vec<String>| {
-        let (Some(first), Some(last)) = (run.first(), run.last()) else { return };
+        let (Some(first), Some(last)) = (run.first(), run.last()) else {
+            return;
+        };
         let robot = label(ctx, &first.robot, lang);
-        let object = run.iter().find_map(|a| object_of(ctx, a)).map(|o| label(ctx, &o, lang));
+        let object = run
+            .iter()
+            .find_map(|a| object_of(ctx, a))
+            .map(|o| label(ctx, &o, lang));
         let place = label(ctx, &last.location, lang);
         let s = match object {
-            Some(o) if first.location != last.location || run.len() > 1 => phrases::segment_bring(lang, &robot, &o, &place),
+            Some(o) if first.location != last.location || run.len() > 1 => {
+                phrases::segment_bring(lang, &robot, &o, &place)
+            }
             o => phrases::segment_skill(lang, &robot, &last.skill, o.as_deref(), &place),
         };
         if out.last() != Some(&s) {
@@ -43,7 +53,9 @@ pub fn segments(ctx: &dyn DialogueContext, plan: &Plan, lang: Lang) -> Vec<Strin
         run.clear();
     };
     for a in &plan.actions {
-        if run.first().is_some_and(|f| f.robot != a.robot) {
+        // A new robot, or a new pick-up after the robot carried something: a new sentence.
+        let new_pickup = a.skill == "grab" && run.iter().any(|r| r.skill != "grab");
+        if run.first().is_some_and(|f| f.robot != a.robot) || new_pickup {
             flush(&mut run, &mut out);
         }
         if TRANSPORT.contains(&a.skill.as_str()) {
@@ -52,7 +64,13 @@ pub fn segments(ctx: &dyn DialogueContext, plan: &Plan, lang: Lang) -> Vec<Strin
             flush(&mut run, &mut out);
             let robot = label(ctx, &a.robot, lang);
             let object = object_of(ctx, a).map(|o| label(ctx, &o, lang));
-            out.push(phrases::segment_skill(lang, &robot, &a.skill, object.as_deref(), &label(ctx, &a.location, lang)));
+            out.push(phrases::segment_skill(
+                lang,
+                &robot,
+                &a.skill,
+                object.as_deref(),
+                &label(ctx, &a.location, lang),
+            ));
         }
     }
     flush(&mut run, &mut out);
@@ -71,7 +89,11 @@ pub fn announce(ctx: &dyn DialogueContext, plan: &Plan, phrase: &str, lang: Lang
 
 /// The planner's refusal as a sentence in the session language.
 pub fn refusal_text(refusal: &Refusal, lang: Lang) -> String {
-    if let Some(m) = refusal.messages.get(lang.code()).filter(|m| !m.trim().is_empty()) {
+    if let Some(m) = refusal
+        .messages
+        .get(lang.code())
+        .filter(|m| !m.trim().is_empty())
+    {
         return m.clone();
     }
     if lang == Lang::En && !refusal.message.trim().is_empty() {

@@ -80,7 +80,8 @@ pub trait DialogueContext {
             if id == workpiece {
                 continue;
             }
-            let on = |p: &str| matches!(self.property(&id, p), Some(Value::String(w)) if w == workpiece);
+            let on =
+                |p: &str| matches!(self.property(&id, p), Some(Value::String(w)) if w == workpiece);
             if !(on("attached_to") || on("location")) {
                 continue;
             }

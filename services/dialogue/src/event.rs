@@ -16,7 +16,11 @@ use uuid::Uuid;
 pub enum Event {
     /// The worker said something; `parse` is the NLU's reading (with an intent filter when the
     /// session awaits a parameter or yes/no, see [`crate::Session::expectation`]).
-    UserSaid { text: String, parse: ParseReply, asr_confidence: Option<f64> },
+    UserSaid {
+        text: String,
+        parse: ParseReply,
+        asr_confidence: Option<f64>,
+    },
     /// The planner's answer to the last [`Action::RequestPlan`].
     PlanResult(PlanReply),
     /// The executor accepted the oldest outstanding [`Action::Submit`].
@@ -82,7 +86,10 @@ impl Expectation {
     /// empty (= all) otherwise, because a bare answer is read through its entities.
     pub fn intent_filter(&self) -> Vec<String> {
         match self {
-            Expectation::YesNo => ["affirm", "deny", "cancel"].iter().map(|s| s.to_string()).collect(),
+            Expectation::YesNo => ["affirm", "deny", "cancel"]
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
             _ => vec![],
         }
     }

@@ -56,7 +56,8 @@ impl DiscourseMemory {
     }
 
     pub fn forget_attachment(&mut self, ticket: u64, job: Option<Uuid>) {
-        self.attachments.retain(|a| !(a.ticket == ticket || (job.is_some() && a.job == job)));
+        self.attachments
+            .retain(|a| !(a.ticket == ticket || (job.is_some() && a.job == job)));
     }
 
     /// The KB's grid with this session's outstanding attachments laid over it: their cells are
@@ -114,7 +115,11 @@ mod tests {
 
     fn grid(cells: &[(i64, i64)], last: Option<(i64, i64)>) -> WorkGrid {
         WorkGrid {
-            occupied: cells.iter().enumerate().map(|(i, c)| (*c, format!("p{i}"))).collect::<BTreeMap<_, _>>(),
+            occupied: cells
+                .iter()
+                .enumerate()
+                .map(|(i, c)| (*c, format!("p{i}")))
+                .collect::<BTreeMap<_, _>>(),
             last_added: last,
         }
     }

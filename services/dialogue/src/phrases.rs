@@ -23,7 +23,10 @@ fn join(items: &[String], last: &str) -> String {
 
 /// English indefinite article for a noun phrase.
 pub fn a(noun: &str) -> String {
-    let vowel = noun.chars().next().is_some_and(|c| "aeiouAEIOU".contains(c));
+    let vowel = noun
+        .chars()
+        .next()
+        .is_some_and(|c| "aeiouAEIOU".contains(c));
     format!("{} {noun}", if vowel { "an" } else { "a" })
 }
 
@@ -82,7 +85,11 @@ pub fn denied(lang: Lang) -> String {
 }
 
 pub fn nothing_to_confirm(lang: Lang) -> String {
-    lang.pick("There is nothing to confirm right now.", "Gerade gibt es nichts zu bestätigen.").into()
+    lang.pick(
+        "There is nothing to confirm right now.",
+        "Gerade gibt es nichts zu bestätigen.",
+    )
+    .into()
 }
 
 pub fn did_not_catch(lang: Lang, question: &str) -> String {
@@ -183,15 +190,24 @@ pub fn wrong_kind(lang: Lang, label: &str, is: Option<&str>, expected: &str) -> 
     match (lang, is) {
         (Lang::En, Some(is)) => format!("The {label} is {}, not {expected}.", a(is)),
         (Lang::En, None) => format!("The {label} is not {expected}."),
-        (Lang::De, Some(is)) => format!("{} ({is}) passt hier nicht, gefragt ist {expected}.", capitalise(label)),
-        (Lang::De, None) => format!("{} passt hier nicht, gefragt ist {expected}.", capitalise(label)),
+        (Lang::De, Some(is)) => format!(
+            "{} ({is}) passt hier nicht, gefragt ist {expected}.",
+            capitalise(label)
+        ),
+        (Lang::De, None) => format!(
+            "{} passt hier nicht, gefragt ist {expected}.",
+            capitalise(label)
+        ),
     }
 }
 
 pub fn not_a_choice(lang: Lang, said: &str, values: &[String]) -> String {
     match lang {
         Lang::En => format!("\"{said}\" is not one of {}.", or_list(lang, values)),
-        Lang::De => format!("„{said}“ ist keine der Möglichkeiten {}.", or_list(lang, values)),
+        Lang::De => format!(
+            "„{said}“ ist keine der Möglichkeiten {}.",
+            or_list(lang, values)
+        ),
     }
 }
 
@@ -210,18 +226,30 @@ pub fn unresolved_reference(lang: Lang, said: &str) -> String {
 }
 
 pub fn no_workpiece(lang: Lang) -> String {
-    lang.pick("You have no current workpiece yet.", "Du hast noch kein aktuelles Werkstück.").into()
+    lang.pick(
+        "You have no current workpiece yet.",
+        "Du hast noch kein aktuelles Werkstück.",
+    )
+    .into()
 }
 
 pub fn no_free_cell(lang: Lang, direction: &str) -> String {
     match lang {
-        Lang::En => format!("I cannot work out a free place \"{direction}\" of the piece added last."),
-        Lang::De => format!("Ich finde „{direction}“ vom zuletzt angefügten Teil keinen freien Platz."),
+        Lang::En => {
+            format!("I cannot work out a free place \"{direction}\" of the piece added last.")
+        }
+        Lang::De => {
+            format!("Ich finde „{direction}“ vom zuletzt angefügten Teil keinen freien Platz.")
+        }
     }
 }
 
 pub fn cancelled_request(lang: Lang) -> String {
-    lang.pick("Okay, I have cancelled that request.", "In Ordnung, ich habe die Anfrage abgebrochen.").into()
+    lang.pick(
+        "Okay, I have cancelled that request.",
+        "In Ordnung, ich habe die Anfrage abgebrochen.",
+    )
+    .into()
 }
 
 pub fn cancelling_job(lang: Lang, phrase: &str) -> String {
@@ -232,7 +260,8 @@ pub fn cancelling_job(lang: Lang, phrase: &str) -> String {
 }
 
 pub fn nothing_to_cancel(lang: Lang) -> String {
-    lang.pick("There is nothing to cancel.", "Es gibt nichts abzubrechen.").into()
+    lang.pick("There is nothing to cancel.", "Es gibt nichts abzubrechen.")
+        .into()
 }
 
 /// "Okay: mobipick_1 brings the EdelGold B- to the workbench. About 2 minutes."
@@ -273,16 +302,22 @@ pub fn duration(lang: Lang, seconds: f64) -> String {
 pub fn segment_bring(lang: Lang, robot: &str, object: &str, place: &str) -> String {
     match lang {
         Lang::En => format!("{robot} brings the {object} to the {place}"),
-        Lang::De => format!("{robot} bringt {object} zu: {place}"),
+        Lang::De => format!("{robot} bringt {object} zum Ort „{place}“"),
     }
 }
-pub fn segment_skill(lang: Lang, robot: &str, skill: &str, object: Option<&str>, place: &str) -> String {
+pub fn segment_skill(
+    lang: Lang,
+    robot: &str,
+    skill: &str,
+    object: Option<&str>,
+    place: &str,
+) -> String {
     let verb = skill_verb(lang, skill);
     match (lang, object) {
         (Lang::En, Some(o)) => format!("{robot} {verb} the {o} at the {place}"),
         (Lang::En, None) => format!("{robot} {verb} at the {place}"),
-        (Lang::De, Some(o)) => format!("{robot} {verb} {o} bei: {place}"),
-        (Lang::De, None) => format!("{robot} {verb} bei: {place}"),
+        (Lang::De, Some(o)) => format!("{robot} {verb} {o} am Ort „{place}“"),
+        (Lang::De, None) => format!("{robot} {verb} am Ort „{place}“"),
     }
 }
 
@@ -356,11 +391,16 @@ pub fn submit_failed(lang: Lang, reason: &str) -> String {
 }
 
 pub fn no_reason(lang: Lang) -> String {
-    lang.pick("no reason given.", "ohne Angabe eines Grundes.").into()
+    lang.pick("no reason given.", "ohne Angabe eines Grundes.")
+        .into()
 }
 
 pub fn status_idle(lang: Lang) -> String {
-    lang.pick("Nothing is running for you right now.", "Gerade läuft nichts für dich.").into()
+    lang.pick(
+        "Nothing is running for you right now.",
+        "Gerade läuft nichts für dich.",
+    )
+    .into()
 }
 
 /// One running job: "bring the EdelGold B- to you (now mobipick_1 moves)".
@@ -368,8 +408,12 @@ pub fn status_job(lang: Lang, phrase: &str, now: Option<(&str, &str)>, queued: b
     match (lang, now, queued) {
         (Lang::En, _, true) => format!("{phrase} (waiting in the queue)"),
         (Lang::De, _, true) => format!("{phrase} (wartet in der Warteschlange)"),
-        (Lang::En, Some((robot, skill)), _) => format!("{phrase} (now {robot} {})", skill_verb(lang, skill)),
-        (Lang::De, Some((robot, skill)), _) => format!("{phrase} (gerade {robot}: {})", skill_verb(lang, skill)),
+        (Lang::En, Some((robot, skill)), _) => {
+            format!("{phrase} (now {robot} {})", skill_verb(lang, skill))
+        }
+        (Lang::De, Some((robot, skill)), _) => {
+            format!("{phrase} (gerade {robot}: {})", skill_verb(lang, skill))
+        }
         (Lang::En, None, _) => format!("{phrase} (in progress)"),
         (Lang::De, None, _) => format!("{phrase} (läuft)"),
     }
@@ -390,7 +434,11 @@ pub fn status_waiting(lang: Lang, question: &str) -> String {
 }
 
 pub fn status_planning(lang: Lang) -> String {
-    lang.pick("I am planning your last request.", "Ich plane gerade deine letzte Anfrage.").into()
+    lang.pick(
+        "I am planning your last request.",
+        "Ich plane gerade deine letzte Anfrage.",
+    )
+    .into()
 }
 
 pub fn manual_noted(lang: Lang, part: &str, workpiece: &str) -> String {
@@ -403,7 +451,10 @@ pub fn manual_noted(lang: Lang, part: &str, workpiece: &str) -> String {
 pub fn manual_finished(lang: Lang, workpiece: &str, finished_label: &str) -> String {
     match lang {
         Lang::En => format!("The {workpiece} is now {}.", a(finished_label)),
-        Lang::De => format!("{} ist jetzt fertig ({finished_label}).", capitalise(workpiece)),
+        Lang::De => format!(
+            "{} ist jetzt fertig ({finished_label}).",
+            capitalise(workpiece)
+        ),
     }
 }
 
@@ -426,12 +477,16 @@ pub fn manual_no_workpiece(lang: Lang) -> String {
 pub fn manual_already(lang: Lang, part: &str, workpiece: &str) -> String {
     match lang {
         Lang::En => format!("I already have the {part} noted as part of the {workpiece}."),
-        Lang::De => format!("{} ist bei mir schon als Teil von {workpiece} vermerkt.", capitalise(part)),
+        Lang::De => format!(
+            "{} ist bei mir schon als Teil von {workpiece} vermerkt.",
+            capitalise(part)
+        ),
     }
 }
 
 pub fn try_again(lang: Lang) -> String {
-    lang.pick("Let's correct that.", "Lass uns das korrigieren.").into()
+    lang.pick("Let's correct that.", "Lass uns das korrigieren.")
+        .into()
 }
 
 /// The planner's refusal in words when it sent no sentence in the session language.
@@ -443,7 +498,9 @@ pub fn refusal_by_cause(lang: Lang, cause: &str, parameter: Option<&str>) -> Opt
         (Lang::En, "wrong_type") => format!("That does not fit the task ({p})."),
         (Lang::De, "wrong_type") => format!("Das passt nicht zur Aufgabe ({p})."),
         (Lang::En, "not_at_location") => "The object is not where it would have to be.".to_string(),
-        (Lang::De, "not_at_location") => "Das Objekt ist nicht dort, wo es sein müsste.".to_string(),
+        (Lang::De, "not_at_location") => {
+            "Das Objekt ist nicht dort, wo es sein müsste.".to_string()
+        }
         (Lang::En, "no_robot") => "No robot can do that right now.".to_string(),
         (Lang::De, "no_robot") => "Das kann gerade kein Roboter ausführen.".to_string(),
         (Lang::En, "missing_parameter") => format!("Something is missing ({p})."),
@@ -454,5 +511,9 @@ pub fn refusal_by_cause(lang: Lang, cause: &str, parameter: Option<&str>) -> Opt
 }
 
 pub fn refusal_generic(lang: Lang) -> String {
-    lang.pick("The planner could not make a plan for that.", "Dafür konnte kein Plan erstellt werden.").into()
+    lang.pick(
+        "The planner could not make a plan for that.",
+        "Dafür konnte kein Plan erstellt werden.",
+    )
+    .into()
 }

@@ -23,7 +23,9 @@ pub fn has_phrase(padded: &str, phrases: &[&str]) -> bool {
 
 /// Whether any word starts or ends with one of the stems ("eingeschraubt" ends with "geschraubt").
 pub fn has_word_part(words: &[String], parts: &[&str]) -> bool {
-    words.iter().any(|w| parts.iter().any(|p| w.ends_with(p) || w.starts_with(p)))
+    words
+        .iter()
+        .any(|w| parts.iter().any(|p| w.ends_with(p) || w.starts_with(p)))
 }
 
 /// "GraspableEntity" → "graspable entity"; "finished_watch" → "finished watch".
@@ -48,7 +50,9 @@ pub fn camel(id: &str) -> String {
         .filter(|p| !p.is_empty())
         .map(|p| {
             let mut c = p.chars();
-            c.next().map(|f| f.to_uppercase().collect::<String>() + c.as_str()).unwrap_or_default()
+            c.next()
+                .map(|f| f.to_uppercase().collect::<String>() + c.as_str())
+                .unwrap_or_default()
         })
         .collect()
 }
@@ -59,11 +63,20 @@ mod tests {
 
     #[test]
     fn words_and_phrases() {
-        assert_eq!(words("Done, the band is ON!"), vec!["done", "the", "band", "is", "on"]);
+        assert_eq!(
+            words("Done, the band is ON!"),
+            vec!["done", "the", "band", "is", "on"]
+        );
         let p = padded("What are you doing?");
         assert!(has_phrase(&p, &["what are you doing"]));
-        assert!(!has_phrase(&padded("what are you doingx"), &["what are you doing"]));
-        assert!(has_word_part(&words("Ich habe es eingeschraubt"), &["geschraubt"]));
+        assert!(!has_phrase(
+            &padded("what are you doingx"),
+            &["what are you doing"]
+        ));
+        assert!(has_word_part(
+            &words("Ich habe es eingeschraubt"),
+            &["geschraubt"]
+        ));
     }
 
     #[test]

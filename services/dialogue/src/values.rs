@@ -23,7 +23,9 @@ const LOCATION_CONCEPTS: [&str; 2] = ["LocationEntity", "Location"];
 const PRONOUNS_ANYWHERE: [&str; 6] = ["it", "es", "ihn", "sie", "them", "ihm"];
 /// Pronouns that are also articles or demonstratives; only taken at the end of a request.
 const PRONOUNS_FINAL: [&str; 6] = ["that", "this", "das", "dies", "dieses", "diesen"];
-const FILLERS: [&str; 8] = ["please", "bitte", "too", "auch", "mal", "here", "hier", "now"];
+const FILLERS: [&str; 8] = [
+    "please", "bitte", "too", "auch", "mal", "here", "hier", "now",
+];
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ProblemKind {
@@ -64,11 +66,15 @@ pub struct Grounder<'a> {
 
 impl Grounder<'_> {
     fn label(&self, id: &str) -> String {
-        self.ctx.label(id, self.lang).unwrap_or_else(|| id.to_string())
+        self.ctx
+            .label(id, self.lang)
+            .unwrap_or_else(|| id.to_string())
     }
 
     fn concept_label(&self, concept: &str) -> String {
-        self.ctx.label(concept, self.lang).unwrap_or_else(|| humanise(concept))
+        self.ctx
+            .label(concept, self.lang)
+            .unwrap_or_else(|| humanise(concept))
     }
 
     fn problem(&self, kind: ProblemKind, message: String) -> Problem {
@@ -83,11 +89,21 @@ impl Grounder<'_> {
     pub fn expected(&self, p: &ParameterDef) -> String {
         match p.kind {
             ParamKind::Location => phrases::expected_location(self.lang),
-            ParamKind::Instance => match p.concepts.iter().rev().find(|c| self.ctx.label(c, self.lang).is_some()) {
+            ParamKind::Instance => match p
+                .concepts
+                .iter()
+                .rev()
+                .find(|c| self.ctx.label(c, self.lang).is_some())
+            {
                 Some(c) => phrases::expected_instance(self.lang, &self.concept_label(c)),
-                None => phrases::expected_instance(self.lang, &self.concept_label(p.concepts.last().map_or("Object", |c| c))),
+                None => phrases::expected_instance(
+                    self.lang,
+                    &self.concept_label(p.concepts.last().map_or("Object", |c| c)),
+                ),
             },
-            ParamKind::Choice => phrases::expected_choice(self.lang, &self.choice_labels(&p.values)),
+            ParamKind::Choice => {
+                phrases::expected_choice(self.lang, &self.choice_labels(&p.values))
+            }
             ParamKind::Number => phrases::expected_number(self.lang),
             ParamKind::Boolean => phrases::expected_boolean(self.lang),
             ParamKind::Text => String::new(),
@@ -102,10 +118,16 @@ impl Grounder<'_> {
         match p.kind {
             ParamKind::Location => phrases::ask_location(self.lang, &p.name),
             ParamKind::Instance => {
-                let c = p.concepts.iter().rev().find_map(|c| self.ctx.label(c, self.lang));
+                let c = p
+                    .concepts
+                    .iter()
+                    .rev()
+                    .find_map(|c| self.ctx.label(c, self.lang));
                 phrases::ask_instance(self.lang, c.as_deref(), &p.name)
             }
-            ParamKind::Choice => phrases::ask_choice(self.lang, &p.name, &self.choice_labels(&p.values)),
+            ParamKind::Choice => {
+                phrases::ask_choice(self.lang, &p.name, &self.choice_labels(&p.values))
+            }
             ParamKind::Number => phrases::ask_number(self.lang, &p.name),
             ParamKind::Boolean => phrases::ask_boolean(self.lang, &p.name),
             ParamKind::Text => phrases::ask_text(self.lang, &p.name),
@@ -113,7 +135,11 @@ impl Grounder<'_> {
     }
 
     fn isa(&self, id: &str, concept: &str) -> bool {
-        self.ctx.isa(id, concept) || self.memory.added_concepts.contains(&(id.to_string(), concept.to_string()))
+        self.ctx.isa(id, concept)
+            || self
+                .memory
+                .added_concepts
+                .contains(&(id.to_string(), concept.to_string()))
     }
 
     fn is_location(&self, id: &str) -> bool {
@@ -122,18 +148,34 @@ impl Grounder<'_> {
 
     /// The most telling concept of an instance, for "is a colour, not a location".
     fn kind_label(&self, id: &str) -> Option<String> {
-        self.ctx.concepts_of(id).iter().find_map(|c| self.ctx.label(c, self.lang))
+        self.ctx
+            .concepts_of(id)
+            .iter()
+            .find_map(|c| self.ctx.label(c, self.lang))
     }
 
     /// Checks a KB instance against an instance or location parameter.
     pub fn check_instance(&self, p: &ParameterDef, id: &str) -> Result<Value, Problem> {
         let label = self.label(id);
         if p.kind == ParamKind::Location && !self.is_location(id) {
-            let msg = phrases::wrong_kind(self.lang, &label, self.kind_label(id).as_deref(), &self.expected(p));
+            let msg = phrases::wrong_kind(
+                self.lang,
+                &label,
+                self.kind_label(id).as_deref(),
+                &self.expected(p),
+            );
             return Err(self.problem(ProblemKind::WrongKind, msg));
         }
-        if p.kind == ParamKind::Instance && self.is_location(id) && !p.concepts.iter().any(|c| self.is_location_concept(c)) {
-            let msg = phrases::wrong_kind(self.lang, &label, Some(phrases::location_noun(self.lang)), &self.expected(p));
+        if p.kind == ParamKind::Instance
+            && self.is_location(id)
+            && !p.concepts.iter().any(|c| self.is_location_concept(c))
+        {
+            let msg = phrases::wrong_kind(
+                self.lang,
+                &label,
+                Some(phrases::location_noun(self.lang)),
+                &self.expected(p),
+            );
             return Err(self.problem(ProblemKind::WrongKind, msg));
         }
         if let Some(missing) = p.concepts.iter().find(|c| !self.isa(id, c)) {
@@ -163,33 +205,55 @@ impl Grounder<'_> {
                 if let Some(v) = self.mentioned_concept(p, said) {
                     return v;
                 }
-                Err(self.problem(ProblemKind::Unknown, phrases::unknown_value(self.lang, said)))
+                Err(self.problem(
+                    ProblemKind::Unknown,
+                    phrases::unknown_value(self.lang, said),
+                ))
             }
             ParamKind::Choice => {
                 if let Some(v) = p.values.iter().find(|v| v.eq_ignore_ascii_case(raw)) {
                     return Ok(Value::String(v.clone()));
                 }
                 if self.ctx.is_instance(raw) {
-                    let msg = phrases::wrong_kind(self.lang, &self.label(raw), self.kind_label(raw).as_deref(), &self.expected(p));
+                    let msg = phrases::wrong_kind(
+                        self.lang,
+                        &self.label(raw),
+                        self.kind_label(raw).as_deref(),
+                        &self.expected(p),
+                    );
                     return Err(self.problem(ProblemKind::WrongKind, msg));
                 }
-                Err(self.problem(ProblemKind::NotAChoice, phrases::not_a_choice(self.lang, said, &self.choice_labels(&p.values))))
+                Err(self.problem(
+                    ProblemKind::NotAChoice,
+                    phrases::not_a_choice(self.lang, said, &self.choice_labels(&p.values)),
+                ))
             }
             ParamKind::Number => match raw.trim().replace(',', ".").parse::<f64>() {
                 Ok(n) => Ok(number(n)),
-                Err(_) => Err(self.problem(ProblemKind::NotANumber, phrases::not_a_number(self.lang, said))),
+                Err(_) => Err(self.problem(
+                    ProblemKind::NotANumber,
+                    phrases::not_a_number(self.lang, said),
+                )),
             },
             ParamKind::Boolean => match raw.trim().to_lowercase().as_str() {
                 "true" | "yes" | "ja" | "1" => Ok(Value::Bool(true)),
                 "false" | "no" | "nein" | "0" => Ok(Value::Bool(false)),
-                _ => Err(self.problem(ProblemKind::WrongKind, phrases::wrong_kind(self.lang, said, None, &self.expected(p)))),
+                _ => Err(self.problem(
+                    ProblemKind::WrongKind,
+                    phrases::wrong_kind(self.lang, said, None, &self.expected(p)),
+                )),
             },
             ParamKind::Text => Ok(Value::String(raw.to_string())),
         }
     }
 
     /// `@it` → the most recent object that fits; `@workpiece` → the session's workpiece.
-    pub fn ground_reference(&self, p: &ParameterDef, reference: &str, said: &str) -> Result<Value, Problem> {
+    pub fn ground_reference(
+        &self,
+        p: &ParameterDef,
+        reference: &str,
+        said: &str,
+    ) -> Result<Value, Problem> {
         if reference == REF_WORKPIECE {
             let Some(w) = &self.workpiece else {
                 return Err(self.problem(ProblemKind::Unresolved, phrases::no_workpiece(self.lang)));
@@ -210,27 +274,44 @@ impl Grounder<'_> {
                 return Ok(v);
             }
         }
-        Err(first_problem.unwrap_or_else(|| self.problem(ProblemKind::Unresolved, phrases::unresolved_reference(self.lang, said))))
+        Err(first_problem.unwrap_or_else(|| {
+            self.problem(
+                ProblemKind::Unresolved,
+                phrases::unresolved_reference(self.lang, said),
+            )
+        }))
     }
 
     /// A value naming a concept rather than an instance ("ball", "finished_wristwatch").
     fn find_concept(&self, raw: &str) -> Option<String> {
-        [raw.to_string(), camel(raw)].into_iter().find(|c| self.ctx.is_concept(c))
+        [raw.to_string(), camel(raw)]
+            .into_iter()
+            .find(|c| self.ctx.is_concept(c))
     }
 
     /// An instance of `concept` fitting the parameter: what the worker dealt with first (the
     /// workpiece, the discourse memory), then free stock (not joined or attached to anything).
-    pub fn resolve_concept(&self, p: &ParameterDef, concept: &str, said: &str) -> Result<Value, Problem> {
+    pub fn resolve_concept(
+        &self,
+        p: &ParameterDef,
+        concept: &str,
+        said: &str,
+    ) -> Result<Value, Problem> {
         let fits = |id: &str| self.isa(id, concept) && self.check_instance(p, id).is_ok();
-        let remembered = self.workpiece.iter().map(String::as_str).chain(self.memory.recent());
-        for id in remembered {
+        let workpiece = self.workpiece.iter().map(String::as_str);
+        for id in workpiece.chain(self.memory.recent().filter(|id| self.is_free(id))) {
             if fits(id) {
                 return Ok(Value::String(id.to_string()));
             }
         }
         let all = self.ctx.instances_of(concept);
-        let free = |id: &&String| self.ctx.property(id, "attached_to").is_none() && self.ctx.property(id, "joined_to").is_none();
-        if let Some(id) = all.iter().filter(free).chain(all.iter()).find(|id| fits(id)) {
+        let free = |id: &&String| self.is_free(id);
+        if let Some(id) = all
+            .iter()
+            .filter(free)
+            .chain(all.iter())
+            .find(|id| fits(id))
+        {
             return Ok(Value::String(id.clone()));
         }
         let msg = match all.first() {
@@ -240,12 +321,36 @@ impl Grounder<'_> {
         Err(self.problem(ProblemKind::Unknown, msg))
     }
 
+    /// Not part of something already: not joined or attached (KB or this session), and lying
+    /// at a location rather than travelling with another object.
+    fn is_free(&self, id: &str) -> bool {
+        let joined = self.ctx.property(id, "attached_to").is_some()
+            || self.ctx.property(id, "joined_to").is_some()
+            || self.memory.joined.iter().any(|(p, _)| p == id)
+            || self.memory.attachments.iter().any(|a| a.piece == id);
+        let carried = self
+            .ctx
+            .property(id, "location")
+            .and_then(|v| v.as_str().map(str::to_string))
+            .is_some_and(|l| {
+                self.ctx.is_instance(&l) && !self.is_location(&l) && !self.ctx.isa(&l, "Robot")
+            });
+        !joined && !carried
+    }
+
     fn expected_concept_label(&self, p: &ParameterDef) -> String {
-        p.concepts.last().map(|c| self.concept_label(c)).unwrap_or_else(|| humanise(&p.name))
+        p.concepts
+            .last()
+            .map(|c| self.concept_label(c))
+            .unwrap_or_else(|| humanise(&p.name))
     }
 
     /// The words name one of the parameter's concepts ("the finished watch"): resolve it.
-    pub fn mentioned_concept(&self, p: &ParameterDef, said: &str) -> Option<Result<Value, Problem>> {
+    pub fn mentioned_concept(
+        &self,
+        p: &ParameterDef,
+        said: &str,
+    ) -> Option<Result<Value, Problem>> {
         let text = padded(said);
         for c in p.concepts.iter().rev() {
             let labels = [Lang::En, Lang::De].map(|l| self.ctx.label(c, l));
@@ -266,8 +371,13 @@ impl Grounder<'_> {
         if ws.iter().any(|w| PRONOUNS_ANYWHERE.contains(&w.as_str())) {
             return true;
         }
-        let content: Vec<&String> = ws.iter().filter(|w| !FILLERS.contains(&w.as_str())).collect();
-        content.last().is_some_and(|w| PRONOUNS_FINAL.contains(&w.as_str()))
+        let content: Vec<&String> = ws
+            .iter()
+            .filter(|w| !FILLERS.contains(&w.as_str()))
+            .collect();
+        content
+            .last()
+            .is_some_and(|w| PRONOUNS_FINAL.contains(&w.as_str()))
     }
 
     /// Reads the worker's answer to a question about parameter `p`: the entity of the right
@@ -277,7 +387,11 @@ impl Grounder<'_> {
         entities.sort_by_key(|e| e.slot.as_deref() != Some(p.name.as_str()));
         let mut problem = None;
         for e in entities {
-            let said = if e.text.is_empty() { e.value.as_str() } else { e.text.as_str() };
+            let said = if e.text.is_empty() {
+                e.value.as_str()
+            } else {
+                e.text.as_str()
+            };
             match self.resolve(p, &e.value, said) {
                 Ok(v) => return Answer::Value(v),
                 Err(pr) => {
@@ -297,10 +411,17 @@ impl Grounder<'_> {
             ParamKind::Choice => {
                 for v in &p.values {
                     let names: Vec<String> = std::iter::once(v.clone())
-                        .chain([Lang::En, Lang::De].iter().filter_map(|l| self.ctx.label(v, *l)))
+                        .chain(
+                            [Lang::En, Lang::De]
+                                .iter()
+                                .filter_map(|l| self.ctx.label(v, *l)),
+                        )
                         .map(|n| words(&n).join(" "))
                         .collect();
-                    if names.iter().any(|n| !n.is_empty() && text_p.contains(&format!(" {n} "))) {
+                    if names
+                        .iter()
+                        .any(|n| !n.is_empty() && text_p.contains(&format!(" {n} ")))
+                    {
                         return Answer::Value(Value::String(v.clone()));
                     }
                 }
@@ -308,7 +429,12 @@ impl Grounder<'_> {
             }
             ParamKind::Number => words(text)
                 .iter()
-                .find_map(|w| w.replace(',', ".").parse::<f64>().ok().or_else(|| number_word(w)))
+                .find_map(|w| {
+                    w.replace(',', ".")
+                        .parse::<f64>()
+                        .ok()
+                        .or_else(|| number_word(w))
+                })
                 .map_or(Answer::Nothing, |n| Answer::Value(number(n))),
             ParamKind::Boolean => match parse.intent.as_str() {
                 "affirm" => Answer::Value(Value::Bool(true)),
@@ -344,15 +470,27 @@ impl Grounder<'_> {
     /// of the parameter's type.
     fn label_match(&self, p: &ParameterDef, text_p: &str) -> Option<String> {
         let pool = match p.kind {
-            ParamKind::Location => LOCATION_CONCEPTS.iter().flat_map(|c| self.ctx.instances_of(c)).collect::<Vec<_>>(),
-            _ => p.concepts.first().map(|c| self.ctx.instances_of(c)).unwrap_or_default(),
+            ParamKind::Location => LOCATION_CONCEPTS
+                .iter()
+                .flat_map(|c| self.ctx.instances_of(c))
+                .collect::<Vec<_>>(),
+            _ => p
+                .concepts
+                .first()
+                .map(|c| self.ctx.instances_of(c))
+                .unwrap_or_default(),
         };
         let mut best: Option<(usize, String)> = None;
         for id in pool {
             for l in [Lang::En, Lang::De] {
-                let Some(label) = self.ctx.label(&id, l) else { continue };
+                let Some(label) = self.ctx.label(&id, l) else {
+                    continue;
+                };
                 let n = words(&label).join(" ");
-                if !n.is_empty() && text_p.contains(&format!(" {n} ")) && best.as_ref().map_or(true, |(len, _)| n.len() > *len) {
+                if !n.is_empty()
+                    && text_p.contains(&format!(" {n} "))
+                    && best.as_ref().map_or(true, |(len, _)| n.len() > *len)
+                {
                     best = Some((n.len(), id.clone()));
                 }
             }
@@ -378,10 +516,18 @@ fn number(n: f64) -> Value {
 }
 
 fn number_word(w: &str) -> Option<f64> {
-    const EN: [&str; 11] = ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"];
-    const DE: [&str; 11] = ["null", "eins", "zwei", "drei", "vier", "fünf", "sechs", "sieben", "acht", "neun", "zehn"];
-    EN.iter().position(|x| *x == w).or_else(|| DE.iter().position(|x| *x == w)).or(match w {
-        "a" | "an" | "ein" | "eine" | "einen" => Some(1),
-        _ => None,
-    }).map(|i| i as f64)
+    const EN: [&str; 11] = [
+        "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
+    ];
+    const DE: [&str; 11] = [
+        "null", "eins", "zwei", "drei", "vier", "fünf", "sechs", "sieben", "acht", "neun", "zehn",
+    ];
+    EN.iter()
+        .position(|x| *x == w)
+        .or_else(|| DE.iter().position(|x| *x == w))
+        .or(match w {
+            "a" | "an" | "ein" | "eine" | "einen" => Some(1),
+            _ => None,
+        })
+        .map(|i| i as f64)
 }

@@ -8,34 +8,47 @@ use serde::{Deserialize, Serialize};
 
 use crate::rng::Rng;
 
+/// Group of features that belong to no single word (never dropped as a word).
+pub const NO_WORD: u16 = u16::MAX;
+
 /// Sparse binary feature strings of a masked token sequence (placeholders look like `<colour>`).
 pub fn features(tokens: &[String], stems: &[String]) -> Vec<String> {
-    let mut f = Vec::with_capacity(tokens.len() * 8);
+    features_grouped(tokens, stems)
+        .into_iter()
+        .map(|(f, _)| f)
+        .collect()
+}
+
+/// Features with the index of the word each comes from (word, stem, char n-grams, the bigram
+/// ending at it), so training can drop whole words.
+pub fn features_grouped(tokens: &[String], stems: &[String]) -> Vec<(String, u16)> {
+    let mut f: Vec<(String, u16)> = Vec::with_capacity(tokens.len() * 8);
     let mut prev = "^".to_string();
     for (i, t) in tokens.iter().enumerate() {
-        f.push(format!("w:{t}"));
+        let g = i.min(NO_WORD as usize - 1) as u16;
+        f.push((format!("w:{t}"), g));
         if !t.starts_with('<') {
             if stems[i] != *t {
-                f.push(format!("s:{}", stems[i]));
+                f.push((format!("s:{}", stems[i]), g));
             }
             let padded: Vec<char> = format!("#{t}#").chars().collect();
             for n in [3usize, 4] {
                 if padded.len() >= n {
                     for w in padded.windows(n) {
-                        f.push(format!("c:{}", w.iter().collect::<String>()));
+                        f.push((format!("c:{}", w.iter().collect::<String>()), g));
                     }
                 }
             }
         }
-        f.push(format!("b:{prev}_{t}"));
+        f.push((format!("b:{prev}_{t}"), g));
         prev.clone_from(t);
     }
-    f.push(format!("b:{prev}_$"));
+    f.push((format!("b:{prev}_$"), NO_WORD));
     if tokens.len() <= 2 {
-        f.push(format!("len:{}", tokens.len()));
+        f.push((format!("len:{}", tokens.len()), NO_WORD));
     }
     f.sort();
-    f.dedup();
+    f.dedup_by(|a, b| a.0 == b.0);
     f
 }
 
@@ -58,6 +71,10 @@ pub struct Hyper {
     /// Share of an example's features dropped at random per step: forces the model to spread
     /// weight over many cues, which is what carries over to unseen sentence shapes.
     pub dropout: f64,
+    /// Probability of dropping each whole word (all its features) per step: the sentence
+    /// must stay recognisable when a user leaves words out or uses unknown ones.
+    #[serde(default)]
+    pub word_dropout: f64,
 }
 
 impl Default for Hyper {
@@ -66,7 +83,8 @@ impl Default for Hyper {
             epochs: 6,
             learning_rate: 0.5,
             l2: 1e-5,
-            dropout: 0.5,
+            dropout: 0.2,
+            word_dropout: 0.15,
         }
     }
 }
@@ -74,6 +92,8 @@ impl Default for Hyper {
 /// One training example: feature strings and class index.
 pub struct Example {
     pub features: Vec<String>,
+    /// Word index per feature (see [`features_grouped`]); empty = no word dropout.
+    pub groups: Vec<u16>,
     pub class: usize,
 }
 
@@ -108,6 +128,7 @@ impl Classifier {
         let mut bg2 = vec![1e-6f32; k];
         let lr = hyper.learning_rate;
         let mut kept: Vec<u32> = vec![];
+        let mut dropped: Vec<bool> = vec![];
         let mut order: Vec<usize> = (0..encoded.len()).collect();
         let mut rng = Rng::new(seed);
         let mut probs = vec![0f32; k];
@@ -115,13 +136,30 @@ impl Classifier {
             rng.shuffle(&mut order);
             for &i in &order {
                 let (all_ids, y) = &encoded[i];
-                kept.clear();
-                kept.extend(
-                    all_ids
+                let groups = &examples[i].groups;
+                dropped.clear();
+                if hyper.word_dropout > 0.0 {
+                    let words = groups
                         .iter()
-                        .copied()
-                        .filter(|_| hyper.dropout <= 0.0 || rng.unit() >= hyper.dropout),
-                );
+                        .filter(|g| **g != NO_WORD)
+                        .max()
+                        .map_or(0, |m| *m as usize + 1);
+                    dropped.extend((0..words).map(|_| rng.unit() < hyper.word_dropout));
+                    if dropped.iter().all(|d| *d) {
+                        dropped.clear();
+                    }
+                }
+                kept.clear();
+                for (fi, &f) in all_ids.iter().enumerate() {
+                    let g = groups.get(fi).copied().unwrap_or(NO_WORD) as usize;
+                    if dropped.get(g).copied().unwrap_or(false) {
+                        continue;
+                    }
+                    if hyper.dropout > 0.0 && rng.unit() < hyper.dropout {
+                        continue;
+                    }
+                    kept.push(f);
+                }
                 if kept.is_empty() {
                     kept.extend_from_slice(all_ids);
                 }

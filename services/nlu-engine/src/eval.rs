@@ -9,7 +9,7 @@ use crate::lang::Lang;
 use crate::model::Model;
 
 /// One held-out sentence. Eval files are YAML lists of these.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct EvalCase {
     pub text: String,
@@ -21,14 +21,14 @@ pub struct EvalCase {
     pub entities: BTreeMap<String, String>,
 }
 
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Confusion {
     pub expected: String,
     pub predicted: String,
     pub count: usize,
 }
 
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Band {
     /// `high` (>0.8), `medium` (0.5–0.8), `low` (<0.5).
     pub name: String,
@@ -38,7 +38,7 @@ pub struct Band {
 }
 
 /// A sentence the model got wrong (intent or entities).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Miss {
     pub text: String,
     pub expected_intent: String,
@@ -48,7 +48,7 @@ pub struct Miss {
     pub predicted_entities: BTreeMap<String, String>,
 }
 
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct EvalReport {
     pub total: usize,
     pub intent_correct: usize,

@@ -60,6 +60,24 @@ fn entity_values(
     out
 }
 
+/// A YAML scalar for a name: plain when safe, else a JSON-quoted string (valid YAML).
+fn yaml_str(s: &str) -> String {
+    let plain = !s.is_empty()
+        && s.chars()
+            .all(|c| c.is_alphanumeric() || matches!(c, '_' | '-' | '.' | '@'))
+        && !s.starts_with(['-', '@', '.'])
+        && !matches!(
+            s,
+            "true" | "false" | "null" | "yes" | "no" | "on" | "off" | "~"
+        )
+        && s.parse::<f64>().is_err();
+    if plain {
+        s.to_string()
+    } else {
+        serde_json::to_string(s).unwrap_or_default()
+    }
+}
+
 /// Rasa 3.x training data (`version: "3.1"`). `lang` = None exports both languages.
 pub fn rasa(
     spec: &CorpusSpec,
@@ -91,7 +109,7 @@ pub fn rasa(
     }
     let mut out = String::from("version: \"3.1\"\nnlu:\n");
     for intent in order {
-        let _ = writeln!(out, "- intent: {intent}\n  examples: |");
+        let _ = writeln!(out, "- intent: {}\n  examples: |", yaml_str(intent));
         for l in &by_intent[intent] {
             let _ = writeln!(out, "    - {}", l.trim());
         }
@@ -101,7 +119,7 @@ pub fn rasa(
         if entity == NUMBER_ENTITY {
             continue;
         }
-        let _ = writeln!(out, "- lookup: {entity}\n  examples: |");
+        let _ = writeln!(out, "- lookup: {}\n  examples: |", yaml_str(entity));
         let all: BTreeSet<String> = vals
             .values()
             .flatten()
@@ -117,7 +135,7 @@ pub fn rasa(
             if !seen.insert(id.clone()) {
                 continue;
             }
-            let _ = writeln!(out, "- synonym: {id}\n  examples: |");
+            let _ = writeln!(out, "- synonym: {}\n  examples: |", yaml_str(id));
             for s in syns {
                 let _ = writeln!(out, "    - {}", rasa_clean(s).trim());
             }

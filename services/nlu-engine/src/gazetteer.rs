@@ -65,10 +65,6 @@ pub struct Candidate {
     pub score: f64,
 }
 
-/// A partial name needs a word shared by at most this many values ("EdelGold" → B- or B+,
-/// reported as an ambiguous mention; "housing" alone names no value).
-const MAX_PARTIAL_DF: u32 = 2;
-
 /// Match quality of a reference phrase relative to a named value.
 const REFERENCE_SCORE: f64 = 0.6;
 
@@ -239,6 +235,20 @@ impl Gazetteer {
             .unwrap_or_default()
     }
 
+    /// Whether a matched word may carry a partial name: a word of one value's names ("SilverLine"),
+    /// or a long word two values share ("EdelGold" → B- or B+, an ambiguous mention); never a
+    /// word of the templates' own phrasing ("my", "the"); "housing" alone names no value.
+    fn is_distinctive(&self, key: &str, norm: &str) -> bool {
+        if self.known_words.contains(norm) {
+            return false;
+        }
+        match self.df.get(key).copied().unwrap_or(0) {
+            1 => key.chars().count() >= 2,
+            2 => key.chars().count() >= 5,
+            _ => false,
+        }
+    }
+
     /// Key tokens similar to `k` (including itself) with their match quality.
     fn similar_keys(&self, k: &str) -> Vec<(String, f64)> {
         let mut out: Vec<(String, f64)> = vec![];
@@ -351,9 +361,7 @@ impl Gazetteer {
                                 break;
                             }
                             total += qq;
-                            if self.df.get(&entry.keys[jj]).copied().unwrap_or(0) <= MAX_PARTIAL_DF
-                                && entry.keys[jj].chars().count() >= 2
-                            {
+                            if self.is_distinctive(&entry.keys[jj], &toks[b].norm) {
                                 distinctive = true;
                             }
                             j = jj + 1;

@@ -266,8 +266,7 @@ fn fill_expansion(
         }
         let si = slot_index[name];
         let slot = &slots[si];
-        let fill = if let Some((fsi, fvi, syn)) = forced.filter(|f| f.0 == si) {
-            let _ = fsi;
+        let fill = if let Some((_, fvi, syn)) = forced.filter(|f| f.0 == si) {
             Fill::Value {
                 value: fvi,
                 synonym: syn,

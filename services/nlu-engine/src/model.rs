@@ -34,7 +34,7 @@ impl Default for TrainOptions {
 }
 
 /// What training saw, for logs and reports.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct TrainStats {
     pub sentences: usize,
     pub features: usize,
@@ -42,6 +42,8 @@ pub struct TrainStats {
     /// Intent accuracy of the calibration model on sentences of held-out templates.
     pub held_out_accuracy: Option<f64>,
     pub held_out_sentences: usize,
+    /// The same per intent: low values flag intents whose templates are too uniform.
+    pub held_out_by_intent: BTreeMap<String, f64>,
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -99,7 +101,7 @@ fn lang_index(l: Lang) -> usize {
 /// An entity found in an utterance. Offsets are character offsets into the original text
 /// (end exclusive). Values starting with `@` are deictic references (`@it`, `@workpiece`) that
 /// the dialogue grounds; numbers have entity type `number` and the decimal value.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Entity {
     /// The slot of the parsed intent this entity fills; `None` if it fits no free slot.
     pub slot: Option<String>,
@@ -119,7 +121,7 @@ pub struct Entity {
 }
 
 /// The result of parsing one utterance.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Parse {
     pub text: String,
     pub intent: String,
@@ -132,7 +134,7 @@ pub struct Parse {
     pub alternatives: Vec<IntentScore>,
 }
 
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct IntentScore {
     pub intent: String,
     pub confidence: f64,
@@ -272,8 +274,12 @@ impl Model {
                     }
                 }
             }
+            let (features, groups) = classifier::features_grouped(&masked.tokens, &masked.stems)
+                .into_iter()
+                .unzip();
             examples.push(Example {
-                features: classifier::features(&masked.tokens, &masked.stems),
+                features,
+                groups,
                 class: class_of[s.intent.as_str()],
             });
         }
@@ -291,6 +297,7 @@ impl Model {
                 .filter(|(_, h)| !**h)
                 .map(|(e, _)| Example {
                     features: e.features.clone(),
+                    groups: e.groups.clone(),
                     class: e.class,
                 })
                 .collect();
@@ -303,16 +310,22 @@ impl Model {
                 .map(|(e, _)| (cal.logits(&e.features).0, e.class))
                 .collect();
             if !held_logits.is_empty() {
-                let right = held_logits
-                    .iter()
-                    .filter(|(l, y)| {
-                        l.iter()
-                            .enumerate()
-                            .max_by(|a, b| a.1.total_cmp(b.1))
-                            .map(|(i, _)| i)
-                            == Some(*y)
-                    })
-                    .count();
+                let mut per: BTreeMap<String, (usize, usize)> = BTreeMap::new();
+                for (l, y) in &held_logits {
+                    let best = l
+                        .iter()
+                        .enumerate()
+                        .max_by(|a, b| a.1.total_cmp(b.1))
+                        .map(|(i, _)| i);
+                    let e = per.entry(classes[*y].clone()).or_default();
+                    e.0 += usize::from(best == Some(*y));
+                    e.1 += 1;
+                }
+                let right: usize = per.values().map(|v| v.0).sum();
+                stats.held_out_by_intent = per
+                    .into_iter()
+                    .map(|(k, (r, n))| (k, r as f64 / n as f64))
+                    .collect();
                 stats.held_out_accuracy = Some(right as f64 / held_logits.len() as f64);
                 stats.held_out_sentences = held_logits.len();
                 temperature = classifier::fit_temperature(&held_logits);
@@ -344,6 +357,8 @@ impl Model {
     }
 
     /// Parses, considering only the given intents (e.g. the dialogue expects affirm/deny).
+    /// Confidences are not renormalised over the subset; if no listed intent is known the
+    /// result is `none` with confidence 0.
     pub fn parse_among(&self, text: &str, lang: Option<Lang>, only: Option<&[&str]>) -> Parse {
         let toks = text::tokenize(text);
         let language = lang.unwrap_or_else(|| self.langid.detect(text, &toks));
@@ -367,20 +382,16 @@ impl Model {
                     probs[i] = 0.0;
                 }
             }
-            let sum: f32 = probs.iter().sum();
-            if sum > 0.0 {
-                probs.iter_mut().for_each(|p| *p /= sum);
-            }
+            // No renormalisation: the confidence stays the full model's probability, so the
+            // dialogue's thresholds keep their meaning ("paint it" is no confident "yes").
         }
         let mut ranked: Vec<(usize, f32)> = probs.iter().copied().enumerate().collect();
         ranked.sort_by(|a, b| b.1.total_cmp(&a.1));
         let (best, conf) = ranked.first().copied().unwrap_or((0, 0.0));
-        let intent = self
-            .classifier
-            .classes
-            .get(best)
-            .cloned()
-            .unwrap_or_else(|| "none".into());
+        let intent = match self.classifier.classes.get(best) {
+            Some(c) if conf > 0.0 => c.clone(),
+            _ => "none".to_string(),
+        };
         let entities = self.assign_slots(&intent, text, &toks, &mentions, &masked);
         let alternatives = ranked
             .iter()
@@ -478,7 +489,7 @@ impl Model {
                     .candidates
                     .iter()
                     .enumerate()
-                    .filter(|(i, a)| *i != ci && slot.is_none_or(|si| fits(a, &slots[si])))
+                    .filter(|(i, a)| *i != ci && slot.map_or(true, |si| fits(a, &slots[si])))
                     .map(|(_, a)| a.value.clone())
                     .collect();
                 Entity {

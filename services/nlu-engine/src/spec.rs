@@ -23,7 +23,7 @@ pub const REF_WORKPIECE: &str = "@workpiece";
 pub const BUILTIN_INTENTS: [&str; 4] = ["affirm", "deny", "cancel", "none"];
 
 /// Everything the NLU is trained from.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CorpusSpec {
     pub intents: Vec<IntentSpec>,
@@ -33,7 +33,7 @@ pub struct CorpusSpec {
 }
 
 /// One intent = one callable task.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct IntentSpec {
     pub name: String,
@@ -44,7 +44,7 @@ pub struct IntentSpec {
 }
 
 /// One task parameter.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SlotSpec {
     pub name: String,
@@ -59,7 +59,7 @@ pub struct SlotSpec {
 }
 
 /// One value of an entity: a KB instance id or a list value, with what people call it.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct EntityValue {
     pub id: String,

@@ -319,3 +319,134 @@ fn jsgf_tokens_speak_grades_and_drop_punctuation() {
     );
     assert_eq!(jsgf_tokens("Würfel!"), ["würfel"]);
 }
+
+/// A JSGF expansion, parsed for matching.
+#[derive(Debug)]
+enum Jsgf {
+    Tok(String),
+    Rule(String),
+    Seq(Vec<Jsgf>),
+    Alt(Vec<Jsgf>),
+    Opt(Box<Jsgf>),
+    Null,
+}
+
+fn parse_expansion(chars: &[char], pos: &mut usize, close: Option<char>) -> Jsgf {
+    let mut alts = vec![];
+    let mut seq = vec![];
+    while *pos < chars.len() {
+        let c = chars[*pos];
+        match c {
+            ' ' => *pos += 1,
+            '|' => {
+                *pos += 1;
+                alts.push(Jsgf::Seq(std::mem::take(&mut seq)));
+            }
+            '(' | '[' => {
+                *pos += 1;
+                let inner = parse_expansion(chars, pos, Some(if c == '(' { ')' } else { ']' }));
+                seq.push(if c == '[' {
+                    Jsgf::Opt(Box::new(inner))
+                } else {
+                    inner
+                });
+            }
+            ')' | ']' => {
+                assert_eq!(Some(c), close);
+                *pos += 1;
+                break;
+            }
+            '<' => {
+                let end = chars[*pos..].iter().position(|&x| x == '>').unwrap() + *pos;
+                let name: String = chars[*pos + 1..end].iter().collect();
+                *pos = end + 1;
+                seq.push(if name == "NULL" {
+                    Jsgf::Null
+                } else {
+                    Jsgf::Rule(name)
+                });
+            }
+            _ => {
+                let start = *pos;
+                while *pos < chars.len() && !" |()[]<".contains(chars[*pos]) {
+                    *pos += 1;
+                }
+                seq.push(Jsgf::Tok(chars[start..*pos].iter().collect()));
+            }
+        }
+    }
+    alts.push(Jsgf::Seq(seq));
+    if alts.len() == 1 {
+        alts.pop().unwrap()
+    } else {
+        Jsgf::Alt(alts)
+    }
+}
+
+/// Positions reachable after matching `e` from each of `starts`.
+fn advance(
+    e: &Jsgf,
+    rules: &std::collections::HashMap<String, Jsgf>,
+    words: &[String],
+    starts: BTreeSet<usize>,
+) -> BTreeSet<usize> {
+    match e {
+        Jsgf::Null => starts,
+        Jsgf::Tok(t) => starts
+            .into_iter()
+            .filter(|&p| words.get(p) == Some(t))
+            .map(|p| p + 1)
+            .collect(),
+        Jsgf::Rule(r) => advance(&rules[r], rules, words, starts),
+        Jsgf::Seq(s) => s
+            .iter()
+            .fold(starts, |acc, x| advance(x, rules, words, acc)),
+        Jsgf::Alt(a) => a
+            .iter()
+            .flat_map(|x| advance(x, rules, words, starts.clone()))
+            .collect(),
+        Jsgf::Opt(x) => {
+            let mut out = advance(x, rules, words, starts.clone());
+            out.extend(starts);
+            out
+        }
+    }
+}
+
+#[test]
+fn jsgf_grammar_accepts_every_generated_sentence_and_rejects_others() {
+    use skillmesh_nlu_engine::generate::generate;
+    for f in FIXTURES {
+        for lang in Lang::ALL {
+            let spec = spec(f);
+            let g = jsgf(&spec, lang).unwrap();
+            let mut rules = std::collections::HashMap::new();
+            for line in g.lines().filter(|l| l.contains(" = ")) {
+                let line = line.trim().trim_end_matches(';');
+                let (head, body) = line.split_once(" = ").unwrap();
+                let name = head
+                    .trim_start_matches("public ")
+                    .trim_matches(|c| c == '<' || c == '>')
+                    .to_string();
+                let chars: Vec<char> = body.chars().collect();
+                rules.insert(name, parse_expansion(&chars, &mut 0, None));
+            }
+            let accepts = |sentence: &str| {
+                let words = jsgf_tokens(sentence);
+                advance(&rules["command"], &rules, &words, [0].into()).contains(&words.len())
+            };
+            let samples = generate(&spec, &GenerateOptions::default()).unwrap();
+            let mut checked = 0;
+            for s in samples
+                .iter()
+                .filter(|s| s.lang == lang && s.intent != "none")
+            {
+                assert!(accepts(&s.text), "{f} {lang}: grammar rejects {:?}", s.text);
+                checked += 1;
+            }
+            assert!(checked > 100);
+            assert!(!accepts("what is the weather like on mars"));
+            assert!(!accepts(""));
+        }
+    }
+}

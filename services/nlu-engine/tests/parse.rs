@@ -195,3 +195,26 @@ fn confidence_bands_order_correctness_on_generated_variants() {
     eprintln!("high band {hi:?}, lower bands {lo:?}");
     assert!(acc(hi) > acc(lo), "high {hi:?} vs low {lo:?}");
 }
+
+#[test]
+fn ambiguous_names_report_the_alternatives() {
+    let m = Model::train(&spec("mrk40.yaml")).unwrap();
+    let p = m.parse("bring me the EdelGold housing", None);
+    assert_eq!(p.intent, "bring_object");
+    let e = p
+        .entities
+        .iter()
+        .find(|e| e.slot.as_deref() == Some("object"))
+        .expect("object slot");
+    let mut all = vec![e.value.clone()];
+    all.extend(e.alternatives.iter().cloned());
+    all.sort();
+    assert_eq!(all, ["edelgold_b_minus", "edelgold_b_plus"]);
+    // A complete name is not ambiguous.
+    let p = m.parse("bring me the EdelGold B+ housing", None);
+    assert!(
+        p.entities.iter().all(|e| e.alternatives.is_empty()),
+        "{:?}",
+        p.entities
+    );
+}

@@ -4,7 +4,7 @@
 use crate::builtin;
 use crate::error::{EntityKind, Problem};
 use crate::index::Index;
-use crate::kb::{drop_positions, KnowledgeBase};
+use crate::kb::KnowledgeBase;
 use skillmesh_proto::kb::{Change, ChangeError, ChangeSet};
 use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
@@ -54,8 +54,11 @@ impl KnowledgeBase {
             let missing = |model: &crate::index::Model| !model.instances.contains_key(&target);
             match change {
                 Change::AddConcept { concept } => {
-                    if model.concepts.contains_key(&concept.name) {
-                        let why = if builtins.contains(&concept.name) {
+                    if model
+                        .concepts
+                        .contains_key(builtin::canonical(&concept.name))
+                    {
+                        let why = if builtins.contains(builtin::canonical(&concept.name)) {
                             "a built-in concept"
                         } else {
                             "already a concept"
@@ -165,7 +168,6 @@ impl KnowledgeBase {
                 .map(|p| change_error(p, &touched, last))
                 .collect());
         }
-        drop_positions(&mut self.positions, &touched);
         self.model = model;
         self.index = Arc::new(index);
         self.revision += 1;

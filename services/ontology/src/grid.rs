@@ -79,9 +79,6 @@ pub fn attach_changes(
     joined_by: &str,
 ) -> Result<Vec<Change>, QueryError> {
     let (x, y) = snake_cell(kb, workpiece, direction_id)?;
-    let location = kb
-        .value(workpiece, crate::builtin::LOCATION_PROPERTY)?
-        .clone();
     let set = |id: &str, property: &str, value: Value| Change::SetProperty {
         id: id.into(),
         property: property.into(),
@@ -92,7 +89,8 @@ pub fn attach_changes(
         set(piece, GRID_X, json!(x)),
         set(piece, GRID_Y, json!(y)),
         set(piece, JOINED_BY, json!(joined_by)),
-        set(piece, crate::builtin::LOCATION_PROPERTY, location),
+        // Attached pieces travel with the workpiece.
+        set(piece, crate::builtin::LOCATION_PROPERTY, json!(workpiece)),
         set(workpiece, LAST_ADDED, json!(piece)),
     ])
 }

@@ -1,8 +1,10 @@
 //! Derived data of a KB (ancestor sets, resolved properties, members per
 //! concept, skillsets) and the validation of the whole KB in one pass.
 //!
-//! Built from the definitions after loading and after every change set; the KB
-//! is small, so a full rebuild keeps the rules in one place.
+//! Built in full after loading and after a change set that adds concepts; a
+//! change set that touches only instances reuses the TBox part and the data of
+//! untouched instances, and redoes every check across instances (references,
+//! skill locations, skillsets), so both paths enforce the same rules.
 
 use crate::builtin::{self, LOCATION, ROBOT, ROBOT_SKILL, ZONE, ZONE_LOCATIONS};
 use crate::error::{EntityKind, Problem};
@@ -27,8 +29,6 @@ pub struct Model {
     pub instances: BTreeMap<String, InstanceDef>,
 }
 
-/// The TBox part (shared between copies and reused by change sets that only
-/// touch instances) sits behind `Arc`s.
 /// Everything derived from one instance alone.
 #[derive(Clone, Debug, Default)]
 pub struct InstanceData {
@@ -47,6 +47,8 @@ type Resolved = (
     Arc<Vec<(SlotId, ())>>,
 );
 
+/// The TBox part (shared between copies and reused by change sets that only
+/// touch instances) sits behind `Arc`s.
 #[derive(Clone, Debug, Default)]
 pub struct Index {
     /// Concept → itself and all its ancestors.

@@ -10,7 +10,7 @@ use skillmesh_proto::kb::{
     ResolvedProperty,
 };
 use skillmesh_proto::SkillSet;
-use std::collections::{BTreeSet, HashMap};
+use std::collections::BTreeSet;
 use std::sync::Arc;
 
 /// TBox + ABox with a revision. `Clone` is cheap enough for the planner to
@@ -20,8 +20,6 @@ pub struct KnowledgeBase {
     pub(crate) model: Model,
     pub(crate) index: Arc<Index>,
     pub(crate) revision: u64,
-    /// Where file-loaded entities were written (for error messages).
-    pub(crate) positions: Arc<Positions>,
 }
 
 fn builtin_model() -> Model {
@@ -65,7 +63,6 @@ impl KnowledgeBase {
             model,
             index: Arc::new(index),
             revision: 0,
-            positions: Arc::default(),
         }
     }
 
@@ -79,7 +76,7 @@ impl KnowledgeBase {
         let mut model = builtin_model();
         let mut positions = Positions::new();
         for (def, pos) in parsed.concepts {
-            if model.concepts.contains_key(&def.name) {
+            if model.concepts.contains_key(builtin::canonical(&def.name)) {
                 let message = match positions.get(&(EntityKind::Concept, def.name.clone())) {
                     Some(first) => {
                         format!("duplicate concept `{}` (first at {})", def.name, at(first))
@@ -126,7 +123,6 @@ impl KnowledgeBase {
             model,
             index: Arc::new(index),
             revision: 0,
-            positions: Arc::new(positions),
         })
     }
 
@@ -141,7 +137,7 @@ impl KnowledgeBase {
             message,
         };
         for def in &snapshot.concepts {
-            if model.concepts.contains_key(&def.name) {
+            if model.concepts.contains_key(builtin::canonical(&def.name)) {
                 errors.push(err(
                     &def.name,
                     format!("duplicate or built-in concept `{}`", def.name),
@@ -168,7 +164,6 @@ impl KnowledgeBase {
             model,
             index: Arc::new(index),
             revision: snapshot.revision,
-            positions: Arc::default(),
         })
     }
 
@@ -452,18 +447,5 @@ pub(crate) fn load_error(positions: &Positions, p: &Problem) -> LoadError {
             key,
             message: p.message.clone(),
         },
-    }
-}
-
-/// Forgets the file positions of entities a change set touched (they are stale).
-pub(crate) fn drop_positions(
-    positions: &mut Arc<Positions>,
-    touched: &HashMap<(EntityKind, String), usize>,
-) {
-    if touched.keys().any(|k| positions.contains_key(k)) {
-        let p = Arc::make_mut(positions);
-        for k in touched.keys() {
-            p.remove(k);
-        }
     }
 }

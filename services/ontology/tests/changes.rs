@@ -379,3 +379,94 @@ fn apply_is_fast_on_the_mrk_kb() {
     assert!(per.as_millis() < 10, "{per:?}");
     assert_eq!(kb.revision(), n as u64);
 }
+
+#[test]
+fn incremental_applies_agree_with_a_full_rebuild() {
+    let mut kb = kb();
+    let steps = vec![
+        vec![set_prop(
+            "edelgold_b_minus",
+            "location",
+            json!("mobipick_1"),
+        )],
+        vec![set_prop("mobipick_1", "location", json!("yumi_cell"))],
+        vec![Change::AddConcepts {
+            id: "edelgold_b_minus".into(),
+            concepts: vec!["FinishedWristwatch".into()],
+        }],
+        vec![Change::RemoveInstance {
+            id: "screws_m1_5mm".into(),
+        }],
+        vec![set_prop("drone_zone", "locations", json!(["storage"]))],
+        vec![Change::RemoveProperty {
+            id: "sawyer_1".into(),
+            property: "in_service".into(),
+        }],
+    ];
+    for (n, changes) in steps.into_iter().enumerate() {
+        kb.apply(&set(changes))
+            .unwrap_or_else(|e| panic!("step {n}: {e:?}"));
+        let full = KnowledgeBase::from_snapshot(&kb.snapshot()).unwrap();
+        for id in kb.instance_ids() {
+            assert_eq!(
+                kb.instance_view(id).unwrap(),
+                full.instance_view(id).unwrap(),
+                "step {n}: {id}"
+            );
+        }
+        for c in ["Robot", "WatchComponent", "FinishedWristwatch", "Location"] {
+            assert_eq!(kb.instances_of(c), full.instances_of(c), "step {n}: {c}");
+        }
+    }
+    assert!(kb.instance("screws_m1_5mm").is_none());
+    assert_eq!(
+        kb.skillset("mavic_1")
+            .unwrap()
+            .locations("grab")
+            .unwrap()
+            .len(),
+        1
+    );
+}
+
+#[test]
+fn every_problem_of_a_change_set_is_reported() {
+    let mut kb = kb();
+    let errs = kb
+        .apply(&set(vec![
+            set_prop("edelgold_b_minus", "weight_g", json!("heavy")),
+            set_prop("crystalclear_45mm", "location", json!("the_moon")),
+            Change::AddConcept {
+                concept: ConceptDef {
+                    name: "Gadget".into(),
+                    parents: vec!["Gizmo".into()],
+                    ..Default::default()
+                },
+            },
+        ]))
+        .unwrap_err();
+    let mut got: Vec<(Option<usize>, String, Option<String>)> = errs
+        .iter()
+        .map(|e| (e.index, e.id.clone(), e.field.clone()))
+        .collect();
+    got.sort();
+    assert_eq!(
+        got,
+        vec![
+            (
+                Some(0),
+                "edelgold_b_minus".into(),
+                Some("properties.weight_g".into())
+            ),
+            (
+                Some(1),
+                "crystalclear_45mm".into(),
+                Some("properties.location".into())
+            ),
+            (Some(2), "Gadget".into(), Some("parents".into())),
+        ],
+        "{errs:#?}"
+    );
+    assert_eq!(kb.revision(), 0);
+    assert!(kb.concept("Gadget").is_none());
+}

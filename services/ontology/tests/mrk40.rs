@@ -233,3 +233,19 @@ fn find_sorts_nearest_first_with_ties_by_id() {
         })
         .is_err());
 }
+
+#[test]
+fn every_instance_of_the_scenarios_has_english_and_german_labels() {
+    for folder in ["mrk40", "study", "examples/screws"] {
+        let kb = common::load(folder);
+        for id in kb.instance_ids() {
+            let labels = kb.labels(id).unwrap();
+            for lang in ["en", "de"] {
+                assert!(
+                    labels.get(lang).is_some_and(|l| !l.is_empty()),
+                    "{folder}/{id} has no {lang} label"
+                );
+            }
+        }
+    }
+}

@@ -143,3 +143,21 @@ fn change_sets_have_a_readable_json_form() {
     assert_eq!(cs.changes.len(), 3);
     assert_eq!(cs.changes[2].target(), "screws_m1_3mm");
 }
+
+#[test]
+fn fig_50_mobipick_gets_the_skills_of_both_parts() {
+    let kb = skillmesh_ontology::load_dir(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../kb/examples/robots"
+    ))
+    .unwrap();
+    let mir = kb.skillset("mir_1").unwrap();
+    assert_eq!(mir.capabilities().collect::<Vec<_>>(), vec!["move"]);
+    assert_eq!(mir.locations("move").unwrap().len(), 3);
+    let mp = kb.skillset("mobipick_1").unwrap();
+    assert_eq!(
+        mp.capabilities().collect::<Vec<_>>(),
+        vec!["grab", "move", "screw"]
+    );
+    assert!(mp.skills().all(|s| s.locations.len() == 3), "{mp:?}");
+}

@@ -105,11 +105,33 @@ fn the_workpiece_grows_like_a_snake() {
         kb.value("workpiece_1", "last_added").unwrap(),
         &json!("cube_2")
     );
-    assert_eq!(kb.value("cube_2", "location").unwrap(), &json!("workbench"));
+    assert_eq!(
+        kb.value("cube_2", "location").unwrap(),
+        &json!("workpiece_1")
+    );
+    assert_eq!(kb.location_of("cube_2").as_deref(), Some("workbench"));
     assert_eq!(occupied_cells(&kb, "workpiece_1").unwrap().len(), 5);
     // Right of (0, -1) is free.
     assert_eq!(snake_cell(&kb, "workpiece_1", "right").unwrap(), (1, -1));
     // From (0,-1) going up: (0,0) and (0,1) are taken, (0,2) is free.
     assert_eq!(snake_cell(&kb, "workpiece_1", "top").unwrap(), (0, 2));
     assert!(snake_cell(&kb, "workpiece_1", "nowhere").is_err());
+    // Shipping the workpiece takes every attached piece along.
+    let ship = skillmesh_ontology::Change::SetProperty {
+        id: "workpiece_1".into(),
+        property: "location".into(),
+        value: json!("shipping"),
+    };
+    kb.apply(&ChangeSet {
+        expected_revision: None,
+        changes: vec![ship],
+    })
+    .unwrap();
+    for piece in occupied_cells(&kb, "workpiece_1").unwrap().values() {
+        assert_eq!(
+            kb.location_of(piece).as_deref(),
+            Some("shipping"),
+            "{piece}"
+        );
+    }
 }

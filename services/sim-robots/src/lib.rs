@@ -82,3 +82,15 @@ pub async fn run(
     adapter.shutdown().await;
     result
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The CLI spawns `run` on a multi-thread runtime: its future must be `Send`.
+    #[allow(dead_code)]
+    fn run_is_send(bus: Bus) {
+        fn send<T: Send>(_: T) {}
+        send(run(SimConfig::new("MobiPick"), bus, async {}));
+    }
+}

@@ -205,7 +205,7 @@ pub fn synthetic_alternatives(
             let mut segs: Vec<Vec<SimpleRequirement>> = Vec::new();
             let mut from = start.clone();
             let mut label = Vec::new();
-            for t in 0..transports {
+            for (t, op) in ops.iter().enumerate() {
                 let k = 1 + combo % variants;
                 combo /= variants;
                 label.push(k.to_string());
@@ -216,7 +216,7 @@ pub fn synthetic_alternatives(
                 };
                 segs.extend(move_variant(k, &from, &to));
                 if t + 1 < transports {
-                    segs.push(vec![SimpleRequirement::at(ops[t], to.clone())]);
+                    segs.push(vec![SimpleRequirement::at(*op, to.clone())]);
                 }
                 from = to;
             }
@@ -246,11 +246,19 @@ pub struct BenchConfig {
 impl Default for BenchConfig {
     fn default() -> Self {
         BenchConfig {
-            sizes: vec![(10, 5), (50, 10), (100, 20), (300, 50), (1000, 100)],
+            sizes: vec![
+                (4, 3),
+                (6, 3),
+                (10, 5),
+                (50, 10),
+                (100, 20),
+                (300, 50),
+                (1000, 100),
+            ],
             seed: 42,
-            transports: 3,
+            transports: 2,
             variants: 5,
-            exhaustive_cap: 2_000_000,
+            exhaustive_cap: 5_000_000,
             exhaustive_time_limit_ms: 2_000,
         }
     }

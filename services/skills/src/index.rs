@@ -375,3 +375,23 @@ pub(crate) fn prepare(fleet: &Fleet<'_>, tr: &TaskRequirement, domains: &Domains
         removed,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn locset_spans_several_words() {
+        let mut s = LocSet::empty(130);
+        for i in [0, 63, 64, 129] {
+            s.insert(i);
+        }
+        assert_eq!(s.iter().collect::<Vec<_>>(), vec![0, 63, 64, 129]);
+        assert_eq!(s.count(), 4);
+        let mut t = LocSet::full(130);
+        assert_eq!(t.count(), 130);
+        t.intersect(&s);
+        assert_eq!(t, s);
+        assert!(!s.contains(65) && s.contains(129) && !s.contains(500));
+    }
+}

@@ -115,12 +115,15 @@ pub fn candidate_assignments(
     out
 }
 
+/// Called with each complete (assignment, binding); returns false to stop.
+type Visitor<'a> = dyn FnMut(&[u32], &[Option<u32>]) -> bool + 'a;
+
 fn enumerate(
     p: &crate::index::Prepared,
     j: usize,
     bind: &mut Vec<Option<u32>>,
     assign: &mut Vec<u32>,
-    visit: &mut dyn FnMut(&[u32], &[Option<u32>]) -> bool,
+    visit: &mut Visitor<'_>,
 ) -> bool {
     if j == p.rrs.len() {
         return visit(assign, bind);
@@ -161,7 +164,7 @@ fn bind_rec(
     j: usize,
     bind: &mut Vec<Option<u32>>,
     assign: &mut Vec<u32>,
-    visit: &mut dyn FnMut(&[u32], &[Option<u32>]) -> bool,
+    visit: &mut Visitor<'_>,
 ) -> bool {
     if i == open.len() {
         return enumerate(p, j + 1, bind, assign, visit);

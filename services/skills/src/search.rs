@@ -4,20 +4,26 @@
 //!
 //! [`exhaustive`] is the reference: it enumerates every binding × every assignment over the
 //! relevant robots, exactly as the thesis describes, and tests each with Definitions 4/6/9.
-//! [`search`] finds the same optimum by depth-first branch and bound: it only considers
-//! robots that can serve a requirement (capability index, location bitsets), binds a
-//! variable only to locations where the robots can use the capabilities it appears under
-//! (arc consistency across all requirements sharing it), branches first on the requirement
-//! with the fewest options, tries options cheapest first and cuts every branch whose
-//! admissible lower bound (cost so far + cheapest option of every open requirement, robot
-//! values without the location part) cannot beat the best found. Checks are asked lazily,
-//! for candidates that would become the new best; a rejected (robot, requirement, binding)
-//! is remembered and skipped from then on.
+//! [`search`] finds the same optimum by depth-first branch and bound:
+//! - it only considers robots that can serve a requirement (capability index, location
+//!   bitsets) and binds a variable only to locations where robots can use every capability
+//!   it appears under (arc consistency across all requirements sharing the variable);
+//! - it branches first on requirements with open variables (until bound, their cost is only
+//!   known through the estimator's lower bound), among them on the one with fewest options,
+//!   and tries options cheapest first;
+//! - it cuts a branch when either of two admissible lower bounds reaches the best cost found
+//!   (see `Dfs`): exact cost so far + each open requirement's cheapest estimate, or the same
+//!   with every robot's fixed charge (value × queued work) spread over the requirements it
+//!   could serve. Robot values without the location part are used in both (it is >= 0).
+//!
+//! Checks are asked lazily, for candidates that would become the new best; a rejected
+//! (robot, requirement, binding) is remembered and skipped from then on. Both searches price
+//! a candidate with the same function, so equal candidates cost exactly equal.
 
 use crate::cost::{CostBreakdown, RobotCost};
 use crate::index::{describe, prepare, relevant_robots, Fleet, Prepared, RemovedRobot};
 use crate::oracle::{ActionCheck, Query, RuntimeEstimator};
-use crate::requirement::{RobotCollection, TaskRequirement};
+use crate::requirement::{RobotCollection, RobotRequirement, TaskRequirement};
 use crate::satisfy::skillset_satisfies;
 use crate::term::{Binding, Domains};
 use serde::Serialize;
@@ -131,17 +137,53 @@ impl Default for ExhaustiveOptions {
     }
 }
 
-type Key = (u32, u32, Vec<u32>);
+/// (robot, requirement content id, packed values of the requirement's variables).
+type Key = (u32, u32, u64);
 
-/// Memoised answers of the estimator and the checks, keyed by (robot, requirement, values
-/// of the requirement's variables).
+/// Memoised answers of the estimator and the checks, keyed by (robot, requirement content,
+/// values of the requirement's variables). Shared by all alternatives of one call: the
+/// alternatives of a task repeat the same segments, and every answer may be a bus round
+/// trip. So a question is asked once per call for equal requirement content, with the
+/// `index` of the first requirement that had it.
+#[derive(Default)]
+pub(crate) struct Memo {
+    contents: HashMap<RobotRequirement, u32>,
+    estimates: HashMap<Key, Result<f64, String>>,
+    checks: HashMap<Key, Result<(), String>>,
+    /// Value tuples too long to pack into a u64 get an id here.
+    long_values: HashMap<Vec<u32>, u64>,
+}
+
+impl Memo {
+    /// Packs location indices (all < `n`) into one number: mixed radix when it fits, an
+    /// interned id (top bit set) otherwise. Injective either way.
+    fn pack(&mut self, values: &[u32], n: usize) -> u64 {
+        let radix = n as u64 + 1;
+        let mut packed: u64 = 1;
+        for &v in values {
+            match packed
+                .checked_mul(radix)
+                .and_then(|p| p.checked_add(v as u64))
+            {
+                Some(p) if p < 1 << 63 => packed = p,
+                _ => {
+                    let next = self.long_values.len() as u64 | 1 << 63;
+                    return *self.long_values.entry(values.to_vec()).or_insert(next);
+                }
+            }
+        }
+        packed
+    }
+}
+
 struct Oracle<'m> {
     m: &'m Matcher<'m>,
     tr: &'m TaskRequirement,
     vars: &'m [String],
     rr_vars: Vec<Vec<usize>>,
-    estimates: HashMap<Key, Result<f64, String>>,
-    checks: HashMap<Key, Result<(), String>>,
+    /// Content id per requirement index.
+    content: Vec<u32>,
+    memo: Memo,
     stats: SearchStats,
     rejected: Vec<Rejection>,
     max_rejections: usize,
@@ -153,7 +195,16 @@ impl<'m> Oracle<'m> {
         tr: &'m TaskRequirement,
         vars: &'m [String],
         max_rejections: usize,
+        mut memo: Memo,
     ) -> Self {
+        let content = tr
+            .requirements()
+            .iter()
+            .map(|rr| {
+                let next = memo.contents.len() as u32;
+                *memo.contents.entry(rr.clone()).or_insert(next)
+            })
+            .collect();
         let rr_vars = tr
             .requirements()
             .iter()
@@ -169,8 +220,8 @@ impl<'m> Oracle<'m> {
             tr,
             vars,
             rr_vars,
-            estimates: HashMap::new(),
-            checks: HashMap::new(),
+            content,
+            memo,
             stats: SearchStats::default(),
             rejected: Vec::new(),
             max_rejections,
@@ -212,9 +263,14 @@ impl<'m> Oracle<'m> {
         }
     }
 
+    fn key(&mut self, robot: u32, rr: u32, values: &[u32]) -> Key {
+        let packed = self.memo.pack(values, self.m.fleet.locs.len());
+        (robot, self.content[rr as usize], packed)
+    }
+
     fn estimate(&mut self, robot: u32, rr: u32, values: &[u32]) -> Result<f64, String> {
-        let key = (robot, rr, values.to_vec());
-        if let Some(r) = self.estimates.get(&key) {
+        let key = self.key(robot, rr, values);
+        if let Some(r) = self.memo.estimates.get(&key) {
             return r.clone();
         }
         self.stats.estimates += 1;
@@ -226,18 +282,43 @@ impl<'m> Oracle<'m> {
             self.reject(robot, rr, values, reason.clone());
             Err(reason)
         };
-        self.estimates.insert(key, r.clone());
+        self.memo.estimates.insert(key, r.clone());
         r
     }
 
     fn known_failed(&self, robot: u32, rr: u32, values: &[u32]) -> bool {
-        // Allocation-free probe would need a borrowed key type; vectors here are tiny.
-        matches!(self.checks.get(&(robot, rr, values.to_vec())), Some(Err(_)))
+        let radix = self.m.fleet.locs.len() as u64 + 1;
+        let mut packed: u64 = 1;
+        for &v in values {
+            match packed
+                .checked_mul(radix)
+                .and_then(|p| p.checked_add(v as u64))
+            {
+                Some(p) if p < 1 << 63 => packed = p,
+                _ => {
+                    return match self.memo.long_values.get(values) {
+                        Some(&id) => matches!(
+                            self.memo
+                                .checks
+                                .get(&(robot, self.content[rr as usize], id)),
+                            Some(Err(_))
+                        ),
+                        None => false,
+                    };
+                }
+            }
+        }
+        matches!(
+            self.memo
+                .checks
+                .get(&(robot, self.content[rr as usize], packed)),
+            Some(Err(_))
+        )
     }
 
     fn check(&mut self, robot: u32, rr: u32, values: &[u32]) -> Result<(), String> {
-        let key = (robot, rr, values.to_vec());
-        if let Some(r) = self.checks.get(&key) {
+        let key = self.key(robot, rr, values);
+        if let Some(r) = self.memo.checks.get(&key) {
             return r.clone();
         }
         self.stats.checks += 1;
@@ -245,7 +326,7 @@ impl<'m> Oracle<'m> {
         if let Err(reason) = &r {
             self.reject(robot, rr, values, reason.clone());
         }
-        self.checks.insert(key, r.clone());
+        self.memo.checks.insert(key, r.clone());
         r
     }
 
@@ -332,7 +413,7 @@ struct Opt {
     share: f64,
     est: f64,
     robot: u32,
-    values: Vec<u32>,
+    values: Rc<[u32]>,
 }
 
 /// Options sorted by `share`.
@@ -373,6 +454,10 @@ impl<'m> Dfs<'m> {
         self.p.rrs[j].vars.iter().map(|&v| self.bind[v]).collect()
     }
 
+    fn has_list(&self, j: usize) -> bool {
+        self.lists.contains_key(&(j, self.key(j)))
+    }
+
     fn fully_bound(&self, j: usize) -> bool {
         self.p.rrs[j].vars.iter().all(|&v| self.bind[v].is_some())
     }
@@ -408,7 +493,35 @@ impl<'m> Dfs<'m> {
         }
         let mut opts = Vec::new();
         let p = self.p;
-        for f in &p.rrs[j].feasible {
+        if key.iter().all(Option::is_some) {
+            // Fast path, the common case: every variable bound, one value tuple for all.
+            let values: Rc<[u32]> = key.iter().map(|b| b.expect("bound")).collect();
+            for f in &p.rrs[j].feasible {
+                if values
+                    .iter()
+                    .enumerate()
+                    .any(|(k, &l)| !f.allowed[k].contains(l))
+                {
+                    continue;
+                }
+                if let Ok(est) = self.o.estimate(f.robot, j as u32, &values) {
+                    let cost = self.o.m.fleet.values[f.robot as usize].static_total() * est;
+                    let share = cost + self.share[f.robot as usize];
+                    opts.push(Opt {
+                        cost,
+                        share,
+                        est,
+                        robot: f.robot,
+                        values: values.clone(),
+                    });
+                }
+            }
+        }
+        for f in p.rrs[j]
+            .feasible
+            .iter()
+            .filter(|_| key.iter().any(Option::is_none))
+        {
             if key
                 .iter()
                 .enumerate()
@@ -438,7 +551,7 @@ impl<'m> Dfs<'m> {
                         share: cost + self.share[f.robot as usize],
                         est,
                         robot: f.robot,
-                        values: values.clone(),
+                        values: Rc::from(values.as_slice()),
                     });
                 }
                 // odometer
@@ -485,47 +598,73 @@ impl<'m> Dfs<'m> {
             self.leaf();
             return;
         }
-        // Branch on the most constrained open requirement.
-        let mut star = open[0];
-        let mut star_count = usize::MAX;
-        for &j in &open {
-            let c = self.count(j);
-            if c == 0 {
-                self.o.stats.pruned += 1;
-                return;
-            }
-            if c < star_count {
-                star = j;
-                star_count = c;
-            }
-        }
-        let star_list = self.list(star);
-        let (mut rest_cost, mut rest_share) = (0.0, 0.0);
+        // Bound first, cheapest information first (memoised lists, then concrete
+        // requirements with few robots, then the estimator's bounds for requirements whose
+        // variables are open), so that most nodes are cut before any new question is asked.
         let cut = |d: &Self, c: f64, s: f64| d.g + c >= d.best || d.g_share + s >= d.best;
-        if cut(self, star_list.min_cost, star_list.min_share) {
-            self.o.stats.pruned += 1;
-            return;
-        }
-        for &j in &open {
-            if j == star {
-                continue;
-            }
-            let (c, s) = if self.fully_bound(j) || self.lists.contains_key(&(j, self.key(j))) {
+        let mut order: Vec<(bool, bool, usize, usize)> = open
+            .iter()
+            .map(|&j| {
+                (
+                    !self.has_list(j),
+                    !self.fully_bound(j),
+                    self.p.rrs[j].feasible.len(),
+                    j,
+                )
+            })
+            .collect();
+        order.sort_unstable();
+        let mut bounds = vec![(0.0, 0.0); self.assign.len()];
+        let (mut lb_cost, mut lb_share) = (0.0, 0.0);
+        for &(no_list, open_vars, _, j) in &order {
+            let (c, s) = if !no_list || !open_vars {
                 let l = self.list(j);
                 (l.min_cost, l.min_share)
             } else {
                 (self.cheap_cost[j], self.cheap_share[j])
             };
-            rest_cost += c;
-            rest_share += s;
-            if cut(
-                self,
-                star_list.min_cost + rest_cost,
-                star_list.min_share + rest_share,
-            ) {
+            bounds[j] = (c, s);
+            lb_cost += c;
+            lb_share += s;
+            if cut(self, lb_cost, lb_share) {
                 self.o.stats.pruned += 1;
                 return;
             }
+        }
+        // Bind variables first: until a variable is bound the requirements using it only
+        // have the estimator's loose lower bound. Among those (or else among all), branch
+        // on the requirement with the fewest options.
+        let mut star = open[0];
+        let mut star_rank = (true, usize::MAX);
+        for &j in &open {
+            let bound = self.fully_bound(j);
+            let c = if bound {
+                self.list(j).opts.len()
+            } else {
+                self.count(j)
+            };
+            if c == 0 {
+                self.o.stats.pruned += 1;
+                return;
+            }
+            if (bound, c) < star_rank {
+                star = j;
+                star_rank = (bound, c);
+            }
+        }
+        let star_list = self.list(star);
+        let (mut rest_cost, mut rest_share) = (0.0, 0.0);
+        for &j in open.iter().filter(|&&j| j != star) {
+            rest_cost += bounds[j].0;
+            rest_share += bounds[j].1;
+        }
+        if cut(
+            self,
+            star_list.min_cost + rest_cost,
+            star_list.min_share + rest_share,
+        ) {
+            self.o.stats.pruned += 1;
+            return;
         }
         for opt in &star_list.opts {
             if self.g_share + opt.share + rest_share >= self.best {
@@ -607,11 +746,20 @@ impl<'m> Dfs<'m> {
 
 /// The default search: branch and bound, same optimum as [`exhaustive`].
 pub fn search(m: &Matcher<'_>, tr: &TaskRequirement, opts: &SearchOptions) -> SearchOutcome {
+    search_memo(m, tr, opts, Memo::default()).0
+}
+
+fn search_memo(
+    m: &Matcher<'_>,
+    tr: &TaskRequirement,
+    opts: &SearchOptions,
+    memo: Memo,
+) -> (SearchOutcome, Memo) {
     let p = prepare(m.fleet, tr, m.domains);
-    let o = Oracle::new(m, tr, &p.vars, opts.max_rejections);
+    let o = Oracle::new(m, tr, &p.vars, opts.max_rejections, memo);
     let rrs = &p.rrs;
     if !p.unsatisfiable.is_empty() {
-        return SearchOutcome {
+        let out = SearchOutcome {
             best: None,
             stats: o.stats,
             rejected: vec![],
@@ -619,6 +767,7 @@ pub fn search(m: &Matcher<'_>, tr: &TaskRequirement, opts: &SearchOptions) -> Se
             removed: p.removed.clone(),
             stopped_at_cap: false,
         };
+        return (out, o.memo);
     }
     // How many requirements each robot could serve: its fixed charge is split over them.
     let fleet = m.fleet;
@@ -667,14 +816,15 @@ pub fn search(m: &Matcher<'_>, tr: &TaskRequirement, opts: &SearchOptions) -> Se
         cheap_share,
     };
     dfs.run();
-    SearchOutcome {
+    let out = SearchOutcome {
         best: dfs.best_candidate,
         stats: dfs.o.stats,
         rejected: dfs.o.rejected,
         unsatisfiable: vec![],
         removed: p.removed.clone(),
         stopped_at_cap: false,
-    }
+    };
+    (out, dfs.o.memo)
 }
 
 /// The reference: every binding of every variable (its domain, or every location) × every
@@ -685,7 +835,15 @@ pub fn exhaustive(
     tr: &TaskRequirement,
     opts: &ExhaustiveOptions,
 ) -> SearchOutcome {
-    exhaustive_bounded(m, tr, opts, f64::INFINITY, opts.max_combinations)
+    exhaustive_bounded(
+        m,
+        tr,
+        opts,
+        f64::INFINITY,
+        opts.max_combinations,
+        Memo::default(),
+    )
+    .0
 }
 
 fn exhaustive_bounded(
@@ -694,12 +852,13 @@ fn exhaustive_bounded(
     opts: &ExhaustiveOptions,
     upper_bound: f64,
     max_combinations: Option<u64>,
-) -> SearchOutcome {
+    memo: Memo,
+) -> (SearchOutcome, Memo) {
     let fleet = m.fleet;
     let start = Instant::now();
     let vars: Vec<String> = tr.variables().into_iter().map(String::from).collect();
     let (relevant, removed) = relevant_robots(fleet, tr);
-    let mut o = Oracle::new(m, tr, &vars, opts.max_rejections);
+    let mut o = Oracle::new(m, tr, &vars, opts.max_rejections, memo);
     let choices: Vec<Vec<u32>> = vars
         .iter()
         .map(|v| match m.domains.get(v) {
@@ -728,7 +887,7 @@ fn exhaustive_bounded(
         loop {
             o.stats.combinations += 1;
             if max_combinations.is_some_and(|cap| o.stats.combinations > cap)
-                || (o.stats.combinations % 4096 == 0
+                || (o.stats.combinations.is_multiple_of(4096)
                     && opts.time_limit.is_some_and(|t| start.elapsed() > t))
             {
                 o.stats.combinations -= 1;
@@ -805,14 +964,15 @@ fn exhaustive_bounded(
             })
             .collect()
     };
-    SearchOutcome {
+    let out = SearchOutcome {
         best: best_candidate,
         stats: o.stats,
         rejected: o.rejected,
         unsatisfiable,
         removed,
         stopped_at_cap: stopped,
-    }
+    };
+    (out, o.memo)
 }
 
 /// A task requirement for one combination of skill-selector choices.
@@ -856,6 +1016,8 @@ fn summarize(label: &str, out: &SearchOutcome) -> AlternativeSummary {
 
 /// The cheapest candidate over all alternatives; each alternative is searched only for
 /// candidates cheaper than the best so far (the bound is shared). Ties keep the earlier.
+/// Estimates and checks are asked once per (robot, requirement content, binding) for the
+/// whole call, so the estimator and the check must answer by content (not by `index`).
 pub fn search_alternatives(
     m: &Matcher<'_>,
     alternatives: &[Alternative],
@@ -869,15 +1031,14 @@ pub fn search_alternatives(
         stats: SearchStats::default(),
         stopped_at_cap: false,
     };
+    let mut memo = Memo::default();
     for alt in alternatives {
-        let r = search(
-            m,
-            &alt.requirement,
-            &SearchOptions {
-                upper_bound: bound,
-                ..opts.clone()
-            },
-        );
+        let o = SearchOptions {
+            upper_bound: bound,
+            ..opts.clone()
+        };
+        let (r, back) = search_memo(m, &alt.requirement, &o, memo);
+        memo = back;
         out.stats.add(&r.stats);
         out.per_alternative.push(summarize(&alt.label, &r));
         if let Some(c) = r.best {
@@ -905,6 +1066,7 @@ pub fn exhaustive_alternatives(
     };
     let mut bound = f64::INFINITY;
     let started = Instant::now();
+    let mut memo = Memo::default();
     for alt in alternatives {
         let left = opts
             .max_combinations
@@ -918,7 +1080,8 @@ pub fn exhaustive_alternatives(
             time_limit: time_left,
             ..opts.clone()
         };
-        let r = exhaustive_bounded(m, &alt.requirement, &o, bound, left);
+        let (r, back) = exhaustive_bounded(m, &alt.requirement, &o, bound, left, memo);
+        memo = back;
         out.stats.add(&r.stats);
         out.stopped_at_cap |= r.stopped_at_cap;
         out.per_alternative.push(summarize(&alt.label, &r));

@@ -345,3 +345,58 @@ fn exhaustive_reports_stopping_at_its_cap() {
     assert!(out.stopped_at_cap);
     assert_eq!(out.stats.combinations, 100);
 }
+
+#[test]
+fn the_model_yields_five_by_five_alternatives_for_inspect() {
+    // §7.4 counts 4 x 1 x 4 = 16 while listing five ways per move: the model (skill selector:
+    // one robot, or load {stationary, drive+grab} x transport x unload {stationary,
+    // drive+grab}) gives 1 + 2 x 2 = 5 ways per move, so 5 x 1 x 5 = 25 task requirements.
+    let pairs: Vec<(usize, usize)> = (1..=5).flat_map(|a| (1..=5).map(move |b| (a, b))).collect();
+    let alts = inspect_alternatives(&pairs);
+    assert_eq!(alts.len(), 25);
+    let distinct: std::collections::HashSet<_> = alts.iter().map(|a| &a.requirement).collect();
+    assert_eq!(distinct.len(), 25);
+
+    let robots = mrk40_robots();
+    let fleet = Fleet::new(&robots, &CostModel::default()).unwrap();
+    let est = PerActionEstimator {
+        per_capability: [("move".to_string(), 40.0)].into(),
+        default_s: 12.0,
+    };
+    let domains = dom(&[("Workspace", &["workbench"])]);
+    let m = Matcher {
+        fleet: &fleet,
+        estimator: &est,
+        check: &drone_too_weak,
+        domains: &domains,
+    };
+    let shared = search_alternatives(&m, &alts, &SearchOptions::default());
+    let each: Vec<Option<f64>> = alts
+        .iter()
+        .map(|a| {
+            search(&m, &a.requirement, &SearchOptions::default())
+                .best
+                .map(|c| c.cost.total)
+        })
+        .collect();
+    assert!(
+        each.iter().all(Option::is_some),
+        "with Table 4 every variant is feasible somewhere"
+    );
+    let min = each.iter().flatten().cloned().fold(f64::INFINITY, f64::min);
+    assert!((shared.best.as_ref().unwrap().cost.total - min).abs() < 1e-9);
+    // Sharing the bound and the answers asks far fewer questions than 25 separate searches.
+    let separate_estimates: u64 = alts
+        .iter()
+        .map(|a| {
+            search(&m, &a.requirement, &SearchOptions::default())
+                .stats
+                .estimates
+        })
+        .sum();
+    assert!(
+        shared.stats.estimates < separate_estimates,
+        "{} vs {separate_estimates}",
+        shared.stats.estimates
+    );
+}

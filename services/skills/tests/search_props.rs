@@ -17,7 +17,7 @@ fn hash(parts: impl Hash) -> u64 {
 fn factory(rng: &mut XorShift) -> (Vec<Robot>, Vec<String>) {
     let nl = 2 + rng.below(4);
     let locs: Vec<String> = (0..nl).map(|i| format!("l{i}")).collect();
-    let nr = 2 + rng.below(5);
+    let nr = 2 + rng.below(6);
     let robots = (0..nr)
         .map(|i| {
             let mut s = SkillSet::new();
@@ -70,9 +70,16 @@ fn estimate(q: &Query<'_>) -> f64 {
     1.0 + (hash((&q.robot.id, serde_json::to_string(&resolved).unwrap())) % 50) as f64
 }
 
-/// Rejects about one (robot, requirement, binding) in seven.
+/// Rejects about one (robot, requirement content, binding) in seven (answers depend on the
+/// content, not on the index: the contract that lets alternatives share answers).
 fn check(q: &Query<'_>) -> Result<(), String> {
-    if hash((&q.robot.id, q.index, q.binding())) % 7 == 0 {
+    if hash((
+        &q.robot.id,
+        serde_json::to_string(q.requirement).unwrap(),
+        q.binding(),
+    ))
+    .is_multiple_of(7)
+    {
         Err("random adapter refusal".into())
     } else {
         Ok(())
@@ -144,7 +151,7 @@ fn default_search_equals_exhaustive_on_random_factories() {
                 .iter()
                 .all(|id| robots.iter().any(|r| &r.id == id && r.in_service)));
         }
-        rejected += (fast.stats.rejections > 0) as usize;
+        rejected += (slow.stats.rejections > 0) as usize;
     }
     // The generator must produce both feasible and infeasible cases, and exercise checks.
     assert!(found > 60 && found < 290, "found {found}");
@@ -197,4 +204,48 @@ fn alternatives_share_the_bound_and_find_the_overall_optimum() {
             _ => panic!("seed {seed}: one found a candidate, the other did not"),
         }
     }
+}
+
+#[test]
+fn default_search_equals_exhaustive_on_synthetic_factories_with_bounds() {
+    use skillmesh_skills::bench::{synthetic_alternatives, synthetic_factory, SyntheticEstimator};
+    let mut compared = 0;
+    for seed in 0..40u64 {
+        if compared == 4 {
+            break;
+        }
+        let (robots, locs) =
+            synthetic_factory(6 + (seed as usize % 2), 3 + (seed as usize % 2), seed);
+        // Variant 1 or 2 per move, at most five robot requirements per alternative.
+        let alts: Vec<Alternative> = synthetic_alternatives(&locs, 2, 2, seed)
+            .into_iter()
+            .filter(|a| a.requirement.len() <= 5)
+            .collect();
+        assert_eq!(alts.len(), 3);
+        let est = SyntheticEstimator::new(&robots, &locs, seed);
+        let fleet = Fleet::new(&robots, &CostModel::default()).unwrap();
+        let m = Matcher {
+            fleet: &fleet,
+            estimator: &est,
+            check: &check,
+            domains: &Domains::new(),
+        };
+        let fast = search_alternatives(&m, &alts, &SearchOptions::default());
+        let slow = exhaustive_alternatives(&m, &alts, &ExhaustiveOptions::default());
+        assert!(!slow.stopped_at_cap);
+        match (&fast.best, &slow.best) {
+            (None, None) => {}
+            (Some(f), Some(s)) => {
+                compared += 1;
+                assert!(
+                    (f.cost.total - s.cost.total).abs() < 1e-9,
+                    "seed {seed}: {} vs {}",
+                    f.cost.total,
+                    s.cost.total
+                )
+            }
+            _ => panic!("seed {seed}: one found a candidate, the other did not"),
+        }
+    }
+    assert_eq!(compared, 4, "too few feasible factories");
 }

@@ -9,6 +9,8 @@ pub struct Ctx<'a> {
     pub kb: &'a dyn KbView,
     pub lang: &'a str,
     pub var: &'a dyn Fn(&str) -> Option<Value>,
+    /// Context values of the call (`context('worker_location')`).
+    pub context: &'a std::collections::BTreeMap<String, Value>,
 }
 
 fn kind(v: &Value) -> &'static str {
@@ -221,6 +223,18 @@ fn call(f: &str, a: &[Value], cx: &Ctx) -> Result<Value, String> {
         "min" => number(num(&a[0], "min")?.min(num(&a[1], "min")?)),
         "max" => number(num(&a[0], "max")?.max(num(&a[1], "max")?)),
         "text" => Value::String(display(&a[0])),
+        "context" => cx
+            .context
+            .get(text(&a[0], "context's name")?)
+            .cloned()
+            .unwrap_or(Value::Null),
+        "default" => {
+            if a[0].is_null() {
+                a[1].clone()
+            } else {
+                a[0].clone()
+            }
+        }
         "fits" => {
             let (x, y) = (
                 text(&a[0], "fits' first part")?,
@@ -265,4 +279,131 @@ pub fn render(pieces: &[Piece], cx: &Ctx) -> Result<String, String> {
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expr::{parse, parse_interpolated};
+    use serde_json::json;
+    use std::collections::BTreeMap;
+
+    struct Kb;
+    impl KbView for Kb {
+        fn concept_exists(&self, _: &str) -> bool {
+            true
+        }
+        fn instance_exists(&self, id: &str) -> bool {
+            id == "glass" || id == "case"
+        }
+        fn isa(&self, id: &str, c: &str) -> bool {
+            id == "glass" && c == "Glass"
+        }
+        fn property(&self, id: &str, p: &str) -> Option<Value> {
+            match (id, p) {
+                ("glass", "Interface.diameter") | ("case", "Interface.diameter") => Some(json!(45)),
+                ("glass", "location") => Some(json!("shelf")),
+                _ => None,
+            }
+        }
+        fn instances_of(&self, c: &str) -> Vec<String> {
+            if c == "Glass" {
+                vec!["glass".into()]
+            } else {
+                vec![]
+            }
+        }
+        fn label(&self, id: &str, lang: &str) -> Option<String> {
+            (id == "glass").then(|| {
+                if lang == "de" {
+                    "Deckglas".into()
+                } else {
+                    "cover glass".into()
+                }
+            })
+        }
+    }
+
+    fn ev(src: &str) -> Result<Value, String> {
+        let vars: BTreeMap<&str, Value> = [
+            ("n", json!(3)),
+            ("g", json!("glass")),
+            ("xs", json!([1, 2])),
+        ]
+        .into();
+        let get = |k: &str| vars.get(k).cloned();
+        let ctx = BTreeMap::from([("worker_location".to_string(), json!("bench"))]);
+        let cx = Ctx {
+            kb: &Kb,
+            lang: "en",
+            var: &get,
+            context: &ctx,
+        };
+        eval(&parse(src).map_err(|e| e.to_string())?, &cx)
+    }
+
+    #[test]
+    fn arithmetic_comparison_logic() {
+        assert_eq!(ev("n * 2 + 1").unwrap(), json!(7));
+        assert_eq!(ev("n / 2").unwrap(), json!(1.5));
+        assert_eq!(ev("n % 2 == 1 and not (n < 0)").unwrap(), json!(true));
+        assert_eq!(ev("-n + 1").unwrap(), json!(-2));
+        assert_eq!(ev("'a' + n").unwrap(), json!("a3"));
+        assert_eq!(ev("xs + [3]").unwrap(), json!([1, 2, 3]));
+        assert_eq!(ev("'abc' < 'abd'").unwrap(), json!(true));
+        assert_eq!(ev("3 == 3.0").unwrap(), json!(true));
+        assert!(ev("n / 0").unwrap_err().contains("division by zero"));
+        assert!(ev("n and true").unwrap_err().contains("true/false"));
+        assert!(ev("missing + 1")
+            .unwrap_err()
+            .contains("`missing` has no value"));
+        assert!(ev("'a' - 1").unwrap_err().contains("must be a number"));
+    }
+
+    #[test]
+    fn kb_functions() {
+        assert_eq!(ev("isa(g, 'Glass')").unwrap(), json!(true));
+        assert_eq!(ev("isa(null, 'Glass')").unwrap(), json!(false));
+        assert_eq!(
+            ev("prop(g, 'Interface.diameter') == prop('case', 'Interface.diameter')").unwrap(),
+            json!(true)
+        );
+        assert_eq!(ev("g.colour").unwrap(), Value::Null);
+        assert_eq!(ev("has(g, 'location')").unwrap(), json!(true));
+        assert_eq!(ev("location_of(g)").unwrap(), json!("shelf"));
+        assert_eq!(ev("nearest('Glass', 'shelf')").unwrap(), json!("glass"));
+        assert_eq!(
+            ev("nearest(['Glass'], 'shelf', {'location': 'dock'})").unwrap(),
+            Value::Null
+        );
+        assert_eq!(ev("len(instances_of('Glass'))").unwrap(), json!(1));
+        assert_eq!(ev("first(instances_of('Nothing'))").unwrap(), Value::Null);
+        assert_eq!(ev("contains(xs, 2)").unwrap(), json!(true));
+        assert_eq!(ev("label(g)").unwrap(), json!("cover glass"));
+        assert_eq!(ev("default(null, 'x')").unwrap(), json!("x"));
+        assert_eq!(ev("context('worker_location')").unwrap(), json!("bench"));
+        assert!(ev("fits(g, 'case')").unwrap_err().contains("cannot tell"));
+        assert!(ev("n.colour").unwrap_err().contains("cannot read `colour`"));
+    }
+
+    #[test]
+    fn rendering_uses_labels_per_language() {
+        let get = |k: &str| (k == "g").then(|| json!("glass"));
+        let ctx = BTreeMap::new();
+        let p = parse_interpolated("Here is the {g} ({1 + 1}).").unwrap();
+        let en = Ctx {
+            kb: &Kb,
+            lang: "en",
+            var: &get,
+            context: &ctx,
+        };
+        assert_eq!(render(&p, &en).unwrap(), "Here is the cover glass (2).");
+        let de = Ctx {
+            kb: &Kb,
+            lang: "de",
+            var: &get,
+            context: &ctx,
+        };
+        assert_eq!(render(&p, &de).unwrap(), "Here is the Deckglas (2).");
+    }
 }

@@ -14,7 +14,17 @@
 //!          | "(" expr ")" | "[" exprs "]" | "{" 'key' ":" expr, ... "}"
 //! ```
 //! Identifiers are variables; instance ids are text (`'shipping'`). Values are JSON values.
-//! Functions: see [`FUNCTIONS`].
+//! `and`/`or`/`not` and conditions need true/false (no truthiness); `==` compares numbers
+//! numerically; `+` adds numbers, concatenates text (when either side is text) and lists.
+//!
+//! Functions ([`FUNCTIONS`]; KB functions go through [`crate::KbView`]):
+//! - `isa(x, 'Concept')`, `prop(x, 'Parent.property')` (= `x.property` for plain names),
+//!   `has(x, 'property')`, `exists(x)`, `label(x)`, `instances_of('Concept')`
+//! - `location_of(x)` — effective location, following carriers ([`crate::kb::location_of`])
+//! - `nearest(concepts, from[, {'property': value}])` — nearest instance or null
+//! - `fits(a, b)`, `fitting(concepts, b)` — compatibility through the KB's interfaces (Fig. 76)
+//! - `len`, `contains`, `first`, `abs`, `min`, `max`, `text`, `default(x, fallback)`
+//! - `context('worker_location')` — a value of the call's context ([`crate::RunOptions`])
 
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -39,6 +49,8 @@ pub const FUNCTIONS: &[(&str, usize, usize)] = &[
     ("text", 1, 1),
     ("fits", 2, 2),
     ("fitting", 2, 2),
+    ("context", 1, 1),
+    ("default", 2, 2),
 ];
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -231,3 +231,212 @@ impl KbWorld for Overlay<'_> {
         Ok(())
     }
 }
+
+/// Prefix of the placeholder robot ids the interpreter uses when no robot is assigned
+/// (simulation): `robot#<segment>`.
+pub const PLACEHOLDER_ROBOT_PREFIX: &str = "robot#";
+
+impl Effect {
+    /// The instance the effect changes.
+    pub fn instance(&self) -> &str {
+        match self {
+            Effect::SetProperty { instance, .. }
+            | Effect::AddConcept { instance, .. }
+            | Effect::RemoveConcept { instance, .. } => instance,
+        }
+    }
+
+    /// The same change in the KB's change-set vocabulary.
+    pub fn to_change(&self) -> skillmesh_proto::kb::Change {
+        use skillmesh_proto::kb::Change;
+        match self.clone() {
+            Effect::SetProperty {
+                instance,
+                property,
+                value,
+            } => Change::SetProperty {
+                id: instance,
+                property,
+                value,
+            },
+            Effect::AddConcept { instance, concept } => Change::AddConcepts {
+                id: instance,
+                concepts: vec![concept],
+            },
+            Effect::RemoveConcept { instance, concept } => Change::RemoveConcepts {
+                id: instance,
+                concepts: vec![concept],
+            },
+        }
+    }
+}
+
+/// A change set for the real KB; effects on simulation placeholder robots are left out.
+pub fn change_set(
+    effects: &[Effect],
+    expected_revision: Option<u64>,
+) -> skillmesh_proto::kb::ChangeSet {
+    skillmesh_proto::kb::ChangeSet {
+        expected_revision,
+        changes: effects
+            .iter()
+            .filter(|e| !e.instance().starts_with(PLACEHOLDER_ROBOT_PREFIX))
+            .map(Effect::to_change)
+            .collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    struct Tiny;
+    impl KbView for Tiny {
+        fn concept_exists(&self, c: &str) -> bool {
+            c == "Robot"
+        }
+        fn instance_exists(&self, id: &str) -> bool {
+            ["box", "bot", "shelf", "bench", "far"].contains(&id)
+        }
+        fn isa(&self, id: &str, c: &str) -> bool {
+            (c == "Robot" && id == "bot") || (c == "Thing" && id == "box")
+        }
+        fn property(&self, id: &str, p: &str) -> Option<Value> {
+            match (id, p) {
+                ("box", "location") => Some(json!("shelf")),
+                ("box", "size") => Some(json!(2)),
+                ("bot", "location") => Some(json!("bench")),
+                _ => None,
+            }
+        }
+        fn instances_of(&self, c: &str) -> Vec<String> {
+            if c == "Thing" {
+                vec!["box".into()]
+            } else {
+                vec![]
+            }
+        }
+        fn label(&self, _: &str, _: &str) -> Option<String> {
+            None
+        }
+    }
+
+    #[test]
+    fn overlay_changes_stay_in_the_overlay_and_carriers_are_followed() {
+        let base = Tiny;
+        let mut o = Overlay::new(&base);
+        o.apply(&Effect::SetProperty {
+            instance: "box".into(),
+            property: "location".into(),
+            value: json!("bot"),
+        })
+        .unwrap();
+        assert_eq!(location_of(&o, "box").as_deref(), Some("bench"));
+        assert_eq!(location_of(&base, "box").as_deref(), Some("shelf"));
+        o.apply(&Effect::SetProperty {
+            instance: "bot".into(),
+            property: "location".into(),
+            value: json!("far"),
+        })
+        .unwrap();
+        assert_eq!(location_of(&o, "box").as_deref(), Some("far"));
+        o.apply(&Effect::AddConcept {
+            instance: "box".into(),
+            concept: "Thing".into(),
+        })
+        .unwrap();
+        o.apply(&Effect::AddConcept {
+            instance: "new".into(),
+            concept: "Thing".into(),
+        })
+        .unwrap();
+        assert_eq!(o.instances_of("Thing"), ["box", "new"]);
+        o.apply(&Effect::RemoveConcept {
+            instance: "box".into(),
+            concept: "Thing".into(),
+        })
+        .unwrap();
+        assert_eq!(o.instances_of("Thing"), ["new"]);
+        assert!(!o.isa("box", "Thing"));
+        assert_eq!(o.applied().len(), 5);
+        // a carrier cycle is not an endless loop
+        o.apply(&Effect::SetProperty {
+            instance: "bot".into(),
+            property: "location".into(),
+            value: json!("box"),
+        })
+        .unwrap();
+        assert_eq!(location_of(&o, "box"), None);
+    }
+
+    #[test]
+    fn nearest_uses_filters_then_distance_then_id() {
+        let base = Tiny;
+        let mut o = Overlay::new(&base);
+        o.apply(&Effect::AddConcept {
+            instance: "a".into(),
+            concept: "Thing".into(),
+        })
+        .unwrap();
+        o.apply(&Effect::SetProperty {
+            instance: "a".into(),
+            property: "location".into(),
+            value: json!("bench"),
+        })
+        .unwrap();
+        o.apply(&Effect::SetProperty {
+            instance: "a".into(),
+            property: "size".into(),
+            value: json!(2.0),
+        })
+        .unwrap();
+        let size2 = [("size".to_string(), json!(2))];
+        assert_eq!(
+            nearest(&o, &["Thing".into()], "bench", &size2).as_deref(),
+            Some("a")
+        );
+        assert_eq!(
+            nearest(&o, &["Thing".into()], "shelf", &size2).as_deref(),
+            Some("box")
+        );
+        assert_eq!(
+            nearest(&o, &["Thing".into()], "shelf", &[("size".into(), json!(3))]),
+            None
+        );
+        assert_eq!(
+            nearest(&o, &["Thing".into(), "Robot".into()], "shelf", &[]),
+            None
+        );
+    }
+
+    #[test]
+    fn change_sets_leave_out_placeholder_robots() {
+        let effects = vec![
+            Effect::AddConcept {
+                instance: "robot#2".into(),
+                concept: "Robot".into(),
+            },
+            Effect::SetProperty {
+                instance: "box".into(),
+                property: "location".into(),
+                value: json!("mobipick_1"),
+            },
+            Effect::RemoveConcept {
+                instance: "box".into(),
+                concept: "Raw".into(),
+            },
+        ];
+        let cs = change_set(&effects, Some(7));
+        assert_eq!(cs.expected_revision, Some(7));
+        assert_eq!(cs.changes.len(), 2);
+        assert_eq!(
+            cs.changes[0],
+            skillmesh_proto::kb::Change::SetProperty {
+                id: "box".into(),
+                property: "location".into(),
+                value: json!("mobipick_1")
+            }
+        );
+    }
+}

@@ -32,6 +32,10 @@ pub struct RunOptions {
     pub max_steps: u64,
     /// Language of speech output and labels.
     pub language: String,
+    /// Values of the call's context that expressions read with `context('name')`, e.g.
+    /// `worker_location` of the task call.
+    #[serde(default)]
+    pub context: BTreeMap<String, Value>,
 }
 
 impl Default for RunOptions {
@@ -39,6 +43,7 @@ impl Default for RunOptions {
         RunOptions {
             max_steps: DEFAULT_MAX_STEPS,
             language: "en".into(),
+            context: BTreeMap::new(),
         }
     }
 }
@@ -516,6 +521,7 @@ impl Run {
             kb,
             lang: &self.options.language,
             var: &get,
+            context: &self.options.context,
         };
         eval::eval(e, &cx).map(|v| (v, None))
     }
@@ -553,6 +559,7 @@ impl Run {
             kb,
             lang: &self.options.language,
             var: &get,
+            context: &self.options.context,
         };
         eval::render(&pieces, &cx)
     }
@@ -928,6 +935,7 @@ impl Run {
             kb: &no_kb,
             lang: &self.options.language,
             var: &get,
+            context: &self.options.context,
         };
         let ev = |src: &str| -> Result<Value, String> {
             let e = expr::parse(src).map_err(|e| format!("effect `{src}`: {e}"))?;

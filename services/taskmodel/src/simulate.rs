@@ -9,7 +9,9 @@
 
 use crate::kb::{Effect, KbView, KbWorld, Overlay};
 use crate::model::{Kind, TaskGraph};
-use crate::run::{check_arguments, Completion, RobotAction, Run, RunOptions, SegmentInfo, Step};
+use crate::run::{
+    check_arguments, Completion, RobotAction, Run, RunOptions, SegmentInfo, SegmentStart, Step,
+};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use std::collections::BTreeMap;
@@ -87,12 +89,18 @@ impl Trace {
         let segs: Vec<String> = self
             .requirements()
             .iter()
-            .map(|(_, acts)| {
+            .map(|(seg, acts)| {
                 let skills: Vec<String> = acts
                     .iter()
                     .map(|a| format!("{}@{}", a.skill, crate::eval::display(&a.location.value)))
                     .collect();
-                format!("[{}]", skills.join(" "))
+                let why = match &seg.start {
+                    SegmentStart::TaskStart => String::new(),
+                    SegmentStart::Turnover { .. } => "after turnover ".into(),
+                    SegmentStart::ParallelBranch { branch, .. } => format!("parallel {branch} "),
+                    SegmentStart::AfterJoin { .. } => "after join ".into(),
+                };
+                format!("{why}[{}]", skills.join(" "))
             })
             .collect();
         format!(
@@ -187,9 +195,7 @@ pub fn simulate(
                 } => {
                     for alt in alternatives.iter().rev() {
                         let mut r = run.clone();
-                        if let Err(m) = r.choose(&selector, alt) {
-                            return Err(m);
-                        }
+                        r.choose(&selector, alt)?;
                         let mut t = trace.clone();
                         t.choices.insert(selector.clone(), alt.clone());
                         stack.push((r, world.clone(), t));

@@ -124,7 +124,7 @@ pub fn validate_task(task: &TaskGraph, lib: &TaskLibrary, checks: &Checks) -> Ve
     let mut start: BTreeSet<String> = task.parameters.iter().map(|p| p.name.clone()).collect();
     start.extend(task.free_variables.iter().map(|f| f.name.clone()));
     let mut ins = BTreeMap::new();
-    flow(&task.root, start, &mut ins, &task.skills);
+    flow(&task.root, start, &mut ins);
     check_reads(&mut cx, &task.root, &ins);
     cx.out
 }
@@ -488,6 +488,22 @@ fn check_robot(cx: &mut Cx, id: &str, r: &skillmesh_proto::task::RobotNode) {
                 format!("missing input `{k}` of skill `{}`", r.skill),
             );
         }
+        // a literal input must suit the declared input type
+        if let Some(Ok(Expr::Lit(v))) = r.inputs.get(k).map(|src| expr::parse(src)) {
+            let as_param = ParameterDef {
+                name: k.clone(),
+                kind: d.kind,
+                concepts: vec![],
+                values: d.values.clone(),
+                required: d.required,
+                default: None,
+                ask: Default::default(),
+                description: String::new(),
+            };
+            if let Some(m) = literal_mismatch(&as_param, &v) {
+                cx.err(Some(id), format!("input `{k}` of skill `{}`: {m}", r.skill));
+            }
+        }
     }
     for (o, var) in &r.outputs {
         if !skill.outputs.contains_key(o) {
@@ -657,9 +673,7 @@ fn flow(
     g: &Graph,
     start: BTreeSet<String>,
     ins: &mut BTreeMap<String, BTreeSet<String>>,
-    skills: &BTreeMap<String, SkillDef>,
 ) -> BTreeSet<String> {
-    let _ = skills;
     let mut local: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
     let mut ends = BTreeSet::new();
     if !g.nodes.contains_key(&g.start) {
@@ -673,7 +687,7 @@ fn flow(
         let mut out = inset.clone();
         out.extend(writes(&n.kind));
         for b in n.kind.branches() {
-            out.extend(flow(&b.graph, inset.clone(), ins, skills));
+            out.extend(flow(&b.graph, inset.clone(), ins));
         }
         if matches!(n.kind, Kind::End) {
             ends.extend(out.iter().cloned());

@@ -99,3 +99,73 @@ fn itax_classes() {
     // subtasks count: ship calls move_object
     assert_eq!(classify_in(&lib, "ship_object").unwrap(), ITax::CD);
 }
+
+/// Concept names the task libraries use must exist in the scenario's KB files (top-level keys
+/// of `kb/<scenario>/concepts*.yaml`) or among the KB's built-in concepts. Read as plain YAML
+/// so this crate does not depend on the ontology crate. Skips when the KB folder is empty.
+fn kb_concepts(scenario: &str) -> Option<std::collections::BTreeSet<String>> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../kb")
+        .join(scenario);
+    let mut names: std::collections::BTreeSet<String> = [
+        "LocationEntity",
+        "ObjectEntity",
+        "Object",
+        "Location",
+        "Zone",
+        "Robot",
+        "RobotSkill",
+        "Interface",
+        "GraspableEntity",
+        "StorableEntity",
+        "ScrewableEntity",
+        "GlueableEntity",
+        "MagneticEntity",
+        "PaintableEntity",
+        "InspectableEntity",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let mut found = false;
+    for e in std::fs::read_dir(&dir).ok()? {
+        let p = e.ok()?.path();
+        let name = p.file_name()?.to_string_lossy().to_string();
+        if name.starts_with("concepts") && name.ends_with(".yaml") {
+            let v: serde_yaml::Value =
+                serde_yaml::from_str(&std::fs::read_to_string(&p).ok()?).ok()?;
+            for k in v.as_mapping()?.keys() {
+                if let Some(k) = k.as_str() {
+                    names.insert(k.to_string());
+                    found = true;
+                }
+            }
+        }
+    }
+    found.then_some(names)
+}
+
+#[test]
+fn concept_names_match_the_kb_files() {
+    for scenario in ["mrk40", "study"] {
+        let Some(names) = kb_concepts(scenario) else {
+            eprintln!("kb/{scenario} has no concept files yet; skipping");
+            continue;
+        };
+        let lib = TaskLibrary::load_dir(&tasks_dir(scenario)).unwrap();
+        let concept = |c: &str| names.contains(c);
+        let checks = Checks {
+            concept_exists: &concept,
+            template_slots: &nlu_template_slots,
+        };
+        let problems: Vec<String> = validate_library(&lib, &checks)
+            .iter()
+            .map(|p| p.to_string())
+            .collect();
+        assert!(
+            problems.is_empty(),
+            "{scenario} against kb/{scenario}:\n{}",
+            problems.join("\n")
+        );
+    }
+}

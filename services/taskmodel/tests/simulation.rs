@@ -72,6 +72,16 @@ fn inspect_edelgold_paths() {
         inspect.location.free_variable.as_deref(),
         Some("location_B")
     );
+    // the move there uses the callee's `destination`, which carries the free variable
+    let drive = reqs[0]
+        .1
+        .iter()
+        .find(|a| a.node_id == "bring/s_move_b")
+        .unwrap();
+    assert_eq!(drive.location.term, "destination");
+    assert_eq!(drive.location.free_variable.as_deref(), Some("location_B"));
+    assert_eq!(drive.location.value, json!("yumi_cell"));
+    assert!(explain(&traces).starts_with("50 execution path(s), 50 complete"));
     // move back to where it was: storage
     let last = reqs[2].1.last().unwrap();
     assert_eq!(last.location.value, json!("storage"));
@@ -275,4 +285,178 @@ fn study_paint_changes_colour_on_the_copy_only() {
     )
     .unwrap_err();
     assert!(err.contains("mauve"), "{err}");
+}
+
+#[test]
+fn study_glue_attaches_the_piece_at_the_cell_and_shipping_takes_it_along() {
+    let lib = lib("study");
+    let kb = common::study_kb();
+    let glue = unfold(&lib, "glue_object").unwrap();
+    let a = args(&[
+        ("object", json!("cube_1")),
+        ("direction", json!("left")),
+        ("grid_x", json!(-1)),
+        ("grid_y", json!(0)),
+    ]);
+    let traces = simulate(&glue, &a, &BTreeMap::new(), &kb, &SimOptions::default()).unwrap();
+    assert_eq!(traces.len(), 1);
+    let t = &traces[0];
+    assert_eq!(t.end, TraceEnd::Done);
+    // transport segment, then the joining robot after the turnover
+    let reqs = t.requirements();
+    assert_eq!(reqs.len(), 2, "{}", t.label());
+    assert_eq!(reqs[1].1[0].skill, "glue");
+    assert_eq!(reqs[1].1[0].inputs.get("grid_x"), Some(&json!(-1)));
+    let mut world = skillmesh_taskmodel::Overlay::new(&kb);
+    for e in &t.effects {
+        skillmesh_taskmodel::KbWorld::apply(&mut world, e).unwrap();
+    }
+    assert_eq!(
+        world.property("cube_1", "attached_to"),
+        Some(json!("workpiece_1"))
+    );
+    assert_eq!(
+        world.property("workpiece_1", "last_added"),
+        Some(json!("cube_1"))
+    );
+    assert_eq!(world.property("cube_1", "joined_by"), Some(json!("glue")));
+    // ship the workpiece in the changed world: the glued cube travels with it
+    let ship = unfold(&lib, "ship_workpiece").unwrap();
+    let traces = simulate(
+        &ship,
+        &BTreeMap::new(),
+        &BTreeMap::new(),
+        &world,
+        &SimOptions::default(),
+    )
+    .unwrap();
+    let mut w2 = skillmesh_taskmodel::Overlay::new(&world);
+    for e in &traces[0].effects {
+        skillmesh_taskmodel::KbWorld::apply(&mut w2, e).unwrap();
+    }
+    assert_eq!(location_of(&w2, "cube_1").as_deref(), Some("shipping"));
+    assert_eq!(location_of(&w2, "start_piece").as_deref(), Some("shipping"));
+    assert_eq!(
+        location_of(&kb, "start_piece").as_deref(),
+        Some("workbench")
+    );
+}
+
+#[test]
+fn bring_delivers_to_the_worker_location_from_the_call_context() {
+    let lib = lib("mrk40");
+    let kb = common::mrk40_kb();
+    let task = unfold(&lib, "bring_object").unwrap();
+    let mut opts = SimOptions::default();
+    opts.run
+        .context
+        .insert("worker_location".into(), json!("kuka_cell"));
+    let traces = simulate(
+        &task,
+        &args(&[("object", json!("crystalclear_45mm"))]),
+        &BTreeMap::new(),
+        &kb,
+        &opts,
+    )
+    .unwrap();
+    for t in &traces {
+        let place = t.actions.last().unwrap();
+        assert_eq!(
+            (place.skill.as_str(), place.location.value.clone()),
+            ("grab", json!("kuka_cell"))
+        );
+    }
+    // without context: the workbench
+    let traces = simulate(
+        &task,
+        &args(&[("object", json!("crystalclear_45mm"))]),
+        &BTreeMap::new(),
+        &kb,
+        &SimOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(
+        traces[0].actions.last().unwrap().location.value,
+        json!("workbench")
+    );
+}
+
+/// Algorithm 1 of the thesis: a segment's actions aggregated to capability → locations.
+fn robot_requirement(
+    acts: &[&skillmesh_taskmodel::RobotAction],
+) -> BTreeMap<String, std::collections::BTreeSet<String>> {
+    let mut rr: BTreeMap<String, std::collections::BTreeSet<String>> = BTreeMap::new();
+    for a in acts {
+        rr.entry(a.skill.clone())
+            .or_default()
+            .insert(a.location.value.as_str().unwrap().to_string());
+    }
+    rr
+}
+
+#[test]
+fn move_object_yields_the_five_variants_of_section_7_4() {
+    let lib = lib("mrk40");
+    let kb = common::mrk40_kb();
+    let task = unfold(&lib, "move_object").unwrap();
+    let a = args(&[
+        ("object", json!("edelgold_b_minus")),
+        ("destination", json!("yumi_cell")),
+    ]);
+    let traces = simulate(&task, &a, &BTreeMap::new(), &kb, &SimOptions::default()).unwrap();
+    let mut got: Vec<Vec<String>> = traces
+        .iter()
+        .map(|t| {
+            t.requirements()
+                .iter()
+                .map(|(_, acts)| {
+                    robot_requirement(acts)
+                        .iter()
+                        .map(|(c, ls)| {
+                            format!(
+                                "{c}{{{}}}",
+                                ls.iter().cloned().collect::<Vec<_>>().join(",")
+                            )
+                        })
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                })
+                .collect()
+        })
+        .collect();
+    got.sort();
+    let s = |x: &[&str]| x.iter().map(|y| y.to_string()).collect::<Vec<_>>();
+    let mut want = vec![
+        s(&["grab{storage,yumi_cell} move{storage,yumi_cell} store{storage}"]),
+        s(&[
+            "grab{storage}",
+            "move{storage,yumi_cell} store{storage}",
+            "grab{yumi_cell}",
+        ]),
+        s(&[
+            "grab{storage}",
+            "move{storage,yumi_cell} store{storage}",
+            "grab{yumi_cell} move{yumi_cell}",
+        ]),
+        s(&[
+            "grab{storage} move{storage}",
+            "move{storage,yumi_cell} store{storage}",
+            "grab{yumi_cell}",
+        ]),
+        s(&[
+            "grab{storage} move{storage}",
+            "move{storage,yumi_cell} store{storage}",
+            "grab{yumi_cell} move{yumi_cell}",
+        ]),
+    ];
+    want.sort();
+    assert_eq!(got, want);
+    // the object is already there: no selector is reached, one path without robots
+    let a = args(&[
+        ("object", json!("edelgold_b_minus")),
+        ("destination", json!("storage")),
+    ]);
+    let traces = simulate(&task, &a, &BTreeMap::new(), &kb, &SimOptions::default()).unwrap();
+    assert_eq!(traces.len(), 1);
+    assert!(traces[0].actions.is_empty() && traces[0].choices.is_empty());
 }

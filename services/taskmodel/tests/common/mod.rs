@@ -126,34 +126,63 @@ pub fn mrk40_kb() -> FakeKb {
 }
 
 pub fn study_kb() -> FakeKb {
-    let mut kb = mrk40_kb();
-    for c in ["Ball", "Cube", "Workpiece"] {
-        kb = kb.concept(
-            c,
-            &[
-                "ObjectEntity",
-                "GraspableEntity",
-                "StorableEntity",
-                "PaintableEntity",
-                "GlueableEntity",
-                "ScrewableEntity",
-            ],
-        );
+    // mirrors kb/study: pieces in the warehouse, black; a workpiece with a start piece
+    let mut kb = FakeKb::default();
+    for c in [
+        "LocationEntity",
+        "ObjectEntity",
+        "Location",
+        "Robot",
+        "GraspableEntity",
+        "StorableEntity",
+        "GlueableEntity",
+        "ScrewableEntity",
+        "PaintableEntity",
+        "Colour",
+        "Direction",
+    ] {
+        kb = kb.concept(c, &[]);
     }
-    kb.instance(
+    kb.concept(
+        "StudyPiece",
+        &[
+            "ObjectEntity",
+            "GraspableEntity",
+            "StorableEntity",
+            "PaintableEntity",
+            "GlueableEntity",
+            "ScrewableEntity",
+        ],
+    )
+    .concept("Ball", &["StudyPiece"])
+    .concept("Cube", &["StudyPiece"])
+    .concept("StartPiece", &["StudyPiece"])
+    .concept(
+        "Workpiece",
+        &["ObjectEntity", "GraspableEntity", "StorableEntity"],
+    )
+    .instance("warehouse", &["Location"], json!({}))
+    .instance("paint_station", &["Location"], json!({}))
+    .instance("workbench", &["Location"], json!({}))
+    .instance("shipping", &["Location"], json!({}))
+    .instance(
+        "workpiece_1",
+        &["Workpiece"],
+        json!({"location": "workbench", "last_added": "start_piece"}),
+    )
+    .instance(
+        "start_piece",
+        &["StartPiece"],
+        json!({"location": "workpiece_1", "attached_to": "workpiece_1", "grid_x": 0, "grid_y": 0}),
+    )
+    .instance(
         "ball_1",
         &["Ball"],
-        json!({"location": "storage", "colour": "black"}),
+        json!({"location": "warehouse", "colour": "black"}),
     )
     .instance(
         "cube_1",
         &["Cube"],
-        json!({"location": "storage", "colour": "black"}),
-    )
-    .instance("paint_station", &["Location"], json!({}))
-    .instance(
-        "workpiece_1",
-        &["Workpiece"],
-        json!({"location": "workbench"}),
+        json!({"location": "warehouse", "colour": "black"}),
     )
 }
