@@ -29,6 +29,7 @@ nodes:
         - "put [the|a|an] {part} on [the|my] {target} [and glue it]"
         - "would you please glue [the|a|an] {part} to [the|my] {target}"
         - "fix [the|a|an] {part} (to|onto) [the|my] {target} with glue"
+        - "glue [the|a|an] {part} to my current workpiece"
       de:
         - "klebe {part} auf {target}"
         - "[bitte] kleb [das|den|die|ein|eine|einen] {part} (auf|an) [das|den|die|mein|meine] {target} [bitte]"
@@ -40,6 +41,7 @@ nodes:
         - "setz [das|den|die|ein|eine|einen] {part} auf [das|den|die|mein|meine] {target} und kleb es fest"
         - "würdest du bitte [das|den|die|ein|eine|einen] {part} auf [das|den|die|mein|meine] {target} kleben"
         - "verklebe [das|den|die|ein|eine|einen] {part} mit [dem|der|meinem|meiner] {target}"
+        - "kleb [das|den|die|ein|eine|einen] {part} auf mein aktuelles Werkstück"
     next: check
   - id: check
     type: compute

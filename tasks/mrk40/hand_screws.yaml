@@ -34,7 +34,7 @@ nodes:
         - "welche Schrauben passen (zu|an) [dem|der|meinem|meiner] {target}"
         - "Schrauben für [das|den|die|mein|meine] {target}"
         - "ich brauche Schrauben"
-        - "hol mir Schrauben, die (zu|an) [dem|der|meinem|meiner] {target} passen"
+        - "hol mir Schrauben die (zu|an) [dem|der|meinem|meiner] {target} passen"
         - "würdest du mir bitte die Schrauben für [das|den|die|mein|meine] {target} geben"
         - "Schrauben bitte"
     next: known

@@ -19,7 +19,7 @@ nodes:
         - "(can|could) you (ship|send) [the] {object} [to the customer]"
         - "[please] bring the {object} to the (shipment desk|shipping table|shipping)"
         - "you can send the {object} now"
-        - "the {object} is (done|finished|ready) [, ship it]"
+        - "the {object} is (done|finished|ready) [so ship it]"
         - "I need [the] {object} shipped"
         - "(deliver|dispatch) [the] {object}"
         - "would you please send [the] {object} off"

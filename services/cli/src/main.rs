@@ -5,7 +5,9 @@
 mod args;
 mod exec_cmd;
 mod kb_cmd;
+mod nlu_cmd;
 mod output;
+mod router_cmd;
 mod service_cmd;
 mod up;
 
@@ -43,6 +45,11 @@ enum Command {
     Job(exec_cmd::JobArgs),
     /// Robots whose adapters are alive, with their state.
     Robots(exec_cmd::ListArgs),
+    /// Parse utterances, export training data, evaluate the NLU.
+    #[command(subcommand)]
+    Nlu(nlu_cmd::NluCommand),
+    /// A Zenoh router for one factory host (zenohd without plugins).
+    Router(router_cmd::RouterArgs),
 }
 
 fn main() -> std::process::ExitCode {
@@ -62,6 +69,8 @@ fn main() -> std::process::ExitCode {
             Command::Jobs(a) => exec_cmd::jobs(a).await,
             Command::Job(a) => exec_cmd::job(a).await,
             Command::Robots(a) => exec_cmd::robots(a).await,
+            Command::Router(a) => router_cmd::run(a).await,
+            Command::Nlu(c) => nlu_cmd::run(c).await,
         }
     });
     match result {

@@ -32,6 +32,13 @@ enum Service {
         #[command(flatten)]
         bus: ServiceBusArgs,
     },
+    /// The NLU gateway.
+    Nlu {
+        #[arg(long, default_value = "tasks/mrk40")]
+        tasks: PathBuf,
+        #[command(flatten)]
+        bus: ServiceBusArgs,
+    },
     /// The task generator and assigner.
     Planner {
         #[arg(long, default_value = "tasks/mrk40")]
@@ -83,6 +90,17 @@ pub async fn run(args: ServiceArgs) -> anyhow::Result<ExitCode> {
                 ..Default::default()
             };
             let result = skillmesh_executor::run(cfg, bus.clone(), shutdown_signal()).await;
+            bus.close().await;
+            result?;
+        }
+        Service::Nlu { tasks, bus } => {
+            let bus = Bus::open(&bus.config()).await?;
+            let result = skillmesh_nlu::run(
+                skillmesh_nlu::NluConfig { tasks_dir: tasks },
+                bus.clone(),
+                shutdown_signal(),
+            )
+            .await;
             bus.close().await;
             result?;
         }

@@ -100,6 +100,7 @@ fn plan_services(
                 &format!("{state}/kb"),
             ],
         ),
+        s("nlu", &["service", "nlu", "--tasks", &tasks]),
         s("planner", &["service", "planner", "--tasks", &tasks]),
         s(
             "executor",

@@ -56,6 +56,7 @@ pub fn rephrase(lang: Lang) -> String {
 }
 
 pub fn cannot_do(lang: Lang, intent: &str) -> String {
+    let intent = intent.replace('_', " ");
     match lang {
         Lang::En => format!("I understood \"{intent}\", but that is no task I can do. Could you say it differently?"),
         Lang::De => format!("Ich habe „{intent}“ verstanden, aber das ist keine Aufgabe, die ich ausführen kann. Kannst du es anders formulieren?"),

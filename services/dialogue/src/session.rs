@@ -555,9 +555,9 @@ impl Session {
                             Err(problem) => return self.ask(draft, p, Some(problem.message), ctx),
                         }
                     }
-                    if !draft.pronoun_used && g.has_pronoun(&draft.text) {
+                    if let Some(word) = g.pronoun(&draft.text).filter(|_| !draft.pronoun_used) {
                         draft.pronoun_used = true;
-                        match g.ground_reference(p, REF_IT, &draft.text) {
+                        match g.ground_reference(p, REF_IT, &word) {
                             Ok(v) => {
                                 draft.args.insert(p.name.clone(), v);
                                 draft.settled.insert(p.name.clone());
@@ -627,7 +627,7 @@ impl Session {
         let given = ["cell", "cell_x", "grid_x"]
             .iter()
             .any(|k| draft.args.contains_key(*k));
-        if !(cell_text || !xy.is_empty()) || given {
+        if given || (!cell_text && xy.is_empty()) {
             return Ok(());
         }
         let Some(direction) = draft

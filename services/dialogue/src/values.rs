@@ -297,6 +297,19 @@ impl Grounder<'_> {
         concept: &str,
         said: &str,
     ) -> Result<Value, Problem> {
+        self.resolve_concept_in(p, concept, said, true)
+    }
+
+    /// As [`Self::resolve_concept`]; with `any_stock` false an instance the session has not
+    /// dealt with is only taken when it is the only one that fits (a concept merely named in
+    /// the words — "another location" — must not pick an arbitrary instance).
+    fn resolve_concept_in(
+        &self,
+        p: &ParameterDef,
+        concept: &str,
+        said: &str,
+        any_stock: bool,
+    ) -> Result<Value, Problem> {
         let fits = |id: &str| self.isa(id, concept) && self.check_instance(p, id).is_ok();
         let workpiece = self.workpiece.iter().map(String::as_str);
         for id in workpiece.chain(self.memory.recent().filter(|id| self.is_free(id))) {
@@ -305,12 +318,14 @@ impl Grounder<'_> {
             }
         }
         let all = self.ctx.instances_of(concept);
+        let fitting = all.iter().filter(|id| fits(id)).count();
         let free = |id: &&String| self.is_free(id);
         if let Some(id) = all
             .iter()
             .filter(free)
             .chain(all.iter())
             .find(|id| fits(id))
+            .filter(|_| any_stock || fitting == 1)
         {
             return Ok(Value::String(id.clone()));
         }
@@ -345,7 +360,8 @@ impl Grounder<'_> {
             .unwrap_or_else(|| humanise(&p.name))
     }
 
-    /// The words name one of the parameter's concepts ("the finished watch"): resolve it.
+    /// The words name one of the parameter's concepts ("the finished watch"): the instance
+    /// the session dealt with (or the only one) of that concept. `None` when there is none.
     pub fn mentioned_concept(
         &self,
         p: &ParameterDef,
@@ -358,18 +374,22 @@ impl Grounder<'_> {
                 let l = words(l).join(" ");
                 !l.is_empty() && text.contains(&format!(" {l} "))
             });
-            if hit {
-                return Some(self.resolve_concept(p, c, said));
+            // A mention that grounds to nothing is no answer; the question is asked instead.
+            if let Some(v) = hit
+                .then(|| self.resolve_concept_in(p, c, said, false).ok())
+                .flatten()
+            {
+                return Some(Ok(v));
             }
         }
         None
     }
 
-    /// Whether the words point back with a pronoun ("paint it red", "bring mir das").
-    pub fn has_pronoun(&self, said: &str) -> bool {
+    /// The pronoun the words point back with ("paint it red", "bring mir das"), if any.
+    pub fn pronoun(&self, said: &str) -> Option<String> {
         let ws = words(said);
-        if ws.iter().any(|w| PRONOUNS_ANYWHERE.contains(&w.as_str())) {
-            return true;
+        if let Some(w) = ws.iter().find(|w| PRONOUNS_ANYWHERE.contains(&w.as_str())) {
+            return Some(w.clone());
         }
         let content: Vec<&String> = ws
             .iter()
@@ -377,7 +397,8 @@ impl Grounder<'_> {
             .collect();
         content
             .last()
-            .is_some_and(|w| PRONOUNS_FINAL.contains(&w.as_str()))
+            .filter(|w| PRONOUNS_FINAL.contains(&w.as_str()))
+            .map(|w| w.to_string())
     }
 
     /// Reads the worker's answer to a question about parameter `p`: the entity of the right
@@ -458,8 +479,8 @@ impl Grounder<'_> {
                 if let Some(id) = self.label_match(p, &text_p) {
                     return to_answer(self.check_instance(p, &id));
                 }
-                if self.has_pronoun(text) {
-                    return to_answer(self.ground_reference(p, REF_IT, text));
+                if let Some(word) = self.pronoun(text) {
+                    return to_answer(self.ground_reference(p, REF_IT, &word));
                 }
                 Answer::Nothing
             }
@@ -489,7 +510,7 @@ impl Grounder<'_> {
                 let n = words(&label).join(" ");
                 if !n.is_empty()
                     && text_p.contains(&format!(" {n} "))
-                    && best.as_ref().map_or(true, |(len, _)| n.len() > *len)
+                    && best.as_ref().is_none_or(|(len, _)| n.len() > *len)
                 {
                     best = Some((n.len(), id.clone()));
                 }

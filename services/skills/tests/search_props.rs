@@ -135,6 +135,19 @@ fn default_search_equals_exhaustive_on_random_factories() {
             fast.best,
             slow.best
         );
+        // Branching on variables' locations instead of on options finds the same optimum.
+        let by_variable = search(
+            &m,
+            &tr,
+            &SearchOptions {
+                branch_on_variable_above: 0,
+                ..Default::default()
+            },
+        );
+        assert!(
+            same(&by_variable, &slow),
+            "seed {seed}, branching on variables"
+        );
         if let Some(c) = &fast.best {
             found += 1;
             // The winner satisfies Definition 9 under its binding with its own robots.

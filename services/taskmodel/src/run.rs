@@ -206,6 +206,9 @@ pub struct Run {
     steps: u64,
     node_status: BTreeMap<String, NodeStatus>,
     robots_announced: BTreeSet<u32>,
+    /// Actions dropped when a handled exception cancelled their branch (see `take_cancelled`).
+    #[serde(default)]
+    cancelled: Vec<RobotAction>,
 }
 
 fn has_calls(g: &Graph) -> Option<String> {
@@ -363,6 +366,7 @@ impl Run {
             steps: 0,
             node_status,
             robots_announced: BTreeSet::new(),
+            cancelled: Vec::new(),
         })
     }
 
@@ -398,6 +402,12 @@ impl Run {
     pub fn variables(&self) -> &BTreeMap<String, Slot> {
         &self.vars
     }
+    /// Robot actions that a handled exception cancelled (their parallel branches were inside
+    /// the failed call); the executor should stop them. Drains the list.
+    pub fn take_cancelled(&mut self) -> Vec<RobotAction> {
+        std::mem::take(&mut self.cancelled)
+    }
+
     /// Robot actions issued and not yet completed.
     pub fn pending(&self) -> Vec<RobotAction> {
         self.pending.values().map(|p| p.action.clone()).collect()
@@ -422,6 +432,11 @@ impl Run {
         self.choices
             .insert(selector.to_string(), branch.to_string());
         Ok(())
+    }
+
+    /// Fixes several selector alternatives at once (the planner's `selector_choices`).
+    pub fn choose_all(&mut self, choices: &BTreeMap<String, String>) -> Result<(), String> {
+        choices.iter().try_for_each(|(s, b)| self.choose(s, b))
     }
 
     fn node(&self, path: &[(String, usize)], id: &str) -> Result<&Node, String> {
@@ -644,6 +659,18 @@ impl Run {
                     .get(&r.skill)
                     .ok_or_else(|| format!("unknown skill `{}`", r.skill))?;
                 let (loc, origin) = self.eval(scope, &r.location, kb)?;
+                if !loc.is_string() {
+                    return Err(format!(
+                        "location `{}` of skill `{}` is {}, not a location id",
+                        r.location,
+                        r.skill,
+                        if loc.is_null() {
+                            "unknown (null)".to_string()
+                        } else {
+                            format!("`{loc}`")
+                        }
+                    ));
+                }
                 let mut inputs = BTreeMap::new();
                 for (k, d) in &skill.inputs {
                     if let Some(d) = &d.default {
@@ -807,6 +834,13 @@ impl Run {
         for t in &cancelled {
             self.threads[*t].state = ThreadState::Finished;
         }
+        let dropped: Vec<RobotAction> = self
+            .pending
+            .values()
+            .filter(|p| cancelled.contains(&p.thread))
+            .map(|p| p.action.clone())
+            .collect();
+        self.cancelled.extend(dropped);
         self.pending.retain(|_, p| !cancelled.contains(&p.thread));
         let pending = &self.pending;
         self.unreported.retain(|i| pending.contains_key(i));
@@ -986,16 +1020,14 @@ impl Run {
         self.unreported.retain(|i| *i != action_id);
         let ti = p.thread;
         self.threads[ti].state = ThreadState::Ready;
-        let success = c.outcome == "success";
+        // a non-success outcome marks the robot node failed (its error transition is taken)
+        let status = if c.outcome == "success" {
+            NodeStatus::Finished
+        } else {
+            NodeStatus::Failed
+        };
+        self.node_status.insert(node.id.clone(), status);
         self.goto(ti, &target)?;
-        self.node_status.insert(
-            node.id.clone(),
-            if success {
-                NodeStatus::Finished
-            } else {
-                NodeStatus::Failed
-            },
-        );
         Ok(effects)
     }
 }

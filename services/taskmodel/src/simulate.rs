@@ -74,6 +74,24 @@ impl Trace {
             .collect()
     }
 
+    /// Algorithm 1 per segment: the segment's actions aggregated into one robot requirement
+    /// (capability → the locations it is needed at), in the vocabulary of `SkillSet`.
+    pub fn robot_requirements(&self) -> Vec<(SegmentInfo, skillmesh_proto::SkillSet)> {
+        self.requirements()
+            .into_iter()
+            .map(|(seg, acts)| {
+                let mut rr = skillmesh_proto::SkillSet::new();
+                for a in acts {
+                    rr.add(
+                        a.skill.clone(),
+                        a.location.value.as_str().map(str::to_string),
+                    );
+                }
+                (seg, rr)
+            })
+            .collect()
+    }
+
     /// A one-line explanation: choices, bindings, and segment structure.
     pub fn label(&self) -> String {
         let choices: Vec<String> = self
@@ -247,6 +265,27 @@ pub fn simulate_all(
 pub fn explain(traces: &[Trace]) -> String {
     let ok = traces.iter().filter(|t| t.end == TraceEnd::Done).count();
     let mut s = format!("{} execution path(s), {} complete:\n", traces.len(), ok);
+    let mut bindings: Vec<&BTreeMap<String, Value>> = traces.iter().map(|t| &t.bindings).collect();
+    bindings.dedup();
+    if bindings.iter().any(|b| !b.is_empty()) {
+        s.push_str(&format!("  {} free-variable binding(s)\n", bindings.len()));
+    }
+    let mut selectors: BTreeMap<&str, Vec<&str>> = BTreeMap::new();
+    for t in traces {
+        for (k, v) in &t.choices {
+            let alts = selectors.entry(k).or_default();
+            if !alts.contains(&v.as_str()) {
+                alts.push(v);
+            }
+        }
+    }
+    for (k, alts) in &selectors {
+        s.push_str(&format!(
+            "  selector {k}: {} alternative(s) ({})\n",
+            alts.len(),
+            alts.join(", ")
+        ));
+    }
     for (i, t) in traces.iter().enumerate() {
         let end = match &t.end {
             TraceEnd::Done => String::new(),

@@ -451,3 +451,94 @@ fn unfolding_prefixes_ids_and_keeps_no_calls() {
     assert_eq!(task.find("first").unwrap().kind.type_name(), "enter");
     assert_eq!(task.find("first/go").unwrap().scope, "first/");
 }
+
+#[test]
+fn handled_exception_in_a_parallel_branch_cancels_the_sibling() {
+    let kb = kb();
+    let mut run = start(
+        "guarded",
+        &[("a", json!("ball")), ("b", json!("cube"))],
+        &[],
+    );
+    let Step::Robot { actions } = run.step(&kb) else {
+        panic!()
+    };
+    assert_eq!(actions.len(), 2);
+    let (first, second) = (&actions[0], &actions[1]);
+    assert_eq!(first.node_id, "try/pa");
+    run.complete(first.action_id, Completion::outcome("error"))
+        .unwrap();
+    let Step::Say { text, .. } = run.step(&kb) else {
+        panic!("handler speaks")
+    };
+    assert_eq!(text, "sorry: ball could not be painted");
+    let cancelled = run.take_cancelled();
+    assert_eq!(cancelled.len(), 1);
+    assert_eq!(cancelled[0].action_id, second.action_id);
+    assert!(run.pending().is_empty());
+    assert_eq!(run.step(&kb), Step::Done);
+    // the cancelled action can no longer complete
+    assert!(run
+        .complete(second.action_id, Completion::outcome("success"))
+        .is_err());
+    // without failure: both paint, then "all painted"
+    let mut run = start(
+        "guarded",
+        &[("a", json!("ball")), ("b", json!("cube"))],
+        &[],
+    );
+    let Step::Robot { actions } = run.step(&kb) else {
+        panic!()
+    };
+    for a in &actions {
+        run.complete(a.action_id, Completion::outcome("success"))
+            .unwrap();
+    }
+    assert_eq!(
+        run.step(&kb),
+        Step::Say {
+            node_id: "fine".into(),
+            text: "all painted".into()
+        }
+    );
+}
+
+#[test]
+fn unhandled_exception_in_a_branch_reports_pending_actions() {
+    let kb = kb();
+    let mut run = start("pair", &[("a", json!("ball")), ("b", json!("cube"))], &[]);
+    let Step::Robot { actions } = run.step(&kb) else {
+        panic!()
+    };
+    run.complete(actions[1].action_id, Completion::outcome("error"))
+        .unwrap();
+    match run.step(&kb) {
+        Step::Exception(c) => {
+            assert_eq!(c.node_id, "pb_err");
+            assert_eq!(c.message, "cube could not be painted");
+            assert_eq!(c.pending.len(), 1);
+            assert_eq!(c.pending[0].action_id, actions[0].action_id);
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn an_unknown_location_stops_the_run_with_the_node_named() {
+    // the cube has no location in this KB: fetching it cannot say where to go
+    let kb = kb().instance("cube", &[], json!({}));
+    let mut run = start(
+        "fetch",
+        &[("object", json!("cube")), ("to", json!("bench"))],
+        &[],
+    );
+    match run.step(&kb) {
+        Step::Error { message } => {
+            assert!(
+                message.starts_with("node go: location `tmp` of skill `move` is unknown (null)"),
+                "{message}"
+            )
+        }
+        other => panic!("{other:?}"),
+    }
+}

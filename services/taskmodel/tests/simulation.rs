@@ -425,6 +425,13 @@ fn move_object_yields_the_five_variants_of_section_7_4() {
         })
         .collect();
     got.sort();
+    // the library's own aggregation agrees
+    for t in &traces {
+        for ((_, acts), (_, rr)) in t.requirements().iter().zip(t.robot_requirements()) {
+            let mine = robot_requirement(acts);
+            assert_eq!(rr.0, mine);
+        }
+    }
     let s = |x: &[&str]| x.iter().map(|y| y.to_string()).collect::<Vec<_>>();
     let mut want = vec![
         s(&["grab{storage,yumi_cell} move{storage,yumi_cell} store{storage}"]),

@@ -27,7 +27,7 @@ fn fixture_library(extra: Option<(&str, &str)>) -> TaskLibrary {
     let mut files = Vec::new();
     for e in std::fs::read_dir(&dir).unwrap() {
         let p = e.unwrap().path();
-        if p.file_name().unwrap() != "skills.yaml" {
+        if p.is_file() && p.file_name().unwrap() != "skills.yaml" {
             files.push((
                 p.file_name().unwrap().to_string_lossy().to_string(),
                 std::fs::read_to_string(&p).unwrap(),
@@ -57,13 +57,13 @@ fn fixture_library_is_valid() {
             .collect::<Vec<_>>()
             .join("\n")
     );
-    assert_eq!(lib.tasks.len(), 7);
+    assert_eq!(lib.tasks.len(), 9);
 }
 
 #[test]
 fn load_dir_equals_from_sources_and_ignores_subfolders() {
     let lib = TaskLibrary::load_dir(&fixtures().join("lib")).unwrap();
-    assert_eq!(lib.tasks.len(), 7);
+    assert_eq!(lib.tasks.len(), 9);
     assert!(lib.load_problems.is_empty());
     let missing = TaskLibrary::load_dir(&fixtures().join("no_such_dir"));
     assert!(missing

@@ -1,0 +1,469 @@
+//! The default search: depth-first branch and bound (see the module documentation of
+//! `search`).
+
+use super::memo::{candidate, Memo, Oracle};
+use super::{Candidate, Matcher, SearchOptions, SearchOutcome};
+use crate::index::{prepare, Prepared};
+use crate::requirement::TaskRequirement;
+use crate::term::Binding;
+use std::collections::HashMap;
+use std::rc::Rc;
+
+/// One way to serve a requirement: a robot and values for the requirement's variables.
+#[derive(Clone, Debug)]
+struct Opt {
+    /// static value × estimate: the part of the cost this choice adds for sure.
+    cost: f64,
+    /// `cost` + the robot's fixed charge (value × queued work) split over every robot
+    /// requirement it could serve: the admissible per-requirement share of that charge.
+    share: f64,
+    est: f64,
+    robot: u32,
+    values: Rc<[u32]>,
+}
+
+/// Options sorted by `share`.
+struct OptList {
+    opts: Vec<Opt>,
+    min_cost: f64,
+    min_share: f64,
+}
+
+/// Two admissible bounds are kept side by side; a branch is cut when either reaches the
+/// best cost. `g` is the exact cost so far with static values (estimates plus the fixed
+/// charge of every robot used); the bound adds each open requirement's cheapest `cost`.
+/// `g_share` counts every robot's fixed charge as `share`s instead: a robot that serves
+/// m <= k requirements pays m/k of its charge there, never more than the real charge, so
+/// `g_share` + each open requirement's cheapest `share` is a lower bound too, and unlike
+/// the first it sees the queued work of robots not chosen yet.
+struct Dfs<'m> {
+    p: &'m Prepared,
+    o: Oracle<'m>,
+    bind: Vec<Option<u32>>,
+    assign: Vec<Option<(u32, f64)>>,
+    uses: HashMap<u32, u32>,
+    g: f64,
+    g_share: f64,
+    best: f64,
+    best_candidate: Option<Candidate>,
+    lists: HashMap<(usize, Vec<Option<u32>>), Rc<OptList>>,
+    counts: HashMap<(usize, Vec<Option<u32>>), usize>,
+    /// Per fleet robot: fixed charge / number of requirements it could serve.
+    share: Vec<f64>,
+    /// Per requirement, before its variables are bound: the estimator's lower bounds.
+    cheap_cost: Vec<f64>,
+    cheap_share: Vec<f64>,
+    branch_on_variable_above: usize,
+}
+
+impl<'m> Dfs<'m> {
+    fn key(&self, j: usize) -> Vec<Option<u32>> {
+        self.p.rrs[j].vars.iter().map(|&v| self.bind[v]).collect()
+    }
+
+    fn has_list(&self, j: usize) -> bool {
+        self.lists.contains_key(&(j, self.key(j)))
+    }
+
+    fn fully_bound(&self, j: usize) -> bool {
+        self.p.rrs[j].vars.iter().all(|&v| self.bind[v].is_some())
+    }
+
+    fn count(&mut self, j: usize) -> usize {
+        let key = self.key(j);
+        if let Some(&c) = self.counts.get(&(j, key.clone())) {
+            return c;
+        }
+        let c = self.p.rrs[j]
+            .feasible
+            .iter()
+            .map(|f| {
+                let mut n = 1usize;
+                for (k, b) in key.iter().enumerate() {
+                    match b {
+                        Some(l) if !f.allowed[k].contains(*l) => return 0,
+                        Some(_) => {}
+                        None => n = n.saturating_mul(f.allowed[k].count()),
+                    }
+                }
+                n
+            })
+            .fold(0usize, |a, b| a.saturating_add(b));
+        self.counts.insert((j, key), c);
+        c
+    }
+
+    fn list(&mut self, j: usize) -> Rc<OptList> {
+        let key = self.key(j);
+        if let Some(l) = self.lists.get(&(j, key.clone())) {
+            return l.clone();
+        }
+        let mut opts = Vec::new();
+        let p = self.p;
+        if key.iter().all(Option::is_some) {
+            // Fast path, the common case: every variable bound, one value tuple for all.
+            let values: Rc<[u32]> = key.iter().map(|b| b.expect("bound")).collect();
+            for f in &p.rrs[j].feasible {
+                if values
+                    .iter()
+                    .enumerate()
+                    .any(|(k, &l)| !f.allowed[k].contains(l))
+                {
+                    continue;
+                }
+                if let Ok(est) = self.o.estimate(f.robot, j as u32, &values) {
+                    let cost = self.o.m.fleet.values[f.robot as usize].static_total() * est;
+                    let share = cost + self.share[f.robot as usize];
+                    opts.push(Opt {
+                        cost,
+                        share,
+                        est,
+                        robot: f.robot,
+                        values: values.clone(),
+                    });
+                }
+            }
+        }
+        for f in p.rrs[j]
+            .feasible
+            .iter()
+            .filter(|_| key.iter().any(Option::is_none))
+        {
+            if key
+                .iter()
+                .enumerate()
+                .any(|(k, b)| b.is_some_and(|l| !f.allowed[k].contains(l)))
+            {
+                continue;
+            }
+            let choices: Vec<Vec<u32>> = key
+                .iter()
+                .enumerate()
+                .map(|(k, b)| match b {
+                    Some(l) => vec![*l],
+                    None => f.allowed[k].iter().collect(),
+                })
+                .collect();
+            let value = self.o.m.fleet.values[f.robot as usize].static_total();
+            let mut values = vec![0u32; choices.len()];
+            let mut idx = vec![0usize; choices.len()];
+            loop {
+                for (k, c) in choices.iter().enumerate() {
+                    values[k] = c[idx[k]];
+                }
+                if let Ok(est) = self.o.estimate(f.robot, j as u32, &values) {
+                    let cost = value * est;
+                    opts.push(Opt {
+                        cost,
+                        share: cost + self.share[f.robot as usize],
+                        est,
+                        robot: f.robot,
+                        values: Rc::from(values.as_slice()),
+                    });
+                }
+                // odometer
+                let mut k = 0;
+                loop {
+                    if k == choices.len() {
+                        break;
+                    }
+                    idx[k] += 1;
+                    if idx[k] < choices[k].len() {
+                        break;
+                    }
+                    idx[k] = 0;
+                    k += 1;
+                }
+                if k == choices.len() {
+                    break;
+                }
+            }
+        }
+        opts.sort_by(|a, b| {
+            a.share
+                .total_cmp(&b.share)
+                .then(a.robot.cmp(&b.robot))
+                .then(a.values.cmp(&b.values))
+        });
+        let min_cost = opts.iter().map(|o| o.cost).fold(f64::INFINITY, f64::min);
+        let min_share = opts.first().map_or(f64::INFINITY, |o| o.share);
+        let l = Rc::new(OptList {
+            opts,
+            min_cost,
+            min_share,
+        });
+        self.lists.insert((j, key), l.clone());
+        l
+    }
+
+    fn run(&mut self) {
+        self.o.stats.nodes += 1;
+        let open: Vec<usize> = (0..self.assign.len())
+            .filter(|&j| self.assign[j].is_none())
+            .collect();
+        if open.is_empty() {
+            self.leaf();
+            return;
+        }
+        // Bound first, cheapest information first (memoised lists, then concrete
+        // requirements with few robots, then the estimator's bounds for requirements whose
+        // variables are open), so that most nodes are cut before any new question is asked.
+        let cut = |d: &Self, c: f64, s: f64| d.g + c >= d.best || d.g_share + s >= d.best;
+        let mut order: Vec<(bool, bool, usize, usize)> = open
+            .iter()
+            .map(|&j| {
+                (
+                    !self.has_list(j),
+                    !self.fully_bound(j),
+                    self.p.rrs[j].feasible.len(),
+                    j,
+                )
+            })
+            .collect();
+        order.sort_unstable();
+        let mut bounds = vec![(0.0, 0.0); self.assign.len()];
+        let (mut lb_cost, mut lb_share) = (0.0, 0.0);
+        for &(no_list, open_vars, _, j) in &order {
+            let (c, s) = if !no_list || !open_vars {
+                let l = self.list(j);
+                (l.min_cost, l.min_share)
+            } else {
+                (self.cheap_cost[j], self.cheap_share[j])
+            };
+            bounds[j] = (c, s);
+            lb_cost += c;
+            lb_share += s;
+            if cut(self, lb_cost, lb_share) {
+                self.o.stats.pruned += 1;
+                return;
+            }
+        }
+        // Bind variables first: until a variable is bound the requirements using it only
+        // have the estimator's loose lower bound. Among those (or else among all), branch
+        // on the requirement with the fewest options.
+        let mut star = open[0];
+        let mut star_rank = (true, usize::MAX);
+        for &j in &open {
+            let bound = self.fully_bound(j);
+            let c = if bound {
+                self.list(j).opts.len()
+            } else {
+                self.count(j)
+            };
+            if c == 0 {
+                self.o.stats.pruned += 1;
+                return;
+            }
+            if (bound, c) < star_rank {
+                star = j;
+                star_rank = (bound, c);
+            }
+        }
+        if !star_rank.0 && star_rank.1 > self.branch_on_variable_above {
+            self.branch_on_variable(star);
+            return;
+        }
+        let star_list = self.list(star);
+        let (mut rest_cost, mut rest_share) = (0.0, 0.0);
+        for &j in open.iter().filter(|&&j| j != star) {
+            rest_cost += bounds[j].0;
+            rest_share += bounds[j].1;
+        }
+        if cut(
+            self,
+            star_list.min_cost + rest_cost,
+            star_list.min_share + rest_share,
+        ) {
+            self.o.stats.pruned += 1;
+            return;
+        }
+        for opt in &star_list.opts {
+            if self.g_share + opt.share + rest_share >= self.best {
+                self.o.stats.pruned += 1;
+                break;
+            }
+            let r = opt.robot as usize;
+            let new_robot = self.uses.get(&opt.robot).copied().unwrap_or(0) == 0;
+            let fixed = if new_robot {
+                self.o.m.fleet.values[r].static_total() * self.o.m.fleet.robots[r].queued_work_s
+            } else {
+                0.0
+            };
+            if self.g + opt.cost + fixed + rest_cost >= self.best {
+                self.o.stats.pruned += 1;
+                continue;
+            }
+            if self.o.known_failed(opt.robot, star as u32, &opt.values) {
+                continue;
+            }
+            let mut newly: Vec<usize> = Vec::new();
+            for (k, &v) in self.p.rrs[star].vars.iter().enumerate() {
+                if self.bind[v].is_none() {
+                    self.bind[v] = Some(opt.values[k]);
+                    newly.push(v);
+                }
+            }
+            *self.uses.entry(opt.robot).or_insert(0) += 1;
+            self.assign[star] = Some((opt.robot, opt.est));
+            let (g, g_share) = (self.g, self.g_share);
+            self.g += opt.cost + fixed;
+            self.g_share += opt.share;
+            self.run();
+            self.g = g;
+            self.g_share = g_share;
+            self.assign[star] = None;
+            *self.uses.get_mut(&opt.robot).expect("used") -= 1;
+            for v in newly {
+                self.bind[v] = None;
+            }
+        }
+    }
+
+    /// Binds the open variable of requirement `j` with the fewest candidate locations to
+    /// each of them in turn (every solution binds it to one of them).
+    fn branch_on_variable(&mut self, j: usize) {
+        let p = self.p;
+        let prr = &p.rrs[j];
+        let mut best: Option<(usize, Vec<u32>)> = None;
+        for (k, &v) in prr.vars.iter().enumerate() {
+            if self.bind[v].is_some() {
+                continue;
+            }
+            let mut values: Vec<u32> = prr
+                .feasible
+                .iter()
+                .flat_map(|f| f.allowed[k].iter())
+                .collect();
+            values.sort_unstable();
+            values.dedup();
+            if best.as_ref().is_none_or(|(_, b)| values.len() < b.len()) {
+                best = Some((v, values));
+            }
+        }
+        let Some((v, values)) = best else { return };
+        for l in values {
+            self.bind[v] = Some(l);
+            self.run();
+        }
+        self.bind[v] = None;
+    }
+
+    fn leaf(&mut self) {
+        self.o.stats.combinations += 1;
+        self.o.stats.satisfying += 1;
+        let assign: Vec<u32> = self.assign.iter().map(|a| a.expect("complete").0).collect();
+        let est: Vec<f64> = self.assign.iter().map(|a| a.expect("complete").1).collect();
+        let binding: Binding = self
+            .p
+            .vars
+            .iter()
+            .zip(&self.bind)
+            .map(|(v, l)| {
+                (
+                    v.clone(),
+                    self.o.m.fleet.locs[l.expect("bound") as usize].clone(),
+                )
+            })
+            .collect();
+        let cost = self.o.price(&assign, &est, &binding);
+        if cost.total >= self.best {
+            return;
+        }
+        for (j, &r) in assign.iter().enumerate() {
+            let values: Vec<u32> = self.p.rrs[j]
+                .vars
+                .iter()
+                .map(|&v| self.bind[v].expect("bound"))
+                .collect();
+            if self.o.check(r, j as u32, &values).is_err() {
+                return;
+            }
+        }
+        self.best = cost.total;
+        self.best_candidate = Some(candidate(self.o.m.fleet, &assign, binding, cost));
+    }
+}
+
+/// The default search: branch and bound, same optimum as [`exhaustive`](super::exhaustive).
+pub fn search(m: &Matcher<'_>, tr: &TaskRequirement, opts: &SearchOptions) -> SearchOutcome {
+    search_memo(m, tr, opts, Memo::default()).0
+}
+
+pub(super) fn search_memo(
+    m: &Matcher<'_>,
+    tr: &TaskRequirement,
+    opts: &SearchOptions,
+    memo: Memo,
+) -> (SearchOutcome, Memo) {
+    let p = prepare(m.fleet, tr, m.domains);
+    let o = Oracle::new(m, tr, &p.vars, opts.max_rejections, memo);
+    let rrs = &p.rrs;
+    if !p.unsatisfiable.is_empty() {
+        let out = SearchOutcome {
+            best: None,
+            stats: o.stats,
+            rejected: vec![],
+            unsatisfiable: p.unsatisfiable.clone(),
+            removed: p.removed.clone(),
+            stopped_at_cap: false,
+        };
+        return (out, o.memo);
+    }
+    // How many requirements each robot could serve: its fixed charge is split over them.
+    let fleet = m.fleet;
+    let mut serves = vec![0u32; fleet.robots.len()];
+    for prr in rrs {
+        for f in &prr.feasible {
+            serves[f.robot as usize] += 1;
+        }
+    }
+    let share: Vec<f64> = (0..fleet.robots.len())
+        .map(|r| match serves[r] {
+            0 => 0.0,
+            k => fleet.values[r].static_total() * fleet.robots[r].queued_work_s / k as f64,
+        })
+        .collect();
+    let (mut cheap_cost, mut cheap_share) = (Vec::new(), Vec::new());
+    for (j, prr) in rrs.iter().enumerate() {
+        let (mut c, mut s) = (f64::INFINITY, f64::INFINITY);
+        for f in &prr.feasible {
+            let r = f.robot as usize;
+            let lb = m
+                .estimator
+                .lower_bound(&fleet.robots[r], j, &tr.requirements()[j]);
+            let lb = if lb.is_finite() && lb > 0.0 { lb } else { 0.0 };
+            let cost = fleet.values[r].static_total() * lb;
+            c = c.min(cost);
+            s = s.min(cost + share[r]);
+        }
+        cheap_cost.push(c);
+        cheap_share.push(s);
+    }
+    let mut dfs = Dfs {
+        p: &p,
+        o,
+        bind: vec![None; p.vars.len()],
+        assign: vec![None; rrs.len()],
+        uses: HashMap::new(),
+        g: 0.0,
+        g_share: 0.0,
+        best: opts.upper_bound,
+        best_candidate: None,
+        lists: HashMap::new(),
+        counts: HashMap::new(),
+        share,
+        cheap_cost,
+        cheap_share,
+        branch_on_variable_above: opts.branch_on_variable_above,
+    };
+    dfs.run();
+    let out = SearchOutcome {
+        best: dfs.best_candidate,
+        stats: dfs.o.stats,
+        rejected: dfs.o.rejected,
+        unsatisfiable: vec![],
+        removed: p.removed.clone(),
+        stopped_at_cap: false,
+    };
+    (out, dfs.o.memo)
+}

@@ -1,0 +1,275 @@
+//! Memoised questions to the estimator and the checks, and the exact price of a candidate.
+
+use super::{Candidate, Matcher, Rejection, SearchStats};
+use crate::cost::{CostBreakdown, RobotCost};
+use crate::index::Fleet;
+use crate::oracle::Query;
+use crate::requirement::{RobotRequirement, TaskRequirement};
+use crate::term::Binding;
+use std::collections::HashMap;
+
+/// (robot, requirement content id, packed values of the requirement's variables).
+type Key = (u32, u32, u64);
+
+/// Memoised answers of the estimator and the checks, keyed by (robot, requirement content,
+/// values of the requirement's variables). Shared by all alternatives of one call: the
+/// alternatives of a task repeat the same segments, and every answer may be a bus round
+/// trip. So a question is asked once per call for equal requirement content, with the
+/// `index` of the first requirement that had it.
+#[derive(Default)]
+pub(super) struct Memo {
+    pub(super) contents: HashMap<RobotRequirement, u32>,
+    estimates: HashMap<Key, Result<f64, String>>,
+    checks: HashMap<Key, Result<(), String>>,
+    /// Value tuples too long to pack into a u64 get an id here.
+    long_values: HashMap<Vec<u32>, u64>,
+}
+
+impl Memo {
+    /// Packs location indices (all < `n`) into one number: mixed radix when it fits, an
+    /// interned id (top bit set) otherwise. Injective either way.
+    fn pack(&mut self, values: &[u32], n: usize) -> u64 {
+        let radix = n as u64 + 1;
+        let mut packed: u64 = 1;
+        for &v in values {
+            match packed
+                .checked_mul(radix)
+                .and_then(|p| p.checked_add(v as u64))
+            {
+                Some(p) if p < 1 << 63 => packed = p,
+                _ => {
+                    let next = self.long_values.len() as u64 | 1 << 63;
+                    return *self.long_values.entry(values.to_vec()).or_insert(next);
+                }
+            }
+        }
+        packed
+    }
+}
+
+pub(super) struct Oracle<'m> {
+    pub(super) m: &'m Matcher<'m>,
+    pub(super) tr: &'m TaskRequirement,
+    pub(super) vars: &'m [String],
+    pub(super) rr_vars: Vec<Vec<usize>>,
+    /// Content id per requirement index.
+    pub(super) content: Vec<u32>,
+    pub(super) memo: Memo,
+    pub(super) stats: SearchStats,
+    pub(super) rejected: Vec<Rejection>,
+    pub(super) max_rejections: usize,
+}
+
+impl<'m> Oracle<'m> {
+    pub(super) fn new(
+        m: &'m Matcher<'m>,
+        tr: &'m TaskRequirement,
+        vars: &'m [String],
+        max_rejections: usize,
+        mut memo: Memo,
+    ) -> Self {
+        let content = tr
+            .requirements()
+            .iter()
+            .map(|rr| {
+                let next = memo.contents.len() as u32;
+                *memo.contents.entry(rr.clone()).or_insert(next)
+            })
+            .collect();
+        let rr_vars = tr
+            .requirements()
+            .iter()
+            .map(|rr| {
+                rr.variables()
+                    .iter()
+                    .map(|v| vars.binary_search_by(|x| x.as_str().cmp(v)).expect("var"))
+                    .collect()
+            })
+            .collect();
+        Oracle {
+            m,
+            tr,
+            vars,
+            rr_vars,
+            content,
+            memo,
+            stats: SearchStats::default(),
+            rejected: Vec::new(),
+            max_rejections,
+        }
+    }
+
+    pub(super) fn with_query<T>(
+        &self,
+        robot: u32,
+        rr: u32,
+        values: &[u32],
+        f: impl FnOnce(&Query<'_>) -> T,
+    ) -> T {
+        let locs = &self.m.fleet.locs;
+        let bound: Vec<(&str, &str)> = self.rr_vars[rr as usize]
+            .iter()
+            .zip(values)
+            .map(|(&v, &l)| (self.vars[v].as_str(), locs[l as usize].as_str()))
+            .collect();
+        let q = Query {
+            robot: &self.m.fleet.robots[robot as usize],
+            index: rr as usize,
+            requirement: &self.tr.requirements()[rr as usize],
+            bound: &bound,
+        };
+        f(&q)
+    }
+
+    pub(super) fn reject(&mut self, robot: u32, rr: u32, values: &[u32], reason: String) {
+        self.stats.rejections += 1;
+        if self.rejected.len() < self.max_rejections {
+            let binding = self.with_query(robot, rr, values, |q| q.binding());
+            self.rejected.push(Rejection {
+                robot: self.m.fleet.robots[robot as usize].id.clone(),
+                requirement: rr as usize,
+                binding,
+                reason,
+            });
+        }
+    }
+
+    pub(super) fn key(&mut self, robot: u32, rr: u32, values: &[u32]) -> Key {
+        let packed = self.memo.pack(values, self.m.fleet.locs.len());
+        (robot, self.content[rr as usize], packed)
+    }
+
+    pub(super) fn estimate(&mut self, robot: u32, rr: u32, values: &[u32]) -> Result<f64, String> {
+        let key = self.key(robot, rr, values);
+        if let Some(r) = self.memo.estimates.get(&key) {
+            return r.clone();
+        }
+        self.stats.estimates += 1;
+        let s = self.with_query(robot, rr, values, |q| self.m.estimator.estimate(q));
+        let r = if s.is_finite() && s >= 0.0 {
+            Ok(s)
+        } else {
+            let reason = format!("runtime estimate {s} is not a finite number >= 0");
+            self.reject(robot, rr, values, reason.clone());
+            Err(reason)
+        };
+        self.memo.estimates.insert(key, r.clone());
+        r
+    }
+
+    pub(super) fn known_failed(&self, robot: u32, rr: u32, values: &[u32]) -> bool {
+        let radix = self.m.fleet.locs.len() as u64 + 1;
+        let mut packed: u64 = 1;
+        for &v in values {
+            match packed
+                .checked_mul(radix)
+                .and_then(|p| p.checked_add(v as u64))
+            {
+                Some(p) if p < 1 << 63 => packed = p,
+                _ => {
+                    return match self.memo.long_values.get(values) {
+                        Some(&id) => matches!(
+                            self.memo
+                                .checks
+                                .get(&(robot, self.content[rr as usize], id)),
+                            Some(Err(_))
+                        ),
+                        None => false,
+                    };
+                }
+            }
+        }
+        matches!(
+            self.memo
+                .checks
+                .get(&(robot, self.content[rr as usize], packed)),
+            Some(Err(_))
+        )
+    }
+
+    pub(super) fn check(&mut self, robot: u32, rr: u32, values: &[u32]) -> Result<(), String> {
+        let key = self.key(robot, rr, values);
+        if let Some(r) = self.memo.checks.get(&key) {
+            return r.clone();
+        }
+        self.stats.checks += 1;
+        let r = self.with_query(robot, rr, values, |q| self.m.check.check(q));
+        if let Err(reason) = &r {
+            self.reject(robot, rr, values, reason.clone());
+        }
+        self.memo.checks.insert(key, r.clone());
+        r
+    }
+
+    /// Prices a complete candidate; `est[j]` is the estimate for requirement `j`.
+    pub(super) fn price(&self, assign: &[u32], est: &[f64], binding: &Binding) -> CostBreakdown {
+        price(self.m.fleet, self.tr, assign, est, binding)
+    }
+}
+
+/// The exact cost of a candidate (shared by both searches so equal candidates cost equal).
+pub(crate) fn price(
+    fleet: &Fleet<'_>,
+    tr: &TaskRequirement,
+    assign: &[u32],
+    est: &[f64],
+    binding: &Binding,
+) -> CostBreakdown {
+    let mut order: Vec<u32> = Vec::new();
+    for &r in assign {
+        if !order.contains(&r) {
+            order.push(r);
+        }
+    }
+    let mut robots = Vec::with_capacity(order.len());
+    let mut total = 0.0;
+    for r in order {
+        let robot = &fleet.robots[r as usize];
+        let requirements: Vec<usize> = (0..assign.len()).filter(|&j| assign[j] == r).collect();
+        let estimated_s: f64 = requirements.iter().map(|&j| est[j]).sum();
+        let at_a_used_location = requirements.iter().any(|&j| {
+            tr.requirements()[j]
+                .entries()
+                .flat_map(|(_, ls)| ls.iter())
+                .any(|t| t.resolve(binding) == Some(robot.location.as_str()))
+        });
+        let location = if at_a_used_location {
+            0.0
+        } else {
+            fleet.location_weight
+        };
+        let value = fleet.values[r as usize].with_location(location);
+        let runtime_s = estimated_s + robot.queued_work_s;
+        let cost = runtime_s * value.total;
+        total += cost;
+        robots.push(RobotCost {
+            robot: robot.id.clone(),
+            requirements,
+            value,
+            estimated_s,
+            queued_s: robot.queued_work_s,
+            runtime_s,
+            cost,
+        });
+    }
+    CostBreakdown { robots, total }
+}
+
+pub(super) fn candidate(
+    fleet: &Fleet<'_>,
+    assign: &[u32],
+    binding: Binding,
+    cost: CostBreakdown,
+) -> Candidate {
+    let assignment: Vec<String> = assign
+        .iter()
+        .map(|&r| fleet.robots[r as usize].id.clone())
+        .collect();
+    let collection = assignment.iter().cloned().collect();
+    Candidate {
+        assignment,
+        binding,
+        collection,
+        cost,
+    }
+}
