@@ -3,6 +3,7 @@
 //! Keeping one binary keeps builds and deployment cheap on small machines.
 
 mod args;
+mod chat_cmd;
 mod exec_cmd;
 mod kb_cmd;
 mod nlu_cmd;
@@ -48,6 +49,8 @@ enum Command {
     /// Parse utterances, export training data, evaluate the NLU.
     #[command(subcommand)]
     Nlu(nlu_cmd::NluCommand),
+    /// The worker's console: talk to the dialogue manager.
+    Chat(chat_cmd::ChatArgs),
     /// A Zenoh router for one factory host (zenohd without plugins).
     Router(router_cmd::RouterArgs),
 }
@@ -70,6 +73,7 @@ fn main() -> std::process::ExitCode {
             Command::Job(a) => exec_cmd::job(a).await,
             Command::Robots(a) => exec_cmd::robots(a).await,
             Command::Router(a) => router_cmd::run(a).await,
+            Command::Chat(a) => chat_cmd::run(a).await,
             Command::Nlu(c) => nlu_cmd::run(c).await,
         }
     });

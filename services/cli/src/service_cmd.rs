@@ -39,6 +39,16 @@ enum Service {
         #[command(flatten)]
         bus: ServiceBusArgs,
     },
+    /// The dialogue manager.
+    Dialogue {
+        #[arg(long, default_value = "tasks/mrk40")]
+        tasks: PathBuf,
+        /// Where a worker is when the console does not say.
+        #[arg(long, default_value = "workbench")]
+        worker_location: String,
+        #[command(flatten)]
+        bus: ServiceBusArgs,
+    },
     /// The task generator and assigner.
     Planner {
         #[arg(long, default_value = "tasks/mrk40")]
@@ -101,6 +111,20 @@ pub async fn run(args: ServiceArgs) -> anyhow::Result<ExitCode> {
                 shutdown_signal(),
             )
             .await;
+            bus.close().await;
+            result?;
+        }
+        Service::Dialogue {
+            tasks,
+            worker_location,
+            bus,
+        } => {
+            let bus = Bus::open(&bus.config()).await?;
+            let cfg = skillmesh_dialogue_service::DialogueConfig {
+                tasks_dir: tasks,
+                default_worker_location: worker_location,
+            };
+            let result = skillmesh_dialogue_service::run(cfg, bus.clone(), shutdown_signal()).await;
             bus.close().await;
             result?;
         }

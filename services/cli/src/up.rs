@@ -101,6 +101,7 @@ fn plan_services(
             ],
         ),
         s("nlu", &["service", "nlu", "--tasks", &tasks]),
+        s("dialogue", &["service", "dialogue", "--tasks", &tasks]),
         s("planner", &["service", "planner", "--tasks", &tasks]),
         s(
             "executor",

@@ -102,9 +102,64 @@ pub fn refusal_text(refusal: &Refusal, lang: Lang) -> String {
     if let Some(m) = phrases::refusal_by_cause(lang, &refusal.cause, refusal.parameter.as_deref()) {
         return m;
     }
-    if refusal.message.trim().is_empty() {
+    // No sentence of our own: say so in the session language, the planner's words as detail.
+    let detail = refusal.message.trim();
+    if detail.is_empty() {
         phrases::refusal_generic(lang)
     } else {
-        refusal.message.clone()
+        format!(
+            "{} ({detail})",
+            phrases::refusal_generic(lang).trim_end_matches('.')
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use skillmesh_proto::planner::Stage;
+
+    fn refusal(cause: &str, message: &str, de: Option<&str>) -> Refusal {
+        Refusal {
+            stage: Stage::Match,
+            cause: cause.into(),
+            message: message.into(),
+            messages: de
+                .map(|d| [("de".to_string(), d.to_string())].into())
+                .unwrap_or_default(),
+            parameter: Some("object".into()),
+            data: Default::default(),
+        }
+    }
+
+    #[test]
+    fn refusals_are_said_in_the_session_language() {
+        let r = refusal(
+            "no_robot",
+            "No robot can do this.",
+            Some("Kein Roboter kann das."),
+        );
+        assert_eq!(refusal_text(&r, Lang::En), "No robot can do this.");
+        assert_eq!(refusal_text(&r, Lang::De), "Kein Roboter kann das.");
+        let r = refusal("no_robot", "No robot can do this.", None);
+        assert_eq!(
+            refusal_text(&r, Lang::De),
+            "Das kann gerade kein Roboter ausführen."
+        );
+        let r = refusal("bad_arguments", "object: not a housing", None);
+        assert_eq!(
+            refusal_text(&r, Lang::De),
+            "Dieser Wert passt nicht zur Aufgabe (object)."
+        );
+        let r = refusal("internal", "chosen binding has no trace", None);
+        assert_eq!(
+            refusal_text(&r, Lang::De),
+            "Dafür konnte kein Plan erstellt werden (chosen binding has no trace)"
+        );
+        let r = refusal("internal", "  ", None);
+        assert_eq!(
+            refusal_text(&r, Lang::En),
+            "The planner could not make a plan for that."
+        );
     }
 }

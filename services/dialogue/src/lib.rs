@@ -10,6 +10,19 @@
 //! - job speech, end of jobs, status, cancel (§5.2.6): [`Session`], [`jobs`]
 //! - manual work of the worker (§7.5 steps 4, 7): [`manual`]
 //!
+//! Decisions worth knowing when wiring it:
+//! - the NLU confidence is multiplied by the speech recognizer's (typed text counts as 1);
+//! - an answer to a parameter question is read through its entities, whatever the intent;
+//! - `@it` is the most recent object of an accepted request that fits the parameter;
+//!   `@workpiece` is the first housing of a finished job (MRK4.0) or the `Workpiece` at the
+//!   worker's place (study); an optional instance parameter without default gets the
+//!   workpiece when it fits (`hand_screws.target`);
+//! - study joins get `grid_x`/`grid_y` (or `cell` "x,y", or `cell_x`/`cell_y` when a task
+//!   declares those) by the snake rule, with cells of this session's unfinished jobs taken;
+//! - manual joins are reported as `joined_to`/`location` = workpiece, `joined_by: hand`, and
+//!   the finished concept is added once housing, clockwork, glass and band are joined;
+//! - `Event::Submitted`/`SubmitFailed` answer the oldest outstanding `Action::Submit`.
+//!
 //! service wiring: lead (`service.rs` will connect sessions to the bus).
 
 pub mod announce;

@@ -506,6 +506,20 @@ pub fn refusal_by_cause(lang: Lang, cause: &str, parameter: Option<&str>) -> Opt
         (Lang::De, "no_robot") => "Das kann gerade kein Roboter ausführen.".to_string(),
         (Lang::En, "missing_parameter") => format!("Something is missing ({p})."),
         (Lang::De, "missing_parameter") => format!("Es fehlt noch etwas ({p})."),
+        (Lang::En, "bad_arguments") => format!("That value does not fit the task ({p})."),
+        (Lang::De, "bad_arguments") => format!("Dieser Wert passt nicht zur Aufgabe ({p})."),
+        (Lang::En, "unknown_task") => "I do not know that task.".to_string(),
+        (Lang::De, "unknown_task") => "Diese Aufgabe kenne ich nicht.".to_string(),
+        (Lang::En, "no_location") => "I found no place where this could be done.".to_string(),
+        (Lang::De, "no_location") => "Ich habe keinen Ort gefunden, an dem das ginge.".to_string(),
+        (Lang::En, "simulation_failed") => {
+            "Trying it out on a copy of the world, every way failed.".to_string()
+        }
+        (Lang::De, "simulation_failed") => {
+            "Beim Durchspielen auf einer Kopie der Welt ist jeder Weg gescheitert.".to_string()
+        }
+        (Lang::En, "rejected") => "Every robot that could do it declined.".to_string(),
+        (Lang::De, "rejected") => "Jeder Roboter, der es könnte, hat abgelehnt.".to_string(),
         _ => return None,
     };
     Some(s)

@@ -84,7 +84,15 @@ fn fill<C: DialogueContext + ?Sized>(
         out.push_str(&rest[..open]);
         let close = rest[open..].find('}')? + open;
         let name = &rest[open + 1..close];
-        out.push_str(&value_label(ctx, args.get(name)?, lang));
+        let label = value_label(ctx, args.get(name)?, lang);
+        // Words the worker said ("my current workpiece") bring their own determiner.
+        let own = ["my ", "your ", "this ", "that ", "it"]
+            .iter()
+            .any(|d| label.to_lowercase().starts_with(d));
+        if own && out.ends_with("the ") {
+            out.truncate(out.len() - 4);
+        }
+        out.push_str(&label);
         rest = &rest[close + 1..];
     }
     out.push_str(rest);
@@ -134,5 +142,86 @@ fn generic<C: DialogueContext + ?Sized>(
     match lang {
         Lang::En => format!("do \"{name}\"{with}"),
         Lang::De => format!("„{name}“ ausführen{with}"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ctx::TaskSpec;
+
+    struct NoKb;
+    impl DialogueContext for NoKb {
+        fn task(&self, _: &str) -> Option<TaskSpec> {
+            None
+        }
+        fn label(&self, id: &str, lang: Lang) -> Option<String> {
+            (id == "edelgold_b_minus").then(|| lang.pick("EdelGold B-", "EdelGold B-").to_string())
+        }
+        fn is_instance(&self, id: &str) -> bool {
+            id == "edelgold_b_minus"
+        }
+        fn is_concept(&self, _: &str) -> bool {
+            false
+        }
+        fn isa(&self, _: &str, _: &str) -> bool {
+            false
+        }
+        fn concepts_of(&self, _: &str) -> Vec<String> {
+            vec![]
+        }
+        fn instances_of(&self, _: &str) -> Vec<String> {
+            vec![]
+        }
+        fn property(&self, _: &str, _: &str) -> Option<Value> {
+            None
+        }
+    }
+
+    fn args(pairs: &[(&str, Value)]) -> BTreeMap<String, Value> {
+        pairs
+            .iter()
+            .map(|(k, v)| (k.to_string(), v.clone()))
+            .collect()
+    }
+
+    #[test]
+    fn phrases_fill_labels_and_fall_back() {
+        let a = args(&[
+            ("part", "crystalclear_45mm".into()),
+            ("target", "my current workpiece".into()),
+        ]);
+        assert_eq!(
+            phrase(&NoKb, "glue_parts", None, &a, Lang::En),
+            "glue the crystalclear_45mm to my current workpiece"
+        );
+        let a = args(&[("object", "edelgold_b_minus".into())]);
+        assert_eq!(
+            phrase(&NoKb, "bring_object", None, &a, Lang::De),
+            "EdelGold B- zu dir bringen"
+        );
+        // A placeholder without a value: the generic phrase with what is there.
+        assert_eq!(
+            phrase(&NoKb, "move_object", None, &a, Lang::En),
+            "do \"move object\" (object: EdelGold B-)"
+        );
+        let a = args(&[("n", 3.into()), ("ok", true.into())]);
+        assert_eq!(
+            phrase(&NoKb, "count_things", None, &a, Lang::De),
+            "„count things“ ausführen (n: 3, ok: ja)"
+        );
+        let mut spec = TaskSpec {
+            id: "x".into(),
+            description: String::new(),
+            parameters: vec![],
+            phrases: Default::default(),
+        };
+        spec.phrases
+            .insert("en".into(), "polish the {object}".into());
+        let a = args(&[("object", "edelgold_b_minus".into())]);
+        assert_eq!(
+            phrase(&NoKb, "x", Some(&spec), &a, Lang::En),
+            "polish the EdelGold B-"
+        );
     }
 }

@@ -17,8 +17,9 @@ pub const REF_IT: &str = "@it";
 /// Reference value for "my current workpiece".
 pub const REF_WORKPIECE: &str = "@workpiece";
 
-/// Concepts that make an instance a location.
-const LOCATION_CONCEPTS: [&str; 2] = ["LocationEntity", "Location"];
+/// Concepts that make an instance a location. (Not `LocationEntity`: that is every
+/// object that *has* a location, §4.1.)
+const LOCATION_CONCEPTS: [&str; 1] = ["Location"];
 /// Words that point back at the object last dealt with, when the NLU gave no entity.
 const PRONOUNS_ANYWHERE: [&str; 6] = ["it", "es", "ihn", "sie", "them", "ihm"];
 /// Pronouns that are also articles or demonstratives; only taken at the end of a request.

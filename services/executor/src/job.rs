@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use skillmesh_proto::executor::{JobState, JobView, NodeState, NodeStatus};
 use skillmesh_proto::planner::Plan;
 use skillmesh_proto::robot::RobotAction as WireAction;
-use skillmesh_taskmodel::{RobotAction, Run, RunOptions, TaskGraph};
+use skillmesh_taskmodel::{RobotAction, Run, TaskGraph};
 use std::collections::BTreeMap;
 use uuid::Uuid;
 
@@ -64,11 +64,12 @@ pub fn start_run(plan: &Plan) -> Result<Run, String> {
         .iter()
         .map(|(k, v)| (k.clone(), serde_json::Value::String(v.clone())))
         .collect();
-    let options = RunOptions {
-        language: plan.call.lang.clone().unwrap_or_else(|| "en".into()),
-        ..RunOptions::default()
-    };
-    Run::new(graph, plan.args.clone(), bindings, options)
+    Run::new(
+        graph,
+        plan.args.clone(),
+        bindings,
+        skillmesh_kb_client::run_options(&plan.call),
+    )
 }
 
 /// The run's state as journaled: its JSON without the (large, constant) task graph.

@@ -303,10 +303,7 @@ pub fn prepare(
 
     // Simulate on a copy of the KB, once per binding.
     let opts = SimOptions {
-        run: skillmesh_taskmodel::RunOptions {
-            language: call.lang.clone().unwrap_or_else(|| "en".into()),
-            ..Default::default()
-        },
+        run: skillmesh_kb_client::run_options(call),
         ..Default::default()
     };
     let mut by_key: BTreeMap<String, Combination> = BTreeMap::new();

@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use std::collections::{BTreeMap, BTreeSet};
 
-/// Concept of instances that carry objects (the carrier chain of [`location_of`] follows them).
+/// Concept given to the placeholder robots of a simulation (`robot#<segment>`).
 pub const CARRIER_CONCEPT: &str = "Robot";
 
 /// Read access to a knowledge base.

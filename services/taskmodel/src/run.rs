@@ -395,6 +395,15 @@ impl Run {
             .copied()
             .unwrap_or(NodeStatus::Waiting)
     }
+    /// Status of every node of the task (for drawing and job events).
+    pub fn node_statuses(&self) -> BTreeMap<String, NodeStatus> {
+        let mut out = BTreeMap::new();
+        self.task.root.walk(&mut |n| {
+            out.insert(n.id.clone(), self.node_status(&n.id));
+        });
+        out
+    }
+
     /// A variable by its scoped name (`x`, or `<call id>/x` inside an inlined call).
     pub fn variable(&self, name: &str) -> Option<&Value> {
         self.vars.get(name).map(|s| &s.value)
@@ -863,7 +872,7 @@ impl Run {
         let t = self.threads[ti].clone();
         self.node_status
             .insert(t.node.clone(), NodeStatus::Finished);
-        let Some((container, idx)) = t.path.last().cloned() else {
+        let Some((container, _)) = t.path.last().cloned() else {
             self.threads[ti].state = ThreadState::Finished;
             return Ok(());
         };
@@ -871,7 +880,6 @@ impl Run {
         let cnode = self.node(parent_path, &container)?.clone();
         match &cnode.kind {
             Kind::Selector { next, .. } => {
-                let _ = idx;
                 self.threads[ti].path.pop();
                 self.threads[ti].node = container.clone();
                 self.goto(ti, next)?;

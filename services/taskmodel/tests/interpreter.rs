@@ -250,6 +250,10 @@ fn selector_waits_for_a_choice_and_parallel_yields_both_actions() {
     assert_eq!(actions.len(), 2, "both branches at once");
     assert_ne!(actions[0].segment, actions[1].segment);
     assert_eq!(run.node_status("o1"), NodeStatus::Disabled);
+    let all = run.node_statuses();
+    assert_eq!(all.get("tell"), Some(&NodeStatus::Waiting));
+    assert_eq!(all.get("how"), Some(&NodeStatus::Running));
+    assert_eq!(all.get("start"), Some(&NodeStatus::Finished));
     assert_eq!(run.node_status("l1"), NodeStatus::Running);
     // complete one branch: still waiting for the other (join)
     run.complete(actions[1].action_id, Completion::outcome("success"))
