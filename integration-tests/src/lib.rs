@@ -164,3 +164,96 @@ pub async fn wait_service(bus: &skillmesh_bus::Bus, name: &str, within: Duration
         .await
         .unwrap_or_else(|e| panic!("service {name} did not come up: {e}"));
 }
+
+/// A whole mesh started with `skillmesh up --detach` on a free port, in its own state
+/// folder; stopped with `skillmesh down` when dropped. Every service is its own process.
+pub struct Mesh {
+    pub bin: PathBuf,
+    pub endpoint: String,
+    pub state_dir: PathBuf,
+}
+
+impl Mesh {
+    /// Starts `scenario` (`mrk40` or `study`) with simulated robots `sim_speed` times
+    /// faster than real time, and waits until every service and robot is ready.
+    pub fn start(bin: &Path, name: &str, scenario: &str, sim_speed: f64) -> Mesh {
+        let state_dir = scratch(name);
+        let endpoint = free_tcp_endpoint();
+        let out = Command::new(bin)
+            .args(["up", "--detach", "--scenario", scenario, "--listen", &endpoint, "--sim-speed", &sim_speed.to_string()])
+            .arg("--state-dir")
+            .arg(&state_dir)
+            .current_dir(repo())
+            .env_remove("SKILLMESH_CONNECT")
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "mesh did not start: {}{}\nlogs in {}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr),
+            state_dir.join("logs").display()
+        );
+        Mesh { bin: bin.to_path_buf(), endpoint, state_dir }
+    }
+
+    /// Runs a client command against this mesh (`--connect` is added).
+    pub fn cli(&self, args: &[&str]) -> Output {
+        let mut all: Vec<&str> = args.to_vec();
+        all.extend(["--connect", &self.endpoint]);
+        run_cli(&self.bin, &all)
+    }
+
+    /// Runs a client command and parses its JSON output (`--connect` is added).
+    pub fn cli_json(&self, args: &[&str]) -> serde_json::Value {
+        let mut all: Vec<&str> = args.to_vec();
+        all.extend(["--connect", &self.endpoint]);
+        cli_json(&self.bin, &all)
+    }
+
+    /// `skillmesh chat --json --session S` fed with `lines`; returns every JSON line it printed
+    /// and whether it exited successfully.
+    pub fn chat(&self, session: &str, lang: Option<&str>, lines: &[&str]) -> (Vec<serde_json::Value>, bool) {
+        use std::io::Write;
+        let mut args = vec!["chat", "--json", "--session", session, "--connect", &self.endpoint];
+        if let Some(l) = lang {
+            args.extend(["--lang", l]);
+        }
+        let mut child = Command::new(&self.bin)
+            .args(&args)
+            .env("SKILLMESH_LOG", "warn")
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        {
+            let mut stdin = child.stdin.take().unwrap();
+            for l in lines {
+                writeln!(stdin, "{l}").unwrap();
+            }
+        }
+        let out = child.wait_with_output().unwrap();
+        let events = String::from_utf8_lossy(&out.stdout)
+            .lines()
+            .filter_map(|l| serde_json::from_str(l).ok())
+            .collect();
+        (events, out.status.success())
+    }
+
+    /// A client session of the test itself on this mesh.
+    pub async fn bus(&self) -> skillmesh_bus::Bus {
+        client(&self.endpoint).await
+    }
+
+    /// The text of one service's log (for assertions and post-mortems).
+    pub fn log(&self, service: &str) -> String {
+        std::fs::read_to_string(self.state_dir.join("logs").join(format!("{service}.log"))).unwrap_or_default()
+    }
+}
+
+impl Drop for Mesh {
+    fn drop(&mut self) {
+        let _ = Command::new(&self.bin).arg("down").arg("--state-dir").arg(&self.state_dir).output();
+    }
+}
