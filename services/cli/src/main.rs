@@ -3,6 +3,11 @@
 //! Keeping one binary keeps builds and deployment cheap on small machines.
 
 mod args;
+mod bench_cmd;
+mod bench_e2e;
+mod bench_exec;
+mod bench_nlu;
+mod bench_plan;
 mod chat_cmd;
 mod exec_cmd;
 mod kb_cmd;
@@ -49,6 +54,9 @@ enum Command {
     /// Parse utterances, export training data, evaluate the NLU.
     #[command(subcommand)]
     Nlu(nlu_cmd::NluCommand),
+    /// Benchmarks printing JSON (use a release build).
+    #[command(subcommand)]
+    Bench(bench_cmd::BenchCommand),
     /// The worker's console: talk to the dialogue manager.
     Chat(chat_cmd::ChatArgs),
     /// A Zenoh router for one factory host (zenohd without plugins).
@@ -74,6 +82,7 @@ fn main() -> std::process::ExitCode {
             Command::Robots(a) => exec_cmd::robots(a).await,
             Command::Router(a) => router_cmd::run(a).await,
             Command::Chat(a) => chat_cmd::run(a).await,
+            Command::Bench(c) => bench_cmd::run(c).await,
             Command::Nlu(c) => nlu_cmd::run(c).await,
         }
     });

@@ -1,0 +1,28 @@
+//! `skillmesh bench plan|exec|nlu|e2e --json`: benchmarks that print JSON figures.
+//! Run them from a release build (`cargo run --release -p skillmesh-cli -- bench ...`).
+
+use clap::Subcommand;
+use std::process::ExitCode;
+
+#[derive(Subcommand)]
+pub enum BenchCommand {
+    /// The §7.4 plan in-process, and synthetic factories (default search vs exhaustive).
+    Plan(crate::bench_plan::Args),
+    /// Robot commands per second through one executor and dispatch latency.
+    Exec(crate::bench_exec::Args),
+    /// NLU training time, parse latency in-process and over the bus.
+    Nlu(crate::bench_nlu::Args),
+    /// Utterance on the bus → first robot command at an adapter, all services as processes.
+    E2e(crate::bench_e2e::Args),
+}
+
+pub async fn run(cmd: BenchCommand) -> anyhow::Result<ExitCode> {
+    let report = match cmd {
+        BenchCommand::Plan(a) => crate::bench_plan::run(a).await?,
+        BenchCommand::Exec(a) => crate::bench_exec::run(a).await?,
+        BenchCommand::Nlu(a) => crate::bench_nlu::run(a).await?,
+        BenchCommand::E2e(a) => crate::bench_e2e::run(a).await?,
+    };
+    println!("{}", serde_json::to_string_pretty(&report)?);
+    Ok(ExitCode::SUCCESS)
+}
