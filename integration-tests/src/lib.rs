@@ -180,7 +180,16 @@ impl Mesh {
         let state_dir = scratch(name);
         let endpoint = free_tcp_endpoint();
         let out = Command::new(bin)
-            .args(["up", "--detach", "--scenario", scenario, "--listen", &endpoint, "--sim-speed", &sim_speed.to_string()])
+            .args([
+                "up",
+                "--detach",
+                "--scenario",
+                scenario,
+                "--listen",
+                &endpoint,
+                "--sim-speed",
+                &sim_speed.to_string(),
+            ])
             .arg("--state-dir")
             .arg(&state_dir)
             .current_dir(repo())
@@ -194,7 +203,11 @@ impl Mesh {
             String::from_utf8_lossy(&out.stderr),
             state_dir.join("logs").display()
         );
-        Mesh { bin: bin.to_path_buf(), endpoint, state_dir }
+        Mesh {
+            bin: bin.to_path_buf(),
+            endpoint,
+            state_dir,
+        }
     }
 
     /// Runs a client command against this mesh (`--connect` is added).
@@ -213,9 +226,21 @@ impl Mesh {
 
     /// `skillmesh chat --json --session S` fed with `lines`; returns every JSON line it printed
     /// and whether it exited successfully.
-    pub fn chat(&self, session: &str, lang: Option<&str>, lines: &[&str]) -> (Vec<serde_json::Value>, bool) {
+    pub fn chat(
+        &self,
+        session: &str,
+        lang: Option<&str>,
+        lines: &[&str],
+    ) -> (Vec<serde_json::Value>, bool) {
         use std::io::Write;
-        let mut args = vec!["chat", "--json", "--session", session, "--connect", &self.endpoint];
+        let mut args = vec![
+            "chat",
+            "--json",
+            "--session",
+            session,
+            "--connect",
+            &self.endpoint,
+        ];
         if let Some(l) = lang {
             args.extend(["--lang", l]);
         }
@@ -248,12 +273,17 @@ impl Mesh {
 
     /// The text of one service's log (for assertions and post-mortems).
     pub fn log(&self, service: &str) -> String {
-        std::fs::read_to_string(self.state_dir.join("logs").join(format!("{service}.log"))).unwrap_or_default()
+        std::fs::read_to_string(self.state_dir.join("logs").join(format!("{service}.log")))
+            .unwrap_or_default()
     }
 }
 
 impl Drop for Mesh {
     fn drop(&mut self) {
-        let _ = Command::new(&self.bin).arg("down").arg("--state-dir").arg(&self.state_dir).output();
+        let _ = Command::new(&self.bin)
+            .arg("down")
+            .arg("--state-dir")
+            .arg(&self.state_dir)
+            .output();
     }
 }

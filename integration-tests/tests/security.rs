@@ -154,9 +154,13 @@ async fn raw_command(bus: &Bus, req: &CommandRequest, timeout: Duration) -> usiz
 }
 
 async fn command_log(bus: &Bus) -> CommandLog {
-    bus.query(&keys::robot_log("yumi_1"), &Empty {}, Duration::from_secs(5))
-        .await
-        .unwrap()
+    bus.query(
+        &keys::robot_log("yumi_1"),
+        &Empty {},
+        Duration::from_secs(5),
+    )
+    .await
+    .unwrap()
 }
 
 fn stderr(out: &std::process::Output) -> String {
@@ -173,7 +177,12 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
     let kb_dir = repo().join("kb/mrk40");
     let tasks_dir = repo().join("tasks/mrk40");
 
-    let _router = Proc::spawn(bin, "router", &dir, &["router", "--config", s(&cfg.router())]);
+    let _router = Proc::spawn(
+        bin,
+        "router",
+        &dir,
+        &["router", "--config", s(&cfg.router())],
+    );
     wait_listening(&ep, Duration::from_secs(20));
     let state = dir.join("state");
     let _kb = Proc::spawn(
@@ -219,7 +228,14 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
     );
     // YuMi for the command checks; the robots bring_object is planned with in MRK4.0.
     let mut adapters = Vec::new();
-    for t in ["YuMi", "MobiPick", "BaxterMobile", "MiRToolbox", "Mavic2", "Sawyer"] {
+    for t in [
+        "YuMi",
+        "MobiPick",
+        "BaxterMobile",
+        "MiRToolbox",
+        "Mavic2",
+        "Sawyer",
+    ] {
         adapters.push(Proc::spawn(
             bin,
             &format!("sim-{t}"),
@@ -252,10 +268,7 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
 
     // --- a worker reads: robots and the KB ----------------------------------------------
     let worker_cfg = cfg.client("worker");
-    let robots = cli_json(
-        bin,
-        &["robots", "--json", "--zenoh-config", s(&worker_cfg)],
-    );
+    let robots = cli_json(bin, &["robots", "--json", "--zenoh-config", s(&worker_cfg)]);
     let ids: Vec<&str> = robots
         .as_array()
         .unwrap()
@@ -264,12 +277,23 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
         .collect();
     assert!(ids.contains(&"yumi_1"), "worker sees {ids:?}");
     assert!(
-        robots.as_array().unwrap().iter().all(|r| r.get("error").is_none()),
+        robots
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|r| r.get("error").is_none()),
         "the worker may read robot states: {robots}"
     );
     let glass = cli_json(
         bin,
-        &["kb", "show", "crystalclear_45mm", "--json", "--zenoh-config", s(&worker_cfg)],
+        &[
+            "kb",
+            "show",
+            "crystalclear_45mm",
+            "--json",
+            "--zenoh-config",
+            s(&worker_cfg),
+        ],
     );
     assert_eq!(glass["id"], "crystalclear_45mm");
     let old_location = location_of(&glass);
@@ -279,9 +303,27 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
     // --- no credentials, wrong password: no session at all ------------------------------
     for args in [
         vec!["robots", "--json", "--connect", ep.as_str()],
-        vec!["robots", "--json", "--zenoh-config", s(&cfg.client("anonymous"))],
-        vec!["robots", "--json", "--zenoh-config", s(&cfg.client("wrong-password"))],
-        vec!["kb", "set", "crystalclear_45mm", "location", "shipping", "--connect", ep.as_str()],
+        vec![
+            "robots",
+            "--json",
+            "--zenoh-config",
+            s(&cfg.client("anonymous")),
+        ],
+        vec![
+            "robots",
+            "--json",
+            "--zenoh-config",
+            s(&cfg.client("wrong-password")),
+        ],
+        vec![
+            "kb",
+            "set",
+            "crystalclear_45mm",
+            "location",
+            "shipping",
+            "--connect",
+            ep.as_str(),
+        ],
     ] {
         let out = run_cli(bin, &args);
         assert!(
@@ -305,7 +347,11 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
     }
 
     // --- a worker cannot change the KB; the executor can (positive control) -------------
-    let new_location = if old_location == "shipping" { "storage" } else { "shipping" };
+    let new_location = if old_location == "shipping" {
+        "storage"
+    } else {
+        "shipping"
+    };
     let started = Instant::now();
     let denied = run_cli(
         bin,
@@ -326,10 +372,20 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
         String::from_utf8_lossy(&denied.stdout)
     );
     assert!(stderr(&denied).contains("no answer"), "{}", stderr(&denied));
-    eprintln!("worker's kb set dropped (failed after {:?})", started.elapsed());
+    eprintln!(
+        "worker's kb set dropped (failed after {:?})",
+        started.elapsed()
+    );
     let after = cli_json(
         bin,
-        &["kb", "show", "crystalclear_45mm", "--json", "--zenoh-config", s(&worker_cfg)],
+        &[
+            "kb",
+            "show",
+            "crystalclear_45mm",
+            "--json",
+            "--zenoh-config",
+            s(&worker_cfg),
+        ],
     );
     assert_eq!(location_of(&after), old_location);
     assert_eq!(after["revision"].as_u64().unwrap(), old_revision);
@@ -349,7 +405,14 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
     assert_eq!(allowed["revision"].as_u64().unwrap(), old_revision + 1);
     let after = cli_json(
         bin,
-        &["kb", "show", "crystalclear_45mm", "--json", "--zenoh-config", s(&worker_cfg)],
+        &[
+            "kb",
+            "show",
+            "crystalclear_45mm",
+            "--json",
+            "--zenoh-config",
+            s(&worker_cfg),
+        ],
     );
     assert_eq!(location_of(&after), new_location);
 
@@ -388,7 +451,10 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
         .unwrap();
     assert_eq!(reply.command_id, permitted);
     assert!(
-        !matches!(reply.state, skillmesh_proto::robot::CommandState::Rejected { .. }),
+        !matches!(
+            reply.state,
+            skillmesh_proto::robot::CommandState::Rejected { .. }
+        ),
         "positive control: yumi_1 must accept the executor's command: {reply:?}"
     );
     let watch = Instant::now();
@@ -407,7 +473,10 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
     as_executor.close().await;
 
     // --- a worker cannot pose as a robot -------------------------------------------------
-    let _fake = worker.token(&keys::robot_alive("intruder_1")).await.unwrap();
+    let _fake = worker
+        .token(&keys::robot_alive("intruder_1"))
+        .await
+        .unwrap();
     let watch = Instant::now();
     while watch.elapsed() < Duration::from_millis(1500) {
         let alive = operator
@@ -442,10 +511,20 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
     );
     let last: serde_json::Value = serde_json::from_str(stdout.lines().last().unwrap()).unwrap();
     assert_eq!(last["state"], "succeeded", "{stdout}");
-    eprintln!("bring_object on the secured mesh took {:?}", started.elapsed());
+    eprintln!(
+        "bring_object on the secured mesh took {:?}",
+        started.elapsed()
+    );
     let housing = cli_json(
         bin,
-        &["kb", "show", "edelgold_b_minus", "--json", "--zenoh-config", s(&worker_cfg)],
+        &[
+            "kb",
+            "show",
+            "edelgold_b_minus",
+            "--json",
+            "--zenoh-config",
+            s(&worker_cfg),
+        ],
     );
     assert!(
         housing["revision"].as_u64().unwrap() > old_revision + 1,
@@ -472,7 +551,10 @@ fn deploy_configs_parse_and_secure_users_match_the_dictionary() {
             }
         }
     }
-    assert!(files.len() >= 10, "expected the deploy configs, found {files:?}");
+    assert!(
+        files.len() >= 10,
+        "expected the deploy configs, found {files:?}"
+    );
     for f in &files {
         skillmesh_bus::zenoh::Config::from_file(f)
             .unwrap_or_else(|e| panic!("{}: not a valid Zenoh config: {e}", f.display()));
@@ -495,7 +577,10 @@ fn deploy_configs_parse_and_secure_users_match_the_dictionary() {
             .to_string()
     };
     let mut clients = 0;
-    for e in std::fs::read_dir(secure_dir().join("clients")).unwrap().flatten() {
+    for e in std::fs::read_dir(secure_dir().join("clients"))
+        .unwrap()
+        .flatten()
+    {
         let c = skillmesh_bus::zenoh::Config::from_file(e.path()).unwrap();
         let user = get(&c, "transport/auth/usrpwd/user");
         let password = get(&c, "transport/auth/usrpwd/password");
@@ -509,7 +594,8 @@ fn deploy_configs_parse_and_secure_users_match_the_dictionary() {
     }
     assert!(clients >= 8, "a client config per service and person");
 
-    let router = skillmesh_bus::zenoh::Config::from_file(secure_dir().join("router.json5")).unwrap();
+    let router =
+        skillmesh_bus::zenoh::Config::from_file(secure_dir().join("router.json5")).unwrap();
     let acl: serde_json::Value =
         serde_json::from_str(&router.get_json("access_control").unwrap()).unwrap();
     assert_eq!(acl["enabled"], true);
@@ -529,7 +615,13 @@ fn deploy_configs_parse_and_secure_users_match_the_dictionary() {
         .as_array()
         .unwrap()
         .iter()
-        .filter(|p| p["rules"].as_array().unwrap().iter().any(|r| r == "robot-command"))
+        .filter(|p| {
+            p["rules"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .any(|r| r == "robot-command")
+        })
         .collect();
     assert_eq!(commanders.len(), 1);
     assert_eq!(commanders[0]["subjects"], serde_json::json!(["executor"]));

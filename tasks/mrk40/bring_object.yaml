@@ -23,6 +23,16 @@ nodes:
         - "I (want|would like) [the|a|an|some] {object}"
         - "would you please bring [the|a|an|some] {object} to my (workbench|place)"
         - "deliver [the|a|an|some] {object} to me"
+        - "could I (have|get) [the|a|an|some] {object} [over here|here] [please]"
+        - "(fetch|grab|get) [the|a|an|some] {object} for me [please]"
+        - "(deliver|bring) [the|a|an|some] {object} to (me|my place|my workbench|here)"
+        - "I'm (missing|out of) [the|a|an] {object}"
+        - "(go and|please) (get|fetch) [the|a|an] {object} from (storage|the warehouse|the shelf)"
+        - "[the|a|an] {object} would be (great|nice|helpful)"
+        - "I'd like to have [the|a|an] {object} [here]"
+        - "I could use [the|a|an|some] {object}"
+        - "[please] provide me with [the|a|an|some] {object}"
+        - "do you have [the|a|an] {object} for me"
       de:
         - "bring mir {object}"
         - "[bitte] bring mir [das|den|die|ein|eine|einen] {object} [bitte]"
@@ -34,6 +44,16 @@ nodes:
         - "{object} bitte"
         - "reich mir [das|den|die|ein|eine|einen] {object}"
         - "würdest du mir bitte [das|den|die|ein|eine|einen] {object} an die Werkbank bringen"
+        - "kann ich [das|den|die|ein|eine|einen] {object} haben"
+        - "(liefer|liefere) mir [bitte] [das|den|die|ein|eine|einen] {object}"
+        - "(kannst|könntest) du mir [das|den|die|ein|eine|einen] {object} (liefern|holen|geben|reichen)"
+        - "ich (bräuchte|benötige) [noch] [das|den|die|ein|eine|einen] {object}"
+        - "mir fehlt [noch] [das|der|die|ein|eine] {object}"
+        - "hol mir [mal] [das|den|die|ein|eine|einen] {object} [aus dem Lager]"
+        - "[das|den|die|ein|eine|einen] {object} (hierher|zu mir) [bitte]"
+        - "gib mir [mal] [das|den|die|ein|eine|einen] {object} her"
+        - "ich möchte [das|den|die|ein|eine|einen] {object} haben"
+        - "besorg mir [bitte] [das|den|die|ein|eine|einen] {object}"
     next: locate
   - id: locate
     type: compute

@@ -30,6 +30,11 @@ nodes:
         - "would you please glue [the|a|an] {part} to [the|my] {target}"
         - "fix [the|a|an] {part} (to|onto) [the|my] {target} with glue"
         - "glue [the|a|an] {part} to my current workpiece"
+        - "on [the|my] {target} glue [the|a|an] {part}"
+        - "[the|my] {target} (needs|should get) [the|a|an] {part} [attached]"
+        - "(bond|cement) [the|a|an] {part} (to|onto) [the|my] {target}"
+        - "use glue to (attach|fix) [the|a|an] {part} to [the|my] {target}"
+        - "(attach|fix|mount) [the|a|an] {part} (on|onto) [the|my] {target} (with|using) (glue|adhesive)"
       de:
         - "klebe {part} auf {target}"
         - "[bitte] kleb [das|den|die|ein|eine|einen] {part} (auf|an) [das|den|die|mein|meine] {target} [bitte]"
@@ -42,6 +47,10 @@ nodes:
         - "würdest du bitte [das|den|die|ein|eine|einen] {part} auf [das|den|die|mein|meine] {target} kleben"
         - "verklebe [das|den|die|ein|eine|einen] {part} mit [dem|der|meinem|meiner] {target}"
         - "kleb [das|den|die|ein|eine|einen] {part} auf mein aktuelles Werkstück"
+        - "(kleb|klebe) [das|den|die|ein|eine|einen] {part} [bitte] (auf|an) [das|den|die|mein|meine] {target}"
+        - "auf [das|den|die|mein|meine] {target} soll [das|der|die] {part} geklebt werden"
+        - "verbinde [das|den|die] {part} mit [dem|der|meinem|meiner] {target} (mit Kleber|durch Kleben)"
+        - "[das|der|die|mein|meine] {target} braucht [noch] [das|den|die|ein|eine|einen] {part}"
     next: check
   - id: check
     type: compute

@@ -26,6 +26,11 @@ nodes:
         - "(bring|fetch) [me] the screws [for this]"
         - "would you please hand me the screws for [the|my] {target}"
         - "screws please"
+        - "which screws do I need for [the|my] {target}"
+        - "what screws go with [the|my] {target}"
+        - "(pass|give|get) me [the] (matching|fitting|right) screws for [the|my] {target}"
+        - "[please] bring me screws for [the|my] {target}"
+        - "I'm out of screws"
       de:
         - "gib mir die passenden Schrauben"
         - "[bitte] (gib|bring|reich) mir die (richtigen|passenden) Schrauben [für [das|den|die|mein|meine] {target}] [bitte]"
@@ -37,6 +42,9 @@ nodes:
         - "hol mir Schrauben die (zu|an) [dem|der|meinem|meiner] {target} passen"
         - "würdest du mir bitte die Schrauben für [das|den|die|mein|meine] {target} geben"
         - "Schrauben bitte"
+        - "(reich|gib|bring|hol) mir [bitte] [die] (passenden|richtigen) Schrauben [für [das|den|die|mein|meine] {target}]"
+        - "welche Schrauben brauche ich für [das|den|die|mein|meine] {target}"
+        - "ich brauche [noch] Schrauben (für|zu) [das|den|die|mein|meine] {target}"
     next: known
   - id: known
     type: if

@@ -36,6 +36,15 @@ nodes:
         - "quality check [of] [the] {object}"
         - "would you please check [the] {object} for {aspect}"
         - "{object} inspection"
+        - "(examine|test|look over) [the] {object} [for {aspect}]"
+        - "have a look at [the] {object} [and check for {aspect}]"
+        - "check whether [the] {object} has [any] {aspect}"
+        - "make sure [the] {object} has no {aspect}"
+        - "is [the] {object} (damaged|okay|alright|fine)"
+        - "(run|do) a quality check on [the] {object}"
+        - "take a look at [the] {object} [for {aspect}]"
+        - "see if [the] {object} (has|shows) [any] {aspect}"
+        - "any {aspect} on [the] {object}"
       de:
         - "prüfe {object}"
         - "[bitte] (prüfe|kontrolliere|untersuche) [das|den|die] {object} [auf {aspect}] [bitte]"
@@ -47,6 +56,12 @@ nodes:
         - "Qualitätskontrolle [für] [das|den|die] {object}"
         - "würdest du bitte [das|den|die] {object} auf {aspect} prüfen"
         - "{object} prüfen"
+        - "(prüf|kontrollier|untersuch|check) [mal] [das|den|die|mein|meine] {object} [auf {aspect}]"
+        - "schau [mal] nach ob [das|der|die] {object} {aspect} hat"
+        - "ist [das|der|die] {object} (beschädigt|in Ordnung)"
+        - "(teste|begutachte) [das|den|die] {object} [auf {aspect}]"
+        - "sieh dir [das|den|die] {object} [genau] an"
+        - "gibt es {aspect} (am|an der|auf dem|auf der) {object}"
     next: locate
   - id: locate
     type: compute

@@ -30,6 +30,14 @@ nodes:
         - "get [the] {object} to [the] {destination}"
         - "would you please move [the] {object} to [the] {destination}"
         - "the {object} (needs to|has to|should) go to [the] {destination}"
+        - "(relocate|shift|transfer) [the] {object} (to|into) [the] {destination}"
+        - "[please] take [the] {object} back to [the] {destination}"
+        - "(carry|haul|bring) [the] {object} [over] to [the] {destination}"
+        - "I want [the] {object} (moved|taken|brought) to [the] {destination}"
+        - "[please] (place|set|drop) [the] {object} (on|at|in) [the] {destination}"
+        - "[the] {object} belongs (on|in|at) [the] {destination}"
+        - "return [the] {object} to [the] {destination}"
+        - "[please] put [the] {object} (back|away) (on|in|at) [the] {destination}"
       de:
         - "bewege {object} zu {destination}"
         - "[bitte] (bring|trag|transportier) [das|den|die] {object} (zum|zur|an den|an die) {destination} [bitte]"
@@ -41,6 +49,12 @@ nodes:
         - "würdest du bitte [das|den|die] {object} (zum|zur) {destination} bringen"
         - "[das|der|die] {object} (soll|muss) (zum|zur) {destination}"
         - "verschiebe [das|den|die] {object} (zum|zur) {destination}"
+        - "(bring|trag|fahr|schaff|räum|leg|stell) [das|den|die] {object} (in die|ins|in den|zum|zur|auf den|an den) {destination}"
+        - "(fahr|bring) [das|den|die] {object} zurück (ins|zum|zur|in die) {destination}"
+        - "ich möchte [das|den|die] {object} (im|in der|am|an der) {destination} haben"
+        - "[das|den|die] {object} bitte (ins|in die|zum|zur) {destination} (bringen|stellen|räumen)"
+        - "transportiere [das|den|die] {object} (zum|zur|ins|in die) {destination}"
+        - "räum [das|den|die] {object} (weg|zurück) (ins|in die|zum) {destination}"
     next: locate
   - id: locate
     type: compute

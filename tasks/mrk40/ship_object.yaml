@@ -24,6 +24,11 @@ nodes:
         - "(deliver|dispatch) [the] {object}"
         - "would you please send [the] {object} off"
         - "{object} to (shipping|the customer)"
+        - "(ship|send|dispatch) [the] {object} (out|off) [to the client|to the customer]"
+        - "the {object} is ready to go out"
+        - "(mail|post) [the] {object} to the (customer|client)"
+        - "get [the] {object} out to the (customer|client)"
+        - "[please] hand [the] {object} over to shipping"
       de:
         - "versende {object}"
         - "[bitte] (versende|verschicke|schicke) [das|den|die] {object} [an den Kunden] [bitte]"
@@ -35,6 +40,10 @@ nodes:
         - "schick [das|den|die] {object} an den Kunden"
         - "würdest du bitte [das|den|die] {object} verschicken"
         - "{object} (zum Versand|an den Kunden)"
+        - "(verschick|versende|schick) [bitte] [das|den|die] {object} [an den Kunden|zum Kunden]"
+        - "[das|der|die] {object} kann (raus|weg|zum Versand)"
+        - "[das|der|die] {object} geht an den Kunden"
+        - "liefere [das|den|die] {object} an den Kunden aus"
     next: gold
   - id: gold
     type: if

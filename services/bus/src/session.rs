@@ -143,6 +143,7 @@ impl Bus {
         let payload = encode(req);
         let start = Instant::now();
         let mut backoff = Duration::from_millis(5);
+        let mut best = Vec::new();
         loop {
             let remaining = deadline.saturating_sub(start.elapsed());
             let attempt = remaining.max(Duration::from_millis(1));
@@ -186,14 +187,18 @@ impl Bus {
                     }
                 }
             }
-            if out.len() >= min.max(1) || start.elapsed() >= deadline {
-                if out.is_empty() {
+            // Keep the fullest answer seen: a later attempt with less time left may hear less.
+            if out.len() > best.len() {
+                best = out;
+            }
+            if best.len() >= min.max(1) || start.elapsed() >= deadline {
+                if best.is_empty() {
                     return Err(BusError::NoReply {
                         key: key.to_string(),
                         waited_ms: start.elapsed().as_millis(),
                     });
                 }
-                return Ok(out);
+                return Ok(best);
             }
             tokio::time::sleep(backoff.min(deadline.saturating_sub(start.elapsed()))).await;
             backoff = (backoff * 2).min(Duration::from_millis(200));
@@ -349,8 +354,15 @@ where
     };
     let sent = match result {
         Ok(rep) => {
+            // Answer on a concrete key where one is known, so a wildcard query
+            // (`skillmesh/service/*/*/info`) tells the asker who answered.
+            let reply_key = if !key.contains('*') || served_key.contains('*') {
+                key.clone()
+            } else {
+                served_key.to_string()
+            };
             query
-                .reply(query.key_expr().clone(), encode(&rep))
+                .reply(reply_key, encode(&rep))
                 .encoding(Encoding::APPLICATION_JSON)
                 .await
         }

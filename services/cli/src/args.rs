@@ -66,9 +66,11 @@ pub fn init_logging() {
     let filter = EnvFilter::try_from_env("SKILLMESH_LOG")
         .unwrap_or_else(|_| EnvFilter::new("info,zenoh=warn"));
     let json = std::env::var("SKILLMESH_LOG_FORMAT").is_ok_and(|f| f == "json");
+    use std::io::IsTerminal;
     let builder = tracing_subscriber::fmt()
         .with_env_filter(filter)
-        .with_writer(std::io::stderr);
+        .with_writer(std::io::stderr)
+        .with_ansi(std::io::stderr().is_terminal());
     if json {
         let _ = builder.json().try_init();
     } else {

@@ -39,14 +39,25 @@ enum Seen {
     Job(JobEvent),
 }
 
+/// What the console knows about the conversation, to decide when to send the next line and
+/// when it is over.
 #[derive(Default)]
 struct Tracker {
     jobs: BTreeMap<Uuid, Option<JobState>>,
+    /// When a job of the session reached its final state.
+    ended_at: BTreeMap<Uuid, tokio::time::Instant>,
+    /// Jobs whose end the dialogue has told (done / failure / cancelled line with the job id).
+    told: std::collections::BTreeSet<Uuid>,
     awaiting: bool,
     last_reply_at: Option<tokio::time::Instant>,
     /// A plan was announced; its job has not shown up yet.
     expect_job: bool,
+    /// A job of the session appeared since the last utterance was sent.
+    new_job_since_send: bool,
 }
+
+/// How long the end of a job may go untold before the console stops waiting for the line.
+const END_LINE_GRACE: Duration = Duration::from_secs(3);
 
 impl Tracker {
     fn running(&self) -> usize {
@@ -62,6 +73,20 @@ impl Tracker {
             .filter(|s| matches!(s, Some(s) if s.is_final() && *s != JobState::Succeeded))
             .count()
     }
+    fn quiet_for(&self, d: Duration) -> bool {
+        self.last_reply_at.is_some_and(|t| t.elapsed() > d)
+    }
+    /// Every ended job has been told to the worker (or the line is overdue).
+    fn ends_told(&self) -> bool {
+        self.ended_at
+            .iter()
+            .all(|(j, t)| self.told.contains(j) || t.elapsed() > END_LINE_GRACE)
+    }
+    fn sent(&mut self) {
+        self.awaiting = false;
+        self.last_reply_at = None;
+        self.new_job_since_send = false;
+    }
     fn see(&mut self, s: &Seen) {
         match s {
             Seen::System(u) => {
@@ -69,19 +94,35 @@ impl Tracker {
                 self.last_reply_at = Some(tokio::time::Instant::now());
                 if let Some(j) = u.job_id {
                     self.jobs.entry(j).or_insert(None);
+                    let ended = self
+                        .jobs
+                        .get(&j)
+                        .is_some_and(|s| s.is_some_and(|s| s.is_final()));
+                    let end_line = matches!(u.kind, SystemKind::Done | SystemKind::Failure)
+                        || (u.kind == SystemKind::Info && ended);
+                    if end_line {
+                        self.told.insert(j);
+                    }
                 }
                 if matches!(u.kind, SystemKind::Announce) {
                     self.awaiting = false;
-                    self.expect_job = u.job_id.is_none();
+                    // The job's first event may have come before the announcement.
+                    self.expect_job = u.job_id.is_none() && !self.new_job_since_send;
                 }
             }
             Seen::Job(ev) => {
                 if !self.jobs.contains_key(&ev.job_id) {
                     self.expect_job = false;
+                    self.new_job_since_send = true;
                 }
                 let entry = self.jobs.entry(ev.job_id).or_insert(None);
                 if let JobEventKind::Job { state, .. } = &ev.kind {
                     *entry = Some(*state);
+                    if state.is_final() {
+                        self.ended_at
+                            .entry(ev.job_id)
+                            .or_insert_with(tokio::time::Instant::now);
+                    }
                 }
             }
         }
@@ -225,38 +266,60 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
         bus.close().await;
         return Ok(ExitCode::SUCCESS);
     }
-    // --json: send each utterance when the system awaits input (a question, or idle with no
-    // job of this session running).
-    let mut pending: Option<String> = lines.next_line().await?;
+    // --json: stdin is read on its own (a driver may write the next line only after it saw
+    // the answer); each line is sent when the system awaits input: after a question, or when
+    // idle with no job of this session running.
+    let (line_tx, mut line_rx) = mpsc::unbounded_channel::<String>();
+    tokio::spawn(async move {
+        while let Ok(Some(l)) = lines.next_line().await {
+            if line_tx.send(l).is_err() {
+                break;
+            }
+        }
+    });
+    let mut queue: std::collections::VecDeque<String> = Default::default();
+    let mut input_open = true;
+    let mut sent_any = false;
     let deadline = Duration::from_secs(a.job_timeout);
     let mut since = tokio::time::Instant::now();
     loop {
-        let ready = track.awaiting
-            || (track.running() == 0
-                && track
-                    .last_reply_at
-                    .is_some_and(|t| t.elapsed() > Duration::from_millis(300)));
-        if let Some(text) = pending.take() {
-            if ready {
+        tokio::select! {
+            line = line_rx.recv(), if input_open => match line {
+                Some(l) => queue.push_back(l),
+                None => input_open = false,
+            },
+            ev = rx.recv() => match ev {
+                Some(s) => {
+                    track.see(&s);
+                    print_json(&s);
+                    since = tokio::time::Instant::now();
+                }
+                None => break,
+            },
+            _ = tokio::time::sleep(Duration::from_millis(50)) => {}
+        }
+        let idle = track.running() == 0 && track.quiet_for(Duration::from_millis(300));
+        if track.awaiting || idle {
+            if let Some(text) = queue.pop_front() {
                 if !text.trim().is_empty() {
                     println!(
                         "{}",
                         serde_json::json!({"type": "user", "session": session, "text": text})
                     );
                     send(text).await?;
-                    track.awaiting = false;
-                    track.last_reply_at = None;
+                    track.sent();
+                    sent_any = true;
                     since = tokio::time::Instant::now();
                 }
-                pending = lines.next_line().await?;
                 continue;
             }
-            pending = Some(text);
-        } else if track.running() == 0
-            && track
-                .last_reply_at
-                .is_some_and(|t| t.elapsed() > Duration::from_millis(500))
-        {
+        }
+        let over = !input_open
+            && queue.is_empty()
+            && track.running() == 0
+            && track.ends_told()
+            && (!sent_any || track.quiet_for(Duration::from_millis(500)));
+        if over {
             break;
         }
         if since.elapsed() > deadline {
@@ -266,15 +329,6 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
             );
             bus.close().await;
             return Ok(ExitCode::from(3));
-        }
-        match tokio::time::timeout(Duration::from_millis(100), rx.recv()).await {
-            Ok(Some(s)) => {
-                track.see(&s);
-                print_json(&s);
-                since = tokio::time::Instant::now();
-            }
-            Ok(None) => break,
-            Err(_) => {}
         }
     }
     bus.close().await;

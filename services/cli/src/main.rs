@@ -15,6 +15,8 @@ mod nlu_cmd;
 mod output;
 mod router_cmd;
 mod service_cmd;
+mod status_cmd;
+mod tasks_cmd;
 mod up;
 
 use clap::{Parser, Subcommand};
@@ -37,6 +39,13 @@ enum Command {
     /// Check, inspect and change the knowledge base.
     #[command(subcommand)]
     Kb(kb_cmd::KbCommand),
+    /// Services and robots alive, KB revision, NLU model version, jobs.
+    Status(status_cmd::StatusArgs),
+    /// Follow the bus traffic under skillmesh/** (or KEYEXPR), decoded.
+    Watch(status_cmd::WatchArgs),
+    /// Validate and draw task libraries.
+    #[command(subcommand)]
+    Tasks(tasks_cmd::TasksCommand),
     /// Start the whole mesh on this host (embedded router, every service a process).
     Up(up::UpArgs),
     /// Stop a mesh started with `up --detach`.
@@ -64,6 +73,11 @@ enum Command {
 }
 
 fn main() -> std::process::ExitCode {
+    // Die quietly on a closed pipe (`skillmesh watch | head`), like other Unix tools.
+    // SAFETY: setting a signal disposition to the default before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
@@ -73,6 +87,9 @@ fn main() -> std::process::ExitCode {
         match cli.command {
             Command::Service(a) => service_cmd::run(a).await,
             Command::Kb(c) => kb_cmd::run(c).await,
+            Command::Tasks(c) => tasks_cmd::run(c),
+            Command::Status(a) => status_cmd::status(a).await,
+            Command::Watch(a) => status_cmd::watch(a).await,
             Command::Up(a) => up::up(a).await,
             Command::Down(a) => up::down(a).await,
             Command::Plan(a) => exec_cmd::plan(a).await,

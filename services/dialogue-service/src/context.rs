@@ -15,11 +15,19 @@ impl DialogueContext for KbContext {
     fn task(&self, id: &str) -> Option<TaskSpec> {
         self.tasks.get(id).cloned()
     }
+    /// Instances: their display label. Concepts: their first label in the language (else
+    /// English), so "the finished watch" names `FinishedWristwatch`; a concept without labels
+    /// has none (the dialogue then words its id itself).
     fn label(&self, id: &str, lang: Lang) -> Option<String> {
-        if self.kb.instance(id).is_none() && self.kb.concept(id).is_none() {
-            return None;
+        if self.kb.instance(id).is_some() {
+            return Some(self.kb.display_label(id, lang.code()));
         }
-        Some(self.kb.display_label(id, lang.code()))
+        let concept = self.kb.concept(id)?;
+        concept
+            .labels
+            .get(lang.code())
+            .or_else(|| concept.labels.get("en"))
+            .and_then(|l| l.first().cloned())
     }
     fn is_instance(&self, id: &str) -> bool {
         self.kb.instance(id).is_some()

@@ -6,5 +6,5 @@
 mod context;
 mod service;
 
-pub use context::KbContext;
+pub use context::{task_specs, KbContext};
 pub use service::{run, DialogueConfig};

@@ -15,6 +15,12 @@ fn label(ctx: &dyn DialogueContext, id: &str, lang: Lang) -> String {
     ctx.label(id, lang).unwrap_or_else(|| id.to_string())
 }
 
+/// A place or a robot, not an object a worker deals with. (Every object is a
+/// `LocationEntity` — it has a location, §4.1 — so that concept says nothing here.)
+pub fn is_place_or_robot(ctx: &dyn DialogueContext, id: &str) -> bool {
+    ["Location", "Zone", "Robot"].iter().any(|c| ctx.isa(id, c))
+}
+
 fn object_of(ctx: &dyn DialogueContext, a: &PlannedAction) -> Option<String> {
     let named = OBJECT_INPUTS
         .iter()
@@ -23,7 +29,7 @@ fn object_of(ctx: &dyn DialogueContext, a: &PlannedAction) -> Option<String> {
     let any = a.inputs.values().filter_map(|v| v.as_str());
     named
         .chain(any)
-        .find(|v| ctx.is_instance(v) && !ctx.isa(v, "LocationEntity") && !ctx.isa(v, "Location"))
+        .find(|v| ctx.is_instance(v) && !is_place_or_robot(ctx, v))
         .map(str::to_string)
 }
 

@@ -722,8 +722,7 @@ impl Session {
             .filter(|p| p.kind == ParamKind::Instance)
         {
             if let Some(id) = draft.args.get(&p.name).and_then(|v| v.as_str()) {
-                if ctx.is_instance(id) && !ctx.isa(id, "LocationEntity") && !ctx.isa(id, "Location")
-                {
+                if ctx.is_instance(id) && !crate::announce::is_place_or_robot(ctx, id) {
                     self.memory.note(id);
                 }
             }

@@ -4,6 +4,9 @@
 # Format: list of {text, lang, intent, entities: {slot: value}}. Values are KB instance ids or
 # list values; deictic references use `@it` (the object last interacted with: "it", "es") and
 # `@workpiece` (the worker's current workpiece), which the dialogue grounds (thesis §5.2.5).
+# A kind named instead of an instance ("the finished watch") has the concept's snake-case id
+# (`finished_wristwatch`), which the dialogue resolves to a fitting instance. A flaw that is no
+# value of `inspect_object.aspect` ("damaged", "Schäden") fills no slot (the default applies).
 - { text: "Please bring me the EdelGold B-", lang: en, intent: bring_object, entities: { object: edelgold_b_minus } }
 - { text: "I need a Precise Clock A3", lang: en, intent: bring_object, entities: { object: precise_clock_a3 } }
 - { text: "Supply me with a set of brown leather band.", lang: en, intent: bring_object, entities: { object: brown_leather_band } }
@@ -32,20 +35,20 @@
 - { text: "Bring es bitte zur Kuka Station", lang: de, intent: move_object, entities: { object: "@it", destination: kuka_cell } }
 - { text: "Inspect the EdelGold B- for scratches", lang: en, intent: inspect_object, entities: { object: edelgold_b_minus, aspect: scratches } }
 - { text: "Check my current workpiece for dents", lang: en, intent: inspect_object, entities: { object: "@workpiece", aspect: dents } }
-- { text: "Have a look at the SilverLine C2 housing, is it damaged?", lang: en, intent: inspect_object, entities: { object: silverline_c2, aspect: defects } }
-- { text: "Examine the Crystalclear 45mm cover glass for flaws", lang: en, intent: inspect_object, entities: { object: crystalclear_45mm, aspect: defects } }
+- { text: "Have a look at the SilverLine C2 housing, is it damaged?", lang: en, intent: inspect_object, entities: { object: silverline_c2 } }
+- { text: "Examine the Crystalclear 45mm cover glass for flaws", lang: en, intent: inspect_object, entities: { object: crystalclear_45mm } }
 - { text: "Please verify that the steel bracelet has no scratches", lang: en, intent: inspect_object, entities: { object: steel_band, aspect: scratches } }
 - { text: "can you inspect it", lang: en, intent: inspect_object, entities: { object: "@it" } }
 - { text: "Prüf das EdelGold B+ Gehäuse auf Kratzer", lang: de, intent: inspect_object, entities: { object: edelgold_b_plus, aspect: scratches } }
-- { text: "Untersuche das Precise Clock A3 Uhrwerk auf Schäden", lang: de, intent: inspect_object, entities: { object: precise_clock_a3, aspect: defects } }
+- { text: "Untersuche das Precise Clock A3 Uhrwerk auf Schäden", lang: de, intent: inspect_object, entities: { object: precise_clock_a3 } }
 - { text: "Kontrollier mal mein aktuelles Werkstück auf Dellen", lang: de, intent: inspect_object, entities: { object: "@workpiece", aspect: dents } }
 - { text: "Hat das Stahlarmband irgendwelche Kratzer?", lang: de, intent: inspect_object, entities: { object: steel_band, aspect: scratches } }
-- { text: "Send the finished watch to the customer.", lang: en, intent: ship_object, entities: { object: custom_watch_1 } }
-- { text: "The assembled watch can go out to the client now", lang: en, intent: ship_object, entities: { object: custom_watch_1 } }
-- { text: "Please dispatch the finished wristwatch", lang: en, intent: ship_object, entities: { object: custom_watch_1 } }
+- { text: "Send the finished watch to the customer.", lang: en, intent: ship_object, entities: { object: finished_wristwatch } }
+- { text: "The assembled watch can go out to the client now", lang: en, intent: ship_object, entities: { object: finished_wristwatch } }
+- { text: "Please dispatch the finished wristwatch", lang: en, intent: ship_object, entities: { object: finished_wristwatch } }
 - { text: "Ship it to the customer", lang: en, intent: ship_object, entities: { object: "@it" } }
-- { text: "Verschick die fertige Uhr an den Kunden", lang: de, intent: ship_object, entities: { object: custom_watch_1 } }
-- { text: "Die zusammengebaute Uhr kann jetzt raus zum Kunden", lang: de, intent: ship_object, entities: { object: custom_watch_1 } }
+- { text: "Verschick die fertige Uhr an den Kunden", lang: de, intent: ship_object, entities: { object: finished_wristwatch } }
+- { text: "Die zusammengebaute Uhr kann jetzt raus zum Kunden", lang: de, intent: ship_object, entities: { object: finished_wristwatch } }
 - { text: "Schick es bitte dem Kunden", lang: de, intent: ship_object, entities: { object: "@it" } }
 - { text: "Glue a Crystalclear 45mm cover glass to my current workpiece.", lang: en, intent: glue_parts, entities: { part: crystalclear_45mm, target: "@workpiece" } }
 - { text: "Glue the Crystalclear 40mm onto the SilverLine C2 housing", lang: en, intent: glue_parts, entities: { part: crystalclear_40mm, target: silverline_c2 } }

@@ -43,12 +43,14 @@ pub struct World {
 
 /// Built-in concepts the KB files rely on without defining them.
 const BUILTIN: &[(&str, &[&str])] = &[
-    ("ObjectEntity", &[]),
-    ("Object", &["ObjectEntity"]),
+    // As in the ontology's built-ins: everything that is somewhere (objects, robots) is a
+    // `LocationEntity`; places (`Location`) and zones are not.
     ("LocationEntity", &[]),
-    ("Location", &["LocationEntity"]),
-    ("Zone", &["LocationEntity"]),
-    ("Robot", &[]),
+    ("ObjectEntity", &["LocationEntity"]),
+    ("Object", &["ObjectEntity"]),
+    ("Location", &[]),
+    ("Zone", &[]),
+    ("Robot", &["LocationEntity"]),
 ];
 
 fn first_labels(v: Option<&serde_yaml::Value>) -> BTreeMap<String, String> {

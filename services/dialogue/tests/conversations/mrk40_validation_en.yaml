@@ -17,9 +17,9 @@ steps:
   - user: "Engrave the Crystalclear 45mm"
     parse: {intent: engrave_housing, confidence: 0.9, entities: [{slot: housing, value: crystalclear_45mm, text: "Crystalclear 45mm"}]}
     expect: [{say: question, awaiting: housing, contains: ["The Crystalclear 45mm is not a housing. Which housing (housing)?"]}]
-  - user: "the SilverLine C2"
-    parse: {intent: bring_object, confidence: 0.6, entities: [{slot: object, value: silverline_c2, text: "SilverLine C2"}]}
-    expect: [{say: question, awaiting: housing, contains: ["I don't know \"SilverLine C2\"."]}]
+  - user: "the GoldStar X9"
+    parse: {intent: bring_object, confidence: 0.6, entities: [{slot: object, value: goldstar_x9, text: "GoldStar X9"}]}
+    expect: [{say: question, awaiting: housing, contains: ["I don't know \"GoldStar X9\"."]}]
   - user: "it"
     parse: {intent: none, confidence: 0.2}
     expect: [{say: question, awaiting: housing, contains: ["I don't know yet what you mean by \"it\"."]}]
