@@ -554,7 +554,6 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
             "inspect=4",
             "--sim-speed",
             "50",
-            "--exit-on-stdin-eof",
         ],
     );
     bus.wait_alive(&keys::robot_alive("inspector_py"), Duration::from_secs(30))

@@ -594,12 +594,47 @@ fn deploy_configs_parse_and_secure_users_match_the_dictionary() {
     }
     assert!(clients >= 8, "a client config per service and person");
 
-    let router =
-        skillmesh_bus::zenoh::Config::from_file(secure_dir().join("router.json5")).unwrap();
-    let acl: serde_json::Value =
-        serde_json::from_str(&router.get_json("access_control").unwrap()).unwrap();
+    // Host A's and host B's routers, plain and TLS, share one access control: the same
+    // rules and policies, the subjects by username (secure) or certificate CN (TLS).
+    let acl_of = |path: PathBuf| -> serde_json::Value {
+        let c = skillmesh_bus::zenoh::Config::from_file(&path).unwrap();
+        serde_json::from_str(&c.get_json("access_control").unwrap()).unwrap()
+    };
+    let acl = acl_of(secure_dir().join("router.json5"));
     assert_eq!(acl["enabled"], true);
     assert_eq!(acl["default_permission"], "deny");
+    let names = |acl: &serde_json::Value, field: &str| -> Vec<(String, serde_json::Value)> {
+        acl["subjects"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| (s["id"].as_str().unwrap().to_string(), s[field].clone()))
+            .collect()
+    };
+    for (file, field) in [
+        (secure_dir().join("router-host-b.json5"), "usernames"),
+        (repo().join("deploy/tls/router.json5"), "cert_common_names"),
+        (
+            repo().join("deploy/tls/router-host-b.json5"),
+            "cert_common_names",
+        ),
+    ] {
+        let other = acl_of(file.clone());
+        for part in ["enabled", "default_permission", "rules", "policies"] {
+            assert_eq!(
+                other[part],
+                acl[part],
+                "{}: `{part}` differs from secure/router.json5",
+                file.display()
+            );
+        }
+        assert_eq!(
+            names(&other, field),
+            names(&acl, "usernames"),
+            "{}: subjects",
+            file.display()
+        );
+    }
     for subject in acl["subjects"].as_array().unwrap() {
         for user in subject["usernames"].as_array().unwrap() {
             let user = user.as_str().unwrap();
@@ -610,19 +645,27 @@ fn deploy_configs_parse_and_secure_users_match_the_dictionary() {
             );
         }
     }
-    // Only the executor's subject holds the robot-command rule.
-    let commanders: Vec<&serde_json::Value> = acl["policies"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|p| {
-            p["rules"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .any(|r| r == "robot-command")
-        })
-        .collect();
-    assert_eq!(commanders.len(), 1);
-    assert_eq!(commanders[0]["subjects"], serde_json::json!(["executor"]));
+    // Only the executor's subject holds the robot-command rule, only the executor and
+    // the dialogue manager the KB-update rule, only adapters the robot-serving rule.
+    let holders = |rule: &str| -> Vec<serde_json::Value> {
+        acl["policies"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|p| p["rules"].as_array().unwrap().iter().any(|r| r == rule))
+            .map(|p| p["subjects"].clone())
+            .collect()
+    };
+    assert_eq!(
+        holders("robot-command"),
+        vec![serde_json::json!(["executor"])]
+    );
+    assert_eq!(
+        holders("kb-update"),
+        vec![serde_json::json!(["executor", "dialogue"])]
+    );
+    assert_eq!(
+        holders("serve-robots"),
+        vec![serde_json::json!(["adapters"])]
+    );
 }

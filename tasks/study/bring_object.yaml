@@ -21,6 +21,13 @@ nodes:
         - "I (want|would like) [the|a|an] {object}"
         - "put [the|a|an] {object} on the workbench"
         - "would you please bring [the|a|an] {object} to the workbench"
+        - "(deliver|bring) [another|one more|a new] {object} to (me|my place|the workbench|my bench)"
+        - "(give|get) me (another|one more) {object}"
+        - "I'd like [to have] (a|an|another) {object} [here]"
+        - "could I (get|have) [a|an|another] {object} [from the warehouse]"
+        - "(fetch|grab|get) [me] a new {object} [for me] [please]"
+        - "[a|an|another] {object} please"
+        - "I could use [a|an|another] {object}"
       de:
         - "bring mir {object}"
         - "[bitte] bring mir [das|den|die|ein|eine|einen] {object} [bitte]"
@@ -32,6 +39,12 @@ nodes:
         - "ich hätte gern [das|den|die|ein|eine|einen] {object}"
         - "leg [das|den|die|ein|eine|einen] {object} auf die Werkbank"
         - "würdest du mir bitte [das|den|die|ein|eine|einen] {object} bringen"
+        - "noch (ein|eine|einen) {object} [bitte]"
+        - "(kannst|könntest) du mir (ein|eine|einen) {object} (aus dem Lager|vom Lager) holen"
+        - "(liefer|liefere) mir [bitte] (ein|eine|einen) [neue|neuen|neues] {object}"
+        - "ich hätte gerne [noch] (ein|eine|einen) {object}"
+        - "ich (bräuchte|benötige) [noch] (ein|eine|einen) {object}"
+        - "besorg mir [bitte] (ein|eine|einen) {object}"
     next: fetch
   - {id: fetch, type: call, task: move_object, args: {object: object, destination: "'workbench'"}, next: done}
   - {id: done, type: end}

@@ -38,6 +38,10 @@ nodes:
         - "put [the|a|an] {object} on the {direction} and glue it"
         - "glue it on the {direction}"
         - "would you please glue [the|a|an] {object} to the {direction}"
+        - "stick [the|a|an] {object} (to|on) the {direction} [side] [of the workpiece]"
+        - "(attach|fix|fasten) [the|a|an] {object} (to|on) the {direction} (with|using) glue"
+        - "the {object} goes on the {direction} [glue it there]"
+        - "glue [the|a|an] {object} (on|at) the {direction} [side] of the workpiece"
       de:
         - "kleben {object} {direction}"
         - "[bitte] kleb [das|den|die|ein|eine|einen] {object} {direction} an [bitte]"
@@ -49,6 +53,10 @@ nodes:
         - "setz [das|den|die|ein|eine|einen] {object} {direction} dran und kleb es fest"
         - "kleb es {direction} an"
         - "würdest du bitte [das|den|die|ein|eine|einen] {object} {direction} ankleben"
+        - "(verklebe|befestige) [das|den|die] {object} {direction} [mit dem Werkstück] [mit Kleber]"
+        - "[bitte] [das|den|die] {object} {direction} (festkleben|ankleben)"
+        - "kleb [das|den|die] {object} auf der {direction} Seite an"
+        - "kleb [das|den|die] {object} {direction} dran"
     next: prepare
   - id: prepare
     type: compute

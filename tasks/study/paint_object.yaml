@@ -25,6 +25,11 @@ nodes:
         - "{colour} {object} please"
         - "I want the {object} to be {colour}"
         - "would you please paint [the|a|an] {object} in {colour}"
+        - "(spray|coat|turn|dye) [the|a|an] {object} {colour} [please]"
+        - "the {object} should be [coloured|painted] {colour}"
+        - "give [the|a|an] {object} a {colour} (coat|finish) [of paint]"
+        - "I'd like the {object} in {colour}"
+        - "paint it {colour}"
       de:
         - "male {object} {colour} an"
         - "[bitte] mal [das|den|die|ein|eine|einen] {object} {colour} an [bitte]"
@@ -36,6 +41,10 @@ nodes:
         - "{object} in {colour} bitte"
         - "ich möchte [das|den|die] {object} in {colour}"
         - "würdest du bitte [das|den|die|ein|eine|einen] {object} {colour} anmalen"
+        - "(streich|lackier|färb) [das|den|die] {object} {colour} [an]"
+        - "[das|der|die] {object} soll {colour} (sein|werden)"
+        - "ich hätte [das|den|die] {object} gerne (in|in der Farbe) {colour}"
+        - "bitte [das|den|die] {object} {colour} (anmalen|lackieren|streichen)"
     next: to_paint
   - {id: to_paint, type: call, task: move_object, args: {object: object, destination: "'paint_station'"}, next: turn_1}
   - {id: turn_1, type: turnover, next: paint}

@@ -38,6 +38,9 @@ nodes:
         - "put [the|a|an] {object} on the {direction} and screw it"
         - "screw it on the {direction}"
         - "would you please screw [the|a|an] {object} to the {direction}"
+        - "(bolt|fasten|mount|fix) [the|a|an] {object} (on|to|at) the {direction} [of the workpiece] [with a screw|using screws]"
+        - "screw [the|a|an] {object} (on|onto) the {direction} side"
+        - "(bolt|fasten) [the|a|an] {object} {direction}"
       de:
         - "schrauben {object} {direction}"
         - "[bitte] schraub [das|den|die|ein|eine|einen] {object} {direction} an [bitte]"
@@ -49,6 +52,9 @@ nodes:
         - "setz [das|den|die|ein|eine|einen] {object} {direction} dran und schraub es fest"
         - "schraub es {direction} an"
         - "würdest du bitte [das|den|die|ein|eine|einen] {object} {direction} anschrauben"
+        - "(verschraube|befestige) [das|den|die] {object} {direction} [mit einer Schraube|mit Schrauben]"
+        - "[bitte] [das|den|die] {object} {direction} (anschrauben|festschrauben)"
+        - "schraub [das|den|die] {object} auf der {direction} Seite fest"
     next: prepare
   - id: prepare
     type: compute

@@ -17,6 +17,10 @@ nodes:
         - "(mail|post) [the] workpiece"
         - "deliver the workpiece to the customer"
         - "would you please send the workpiece to the customer"
+        - "(send|ship|post|mail) (my|the) finished (piece|workpiece|product) [off] [to the client|to the customer]"
+        - "the (product|workpiece|piece) is (complete|done) [so] (send|ship) it [off]"
+        - "I'm (done|finished) [so] (ship|send) it [off]"
+        - "(dispatch|deliver) my (piece|workpiece)"
       de:
         - "versende das Werkstück"
         - "[bitte] (versende|verschicke|schicke) [das|mein] Werkstück [an den Kunden] [bitte]"
@@ -28,6 +32,10 @@ nodes:
         - "[das] Werkstück per Post (verschicken|versenden)"
         - "liefere das Werkstück an den Kunden"
         - "würdest du bitte das Werkstück an den Kunden schicken"
+        - "[das] fertige Werkstück (kann|soll) (zur Post|zum Kunden|raus)"
+        - "ich bin fertig [also] (schick|versende) es [ab|weg]"
+        - "(verschick|versende) mein Werkstück [bitte]"
+        - "mein Werkstück ist (fertig|komplett)"
     next: find
   - id: find
     type: compute

@@ -308,7 +308,27 @@ pub async fn up(a: UpArgs) -> anyhow::Result<ExitCode> {
         ),
     }
 
-    shutdown_signal().await;
+    if a.no_chat || ready.is_err() {
+        shutdown_signal().await;
+    } else {
+        // The worker's console in the foreground; leaving it (Ctrl-D) or Ctrl-C stops the mesh.
+        let chat = crate::chat_cmd::ChatArgs {
+            session: None,
+            lang: None,
+            at: "workbench".into(),
+            json: false,
+            job_timeout: 600,
+            client: crate::args::ClientArgs { connect: a.listen.clone(), zenoh_config: None },
+        };
+        tokio::select! {
+            r = crate::chat_cmd::run(chat) => {
+                if let Err(e) = r {
+                    eprintln!("skillmesh: chat ended: {e:#}");
+                }
+            }
+            _ = shutdown_signal() => {}
+        }
+    }
     eprintln!("skillmesh: stopping");
     stopping.store(true, Ordering::SeqCst);
     let _ = stop_tx.send(true);

@@ -82,15 +82,12 @@ pub enum Expectation {
 }
 
 impl Expectation {
-    /// Intents worth keeping when parsing an answer: the yes/no intents while confirming;
-    /// empty (= all) otherwise, because a bare answer is read through its entities.
+    /// Intents worth keeping when parsing the next utterance: none (= all), in every state.
+    /// A bare answer is read through its entities; and a worker asked "You want me to ...?"
+    /// may answer with a corrected request ("no — paint it red"), which a yes/no-only parse
+    /// would hide. The NLU tells "yes"/"no"/"ja"/"nein" apart well unfiltered, and the
+    /// session also knows the words.
     pub fn intent_filter(&self) -> Vec<String> {
-        match self {
-            Expectation::YesNo => ["affirm", "deny", "cancel"]
-                .iter()
-                .map(|s| s.to_string())
-                .collect(),
-            _ => vec![],
-        }
+        vec![]
     }
 }

@@ -108,9 +108,8 @@ fn the_expectation_describes_the_awaited_parameter() {
         }
         other => panic!("{other:?}"),
     }
-    assert!(Expectation::YesNo
-        .intent_filter()
-        .contains(&"deny".to_string()));
+    // A confirmation is parsed unfiltered: the answer may be a corrected request.
+    assert!(Expectation::YesNo.intent_filter().is_empty());
     assert!(s.expectation().intent_filter().is_empty());
 }
 

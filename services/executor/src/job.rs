@@ -11,8 +11,39 @@ use skillmesh_proto::executor::{JobState, JobView, NodeState, NodeStatus};
 use skillmesh_proto::planner::Plan;
 use skillmesh_proto::robot::RobotAction as WireAction;
 use skillmesh_taskmodel::{RobotAction, Run, TaskGraph};
+use skillmesh_ontology::KnowledgeBase;
 use std::collections::BTreeMap;
 use uuid::Uuid;
+
+/// The KB concept of places; an object whose `location` is one lies there (rather than
+/// being held by a robot or sitting on another object).
+const LOCATION_CONCEPT: &str = "Location";
+
+/// An input naming a KB instance that lies at another `Location` than the one the action
+/// happens at (someone moved it). Objects held by a robot or on another object are not
+/// judged: where they are follows from their carrier.
+pub fn misplaced_input(action: &RobotAction, kb: &KnowledgeBase) -> Option<String> {
+    let at = action.location.value.as_str()?;
+    for (input, value) in &action.inputs {
+        let Some(id) = value.as_str() else { continue };
+        if kb.instance(id).is_none() || kb.isa(id, LOCATION_CONCEPT) {
+            continue;
+        }
+        let Ok(p) = kb.property(id, "location") else {
+            continue;
+        };
+        let Some(lies_at) = p.value.as_str() else {
+            continue;
+        };
+        if kb.isa(lies_at, LOCATION_CONCEPT) && lies_at != at {
+            return Some(format!(
+                "{id} (input `{input}` of {}) is at {lies_at}, not at {at}",
+                action.node_id
+            ));
+        }
+    }
+    None
+}
 
 /// A command sent (or about to be sent) for one robot action of the run.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -215,8 +246,12 @@ impl Job {
     }
 
     /// Whether the world still looks as the planner simulated it for this node: the same
-    /// location and inputs (§6.2.2: the world may change between planning and execution).
-    pub fn deviation(&self, action: &RobotAction) -> Option<String> {
+    /// location and inputs, and every object the node names still where the node acts
+    /// (§6.2.2: the world may change between planning and execution).
+    pub fn deviation(&self, action: &RobotAction, kb: &KnowledgeBase) -> Option<String> {
+        if let Some(d) = misplaced_input(action, kb) {
+            return Some(d);
+        }
         let planned = self
             .plan
             .actions
@@ -262,10 +297,13 @@ impl Job {
             .map(|s| s.outcomes.clone())
             .unwrap_or_default();
         if o.is_fault() {
-            // A robot that vanished or timed out: take a modelled error transition if there is one.
-            return (declared.iter().any(|d| d == "error")
-                && self.models_transition(node_id, "error"))
-            .then(|| "error".to_string());
+            // The robot vanished, timed out or refused: it did not report how the action
+            // went, so the task's `error` transition (a robot reporting failure) does not
+            // apply; only a node that models this very fault (`robot_lost: ...`) handles
+            // it, otherwise the rest is re-planned without the robot.
+            return (declared.iter().any(|d| d == &o.outcome)
+                && self.models_transition(node_id, &o.outcome))
+            .then(|| o.outcome.clone());
         }
         if declared.iter().any(|d| d == &o.outcome)
             && (self.models_transition(node_id, &o.outcome)

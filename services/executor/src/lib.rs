@@ -2,8 +2,10 @@
 //! adapters one high-level command at a time per robot, handling their outcomes and
 //! failures. It is the only component that sends robot commands.
 
+pub mod commit;
 pub mod job;
 pub mod robots;
 pub mod service;
 
+pub use commit::journal_stats;
 pub use service::{run, ExecutorConfig};

@@ -1,5 +1,6 @@
 //! Bus wiring and the job loop.
 
+use crate::commit::{GroupJournal, JournalLine};
 use crate::job::{now_ms, InFlight, Job, JobRecord};
 use crate::robots::{Outcome, RobotPool};
 use skillmesh_bus::{announce, Bus, QueryCtx};
@@ -44,9 +45,18 @@ impl Default for ExecutorConfig {
     }
 }
 
+/// What a command's background task reports. Both carry the command id, so a late
+/// report of a command from before a re-plan (whose action ids start again) is ignored.
 enum Msg {
-    Completed { action_id: u64, outcome: Outcome },
-    Sent { action_id: u64 },
+    Completed {
+        action_id: u64,
+        command_id: Uuid,
+        outcome: Outcome,
+    },
+    Sent {
+        action_id: u64,
+        command_id: Uuid,
+    },
 }
 
 struct JobHandle {
@@ -58,16 +68,21 @@ struct Exec {
     bus: Bus,
     kb: KbMirror,
     robots: RobotPool,
-    journal: Mutex<Journal>,
+    journal: GroupJournal,
     jobs: Mutex<HashMap<Uuid, JobHandle>>,
     cfg: ExecutorConfig,
 }
 
 impl Exec {
-    fn persist(&self, job: &mut Job) {
-        let rec = job.record();
-        if let Err(e) = self.journal.lock().unwrap().append(&rec) {
-            tracing::error!(job = %job.id, "could not journal the job: {e}");
+    /// Queues the job's record for the journal (call with the job locked, so one job's
+    /// records stay in order); await the result before acting on it.
+    fn persist(&self, job: &mut Job) -> impl Future<Output = ()> {
+        let id = job.id;
+        let done = self.journal.queue(job.record());
+        async move {
+            if let Err(e) = done.await {
+                tracing::error!(job = %id, "could not journal the job: {e}");
+            }
         }
     }
 
@@ -132,15 +147,16 @@ impl Exec {
     }
 
     async fn set_state(&self, job: &Arc<Mutex<Job>>, state: JobState, reason: Option<String>) {
-        {
+        let saved = {
             let mut j = job.lock().unwrap();
             j.state = state;
             j.reason = reason.clone();
             if state.is_final() {
                 j.finished_ms = Some(now_ms());
             }
-            self.persist(&mut j);
-        }
+            self.persist(&mut j)
+        };
+        saved.await;
         tracing::info!(state = ?state, reason = reason.as_deref().unwrap_or(""), "job state");
         self.publish(job, JobEventKind::Job { state, reason }).await;
     }
@@ -152,7 +168,7 @@ impl Exec {
         f: InFlight,
         tx: mpsc::UnboundedSender<Msg>,
     ) {
-        let deadline = Duration::from_secs_f64(f.estimate_s * self.cfg.deadline_factor)
+        let deadline = Duration::from_secs_f64(f.estimate_s.max(0.0) * self.cfg.deadline_factor)
             + self.cfg.deadline_slack;
         let req = CommandRequest {
             command_id: f.command_id,
@@ -166,16 +182,20 @@ impl Exec {
         tokio::spawn(
             async move {
                 let tx2 = tx.clone();
-                let action_id = f.action_id;
+                let (action_id, command_id) = (f.action_id, f.command_id);
                 let outcome = me
                     .robots
                     .execute(req, f.estimate_s, deadline, move || {
-                        let _ = tx2.send(Msg::Sent { action_id });
+                        let _ = tx2.send(Msg::Sent {
+                            action_id,
+                            command_id,
+                        });
                     })
                     .await;
                 tracing::info!(outcome = %outcome.outcome, "command ended");
                 let _ = tx.send(Msg::Completed {
-                    action_id: f.action_id,
+                    action_id,
+                    command_id,
                     outcome,
                 });
             }
@@ -186,14 +206,46 @@ impl Exec {
     /// The job loop: step the interpreter, send commands, feed back outcomes.
     async fn drive(self: Arc<Self>, job: Arc<Mutex<Job>>, wake: Arc<Notify>) {
         let (tx, mut rx) = mpsc::unbounded_channel::<Msg>();
-        // Commands in flight when we (re)started: ask about them by id.
+        // Commands in flight when we (re)started: ask about them by id (never a new id).
         let recovering: Vec<InFlight> = job.lock().unwrap().in_flight.values().cloned().collect();
         for f in recovering {
             tracing::info!(command = %f.command_id, robot = %f.robot, "asking about a command in flight before the restart");
             self.dispatch(&job, f, tx.clone());
         }
+        // Actions the interpreter issued whose commands were never journaled (a crash
+        // between the two): they were never sent, so they get their command now.
+        let unsent: Vec<skillmesh_taskmodel::RobotAction> = {
+            let j = job.lock().unwrap();
+            j.run
+                .pending()
+                .into_iter()
+                .filter(|a| !j.in_flight.contains_key(&a.action_id))
+                .collect()
+        };
+        if !unsent.is_empty() {
+            if let Err(reason) = self.issue_all(&job, &unsent, &tx).await {
+                self.replan(&job, reason, None, &mut rx).await;
+            }
+        }
+        let interrupted = {
+            let j = job.lock().unwrap();
+            (j.state == JobState::Replanning).then(|| j.reason.clone().unwrap_or_default())
+        };
+        if let Some(reason) = interrupted {
+            // The executor stopped while re-planning: finish that first.
+            self.replan(&job, reason, None, &mut rx).await;
+        }
         if job.lock().unwrap().state == JobState::Queued {
-            self.set_state(&job, JobState::Running, None).await;
+            // Not journaled: a restarted executor resumes a queued job the same way.
+            job.lock().unwrap().state = JobState::Running;
+            self.publish(
+                &job,
+                JobEventKind::Job {
+                    state: JobState::Running,
+                    reason: None,
+                },
+            )
+            .await;
         }
         loop {
             let (state, paused) = {
@@ -203,10 +255,10 @@ impl Exec {
             if state.is_final() {
                 break;
             }
-            if state == JobState::Cancelled || paused {
+            if paused {
                 // Let running commands end; dispatch nothing new.
                 tokio::select! {
-                    Some(msg) = rx.recv() => { self.handle_msg(&job, msg).await; }
+                    Some(msg) = rx.recv() => { self.handle_msg(&job, msg, &mut rx).await; }
                     _ = wake.notified() => {}
                 }
                 continue;
@@ -216,13 +268,11 @@ impl Exec {
                 let mut j = job.lock().unwrap();
                 j.run.step(&OntologyView(&kb))
             };
+            self.drop_cancelled(&job).await;
             match step {
                 Step::Robot { actions } => {
-                    for a in actions {
-                        if let Err(reason) = self.issue(&job, &a, &tx).await {
-                            self.replan(&job, reason, None, &mut rx).await;
-                            break;
-                        }
+                    if let Err(reason) = self.issue_all(&job, &actions, &tx).await {
+                        self.replan(&job, reason, None, &mut rx).await;
                     }
                 }
                 Step::Say { text, .. } => self.publish(&job, JobEventKind::Say { text }).await,
@@ -256,17 +306,33 @@ impl Exec {
                 }
                 Step::Waiting { .. } => {
                     tokio::select! {
-                        Some(msg) = rx.recv() => { self.handle_msg(&job, msg).await; }
+                        Some(msg) = rx.recv() => { self.handle_msg(&job, msg, &mut rx).await; }
                         _ = wake.notified() => {}
                     }
                 }
                 Step::Exception(ctx) => {
-                    let id = job.lock().unwrap().id;
+                    let (id, context) = {
+                        let j = job.lock().unwrap();
+                        let mut context = BTreeMap::new();
+                        context.insert("task".to_string(), j.plan.call.to_string().into());
+                        context.insert(
+                            "robots".to_string(),
+                            serde_json::json!(j.plan.chosen.robots),
+                        );
+                        context.insert(
+                            "pending".to_string(),
+                            serde_json::to_value(&ctx.pending).unwrap_or_default(),
+                        );
+                        if let Some(s) = &j.plan.call.session {
+                            context.insert("session".to_string(), s.clone().into());
+                        }
+                        (j.id, context)
+                    };
                     let ex = JobException {
                         job_id: id,
                         node_id: ctx.node_id.clone(),
                         message: ctx.message.clone(),
-                        context: Default::default(),
+                        context,
                     };
                     if let Err(e) = self.bus.publish(keys::EXECUTOR_EXCEPTIONS, &ex).await {
                         tracing::warn!("could not publish exception: {e}");
@@ -292,73 +358,130 @@ impl Exec {
         }
     }
 
-    /// Checks a robot action against the world and the robots, journals it, sends it.
-    async fn issue(
+    /// Actions a handled exception cancelled (their branch was inside the failed call):
+    /// forget their commands (a late outcome is ignored) and show their nodes disabled.
+    async fn drop_cancelled(&self, job: &Arc<Mutex<Job>>) {
+        let dropped: Vec<InFlight> = {
+            let mut j = job.lock().unwrap();
+            let cancelled = j.run.take_cancelled();
+            cancelled
+                .iter()
+                .filter_map(|a| j.in_flight.remove(&a.action_id))
+                .collect()
+        };
+        for f in dropped {
+            tracing::info!(node = %f.node_id, robot = %f.robot, "branch cancelled by a handled exception; its command's outcome will be ignored");
+            self.set_node(
+                job,
+                &f.node_id,
+                NodeState::Disabled,
+                Some(f.robot.clone()),
+                Some(f.action.skill.clone()),
+                None,
+                Some(f.command_id),
+            )
+            .await;
+        }
+    }
+
+    /// Checks robot actions against the world and the robots, journals their commands
+    /// (one record, one fsync for all of them), then sends them.
+    async fn issue_all(
         self: &Arc<Self>,
         job: &Arc<Mutex<Job>>,
-        a: &skillmesh_taskmodel::RobotAction,
+        actions: &[skillmesh_taskmodel::RobotAction],
         tx: &mpsc::UnboundedSender<Msg>,
     ) -> Result<(), String> {
-        let (robot, deviation, estimate) = {
-            let j = job.lock().unwrap();
-            let est = j
-                .plan
-                .actions
-                .iter()
-                .find(|p| p.node_id == a.node_id)
-                .map(|p| p.estimate_s)
-                .unwrap_or(30.0);
-            (j.robot_for(a), j.deviation(a), est)
-        };
-        let robot = robot.ok_or_else(|| format!("the plan puts no robot on node {}", a.node_id))?;
-        if let Some(d) = deviation {
-            return Err(format!("the world changed since planning: {d}"));
-        }
-        if !self.robots.is_alive(&robot) {
-            job.lock().unwrap().excluded.push(robot.clone());
-            return Err(format!("{robot} is not available"));
-        }
         let kb = self.kb.current();
-        let location = a.location.value.as_str().unwrap_or_default().to_string();
-        let action = WireAction {
-            skill: a.skill.clone(),
-            location,
-            inputs: a.inputs.clone(),
-            objects: action_objects(&kb, &a.inputs),
-        };
-        let f = InFlight {
-            action_id: a.action_id,
-            command_id: Uuid::new_v4(),
-            robot: robot.clone(),
-            node_id: a.node_id.clone(),
-            action,
-            estimate_s: estimate,
-        };
-        {
-            let mut j = job.lock().unwrap();
-            j.in_flight.insert(a.action_id, f.clone());
-            // Journal before sending: after a crash we ask about this id instead of sending anew.
-            self.persist(&mut j);
+        let mut prepared = Vec::new();
+        for a in actions {
+            let (robot, deviation, estimate) = {
+                let j = job.lock().unwrap();
+                let est = j
+                    .plan
+                    .actions
+                    .iter()
+                    .find(|p| p.node_id == a.node_id)
+                    .map(|p| p.estimate_s)
+                    .unwrap_or(30.0);
+                (j.robot_for(a), j.deviation(a, &kb), est)
+            };
+            let robot =
+                robot.ok_or_else(|| format!("the plan puts no robot on node {}", a.node_id))?;
+            if let Some(d) = deviation {
+                return Err(format!("the world changed since planning: {d}"));
+            }
+            if !self.robots.is_alive(&robot) {
+                let mut j = job.lock().unwrap();
+                if !j.excluded.contains(&robot) {
+                    j.excluded.push(robot.clone());
+                }
+                return Err(format!("{robot} is not available"));
+            }
+            let location = a.location.value.as_str().unwrap_or_default().to_string();
+            let action = WireAction {
+                skill: a.skill.clone(),
+                location,
+                inputs: a.inputs.clone(),
+                objects: action_objects(&kb, &a.inputs),
+            };
+            prepared.push(InFlight {
+                action_id: a.action_id,
+                command_id: Uuid::new_v4(),
+                robot,
+                node_id: a.node_id.clone(),
+                action,
+                estimate_s: estimate,
+            });
         }
-        self.set_node(
-            job,
-            &a.node_id,
-            NodeState::Waiting,
-            Some(robot),
-            Some(a.skill.clone()),
-            None,
-            Some(f.command_id),
-        )
-        .await;
-        self.dispatch(job, f, tx.clone());
+        let saved = {
+            let mut j = job.lock().unwrap();
+            for f in &prepared {
+                j.in_flight.insert(f.action_id, f.clone());
+            }
+            // Journal before sending: after a crash we ask about these ids instead of
+            // sending anew.
+            self.persist(&mut j)
+        };
+        saved.await;
+        for f in prepared {
+            self.set_node(
+                job,
+                &f.node_id,
+                NodeState::Waiting,
+                Some(f.robot.clone()),
+                Some(f.action.skill.clone()),
+                None,
+                Some(f.command_id),
+            )
+            .await;
+            self.dispatch(job, f, tx.clone());
+        }
         Ok(())
     }
 
-    async fn handle_msg(self: &Arc<Self>, job: &Arc<Mutex<Job>>, msg: Msg) {
+    /// The in-flight command of `action_id` if it is `command_id` (else a stale report).
+    fn current(job: &Arc<Mutex<Job>>, action_id: u64, command_id: Uuid) -> Option<InFlight> {
+        job.lock()
+            .unwrap()
+            .in_flight
+            .get(&action_id)
+            .filter(|f| f.command_id == command_id)
+            .cloned()
+    }
+
+    async fn handle_msg(
+        self: &Arc<Self>,
+        job: &Arc<Mutex<Job>>,
+        msg: Msg,
+        rx: &mut mpsc::UnboundedReceiver<Msg>,
+    ) {
         match msg {
-            Msg::Sent { action_id } => {
-                let f = job.lock().unwrap().in_flight.get(&action_id).cloned();
-                if let Some(f) = f {
+            Msg::Sent {
+                action_id,
+                command_id,
+            } => {
+                if let Some(f) = Self::current(job, action_id, command_id) {
                     self.set_node(
                         job,
                         &f.node_id,
@@ -371,14 +494,28 @@ impl Exec {
                     .await;
                 }
             }
-            Msg::Completed { action_id, outcome } => self.completed(job, action_id, outcome).await,
+            Msg::Completed {
+                action_id,
+                command_id,
+                outcome,
+            } => {
+                if let Some(f) = Self::current(job, action_id, command_id) {
+                    self.completed(job, f, outcome, rx).await
+                }
+            }
         }
     }
 
-    async fn completed(self: &Arc<Self>, job: &Arc<Mutex<Job>>, action_id: u64, outcome: Outcome) {
-        let Some(f) = job.lock().unwrap().in_flight.get(&action_id).cloned() else {
-            return;
-        };
+    /// Feeds a command's outcome to the interpreter, writes the skill's effects to the KB;
+    /// or, when the task does not model what happened, re-plans the rest without the robot.
+    async fn completed(
+        self: &Arc<Self>,
+        job: &Arc<Mutex<Job>>,
+        f: InFlight,
+        outcome: Outcome,
+        rx: &mut mpsc::UnboundedReceiver<Msg>,
+    ) {
+        let action_id = f.action_id;
         let for_run = job
             .lock()
             .unwrap()
@@ -405,10 +542,7 @@ impl Exec {
                     .map(|m| format!(": {m}"))
                     .unwrap_or_default()
             );
-            let (tx, mut rx) = mpsc::unbounded_channel();
-            drop(tx);
-            self.replan(job, reason, Some(f.robot.clone()), &mut rx)
-                .await;
+            self.replan(job, reason, Some(f.robot.clone()), rx).await;
             return;
         };
         let effects = {
@@ -438,11 +572,12 @@ impl Exec {
                 } else {
                     NodeState::Failed
                 };
-                {
+                let saved = {
                     let mut j = job.lock().unwrap();
                     j.in_flight.remove(&action_id);
-                    self.persist(&mut j);
-                }
+                    self.persist(&mut j)
+                };
+                saved.await;
                 self.set_node(
                     job,
                     &f.node_id,
@@ -480,51 +615,81 @@ impl Exec {
         // Let commands still running end first, so the KB shows where things are.
         while !job.lock().unwrap().in_flight.is_empty() {
             match tokio::time::timeout(Duration::from_secs(120), rx.recv()).await {
-                Ok(Some(Msg::Completed { action_id, outcome })) => {
+                Ok(Some(Msg::Completed {
+                    action_id,
+                    command_id,
+                    outcome,
+                })) => {
+                    let Some(f) = Self::current(job, action_id, command_id) else {
+                        continue;
+                    };
                     let effects = {
                         let mut j = job.lock().unwrap();
-                        match j.in_flight.remove(&action_id) {
-                            Some(f) => {
-                                let out = j
-                                    .outcome_for_run(&f.node_id, &f.action.skill, &outcome)
-                                    .unwrap_or_else(|| "error".into());
-                                j.run
-                                    .complete(
-                                        action_id,
-                                        Completion {
-                                            outcome: out,
-                                            robot: Some(f.robot.clone()),
-                                            outputs: Default::default(),
-                                        },
-                                    )
-                                    .ok()
+                        j.in_flight.remove(&action_id);
+                        match j.outcome_for_run(&f.node_id, &f.action.skill, &outcome) {
+                            Some(out) => j
+                                .run
+                                .complete(
+                                    action_id,
+                                    Completion {
+                                        outcome: out,
+                                        robot: Some(f.robot.clone()),
+                                        outputs: Default::default(),
+                                    },
+                                )
+                                .ok(),
+                            None => {
+                                if outcome.is_fault() && !j.excluded.contains(&f.robot) {
+                                    j.excluded.push(f.robot.clone());
+                                }
+                                None
                             }
-                            None => None,
                         }
+                    };
+                    let state = if outcome.outcome == "success" {
+                        NodeState::Finished
+                    } else {
+                        NodeState::Failed
                     };
                     if let Some(effects) = effects.filter(|e| !e.is_empty()) {
                         let cs = ChangeSet {
                             expected_revision: None,
                             changes: effects_to_changes(&effects),
                         };
-                        let _ = self.kb.update(cs).await;
+                        if let Err(e) = self.kb.update(cs).await {
+                            tracing::error!(node = %f.node_id, "could not write effects to the KB: {e}");
+                        }
                     }
+                    self.set_node(
+                        job,
+                        &f.node_id,
+                        state,
+                        Some(f.robot.clone()),
+                        Some(f.action.skill.clone()),
+                        Some(outcome.outcome.clone()),
+                        Some(f.command_id),
+                    )
+                    .await;
                 }
                 Ok(Some(Msg::Sent { .. })) => {}
                 _ => {
+                    tracing::warn!("commands still in flight did not end; re-planning without waiting for them");
                     job.lock().unwrap().in_flight.clear();
                 }
             }
         }
-        let (call, excluded, replans) = {
+        let (call, excluded, replans, state) = {
             let mut j = job.lock().unwrap();
             if let Some(r) = exclude {
                 if !j.excluded.contains(&r) {
                     j.excluded.push(r);
                 }
             }
-            (j.plan.call.clone(), j.excluded.clone(), j.replans)
+            (j.plan.call.clone(), j.excluded.clone(), j.replans, j.state)
         };
+        if state.is_final() {
+            return; // cancelled meanwhile
+        }
         if replans >= self.cfg.max_replans {
             self.set_state(
                 job,
@@ -539,14 +704,17 @@ impl Exec {
             exclude_robots: excluded,
             exhaustive: false,
         };
-        match self
+        let reply = self
             .bus
             .query::<_, PlanReply>(keys::PLANNER_PLAN, &req, Duration::from_secs(20))
-            .await
-        {
+            .await;
+        if job.lock().unwrap().state.is_final() {
+            return; // cancelled while the planner thought
+        }
+        match reply {
             Ok(PlanReply::Planned { plan }) => {
                 let started = crate::job::start_run(&plan);
-                let failed = {
+                let saved = {
                     let mut j = job.lock().unwrap();
                     match started {
                         Ok(run) => {
@@ -554,38 +722,47 @@ impl Exec {
                             j.plan = *plan;
                             j.plan_dirty = true;
                             j.replans += 1;
-                            j.state = JobState::Running;
+                            j.state = if j.paused {
+                                JobState::Paused
+                            } else {
+                                JobState::Running
+                            };
                             for a in j.plan.actions.clone() {
-                                j.nodes
-                                    .entry(a.node_id.clone())
-                                    .or_insert(NodeStatus {
-                                        node_id: a.node_id.clone(),
-                                        state: NodeState::Waiting,
-                                        robot: None,
-                                        skill: None,
-                                    })
-                                    .robot = Some(a.robot.clone());
+                                let n = j.nodes.entry(a.node_id.clone()).or_insert(NodeStatus {
+                                    node_id: a.node_id.clone(),
+                                    state: NodeState::Waiting,
+                                    robot: None,
+                                    skill: None,
+                                });
+                                n.robot = Some(a.robot.clone());
+                                n.skill = Some(a.skill.clone());
+                                if n.state != NodeState::Finished {
+                                    n.state = NodeState::Waiting;
+                                }
                             }
-                            self.persist(&mut j);
                             tracing::info!(robots = ?j.plan.chosen.robots, "re-planned");
-                            None
+                            Ok(self.persist(&mut j))
                         }
-                        Err(e) => Some(e),
+                        Err(e) => Err(e),
                     }
                 };
-                if let Some(e) = failed {
-                    self.set_state(
-                        job,
-                        JobState::Failed,
-                        Some(format!("{reason}; the new plan does not start: {e}")),
-                    )
-                    .await;
-                    return;
+                match saved {
+                    Ok(saved) => saved.await,
+                    Err(e) => {
+                        self.set_state(
+                            job,
+                            JobState::Failed,
+                            Some(format!("{reason}; the new plan does not start: {e}")),
+                        )
+                        .await;
+                        return;
+                    }
                 }
+                let state = job.lock().unwrap().state;
                 self.publish(
                     job,
                     JobEventKind::Job {
-                        state: JobState::Running,
+                        state,
                         reason: Some(format!("re-planned after: {reason}")),
                     },
                 )
@@ -609,7 +786,6 @@ impl Exec {
             }
         }
     }
-
     fn start(self: &Arc<Self>, job: Job) -> Uuid {
         let id = job.id;
         let span = tracing::info_span!("job", job = %id, session = job.plan.call.session.as_deref().unwrap_or(""), task = %job.plan.call.task);
@@ -636,9 +812,9 @@ impl Exec {
 }
 
 fn recover(journal_dir: &std::path::Path) -> anyhow::Result<(Journal, Vec<Job>)> {
-    let (journal, rec) = Journal::open::<JobRecord>(journal_dir, "executor-journal")?;
+    let (journal, rec) = Journal::open::<JournalLine>(journal_dir, "executor-journal")?;
     let mut by_job: BTreeMap<Uuid, Vec<JobRecord>> = BTreeMap::new();
-    for r in rec.entries {
+    for r in rec.entries.into_iter().flat_map(JournalLine::into_records) {
         by_job.entry(r.job_id).or_default().push(r);
     }
     let mut jobs = Vec::new();
@@ -664,7 +840,7 @@ pub async fn run(
         bus: bus.clone(),
         kb,
         robots,
-        journal: Mutex::new(journal),
+        journal: GroupJournal::start(journal),
         jobs: Mutex::new(HashMap::new()),
         cfg,
     });
@@ -696,7 +872,8 @@ pub async fn run(
                 let mut job = Job::new(req.plan).map_err(|m| {
                     ErrorReply::invalid(format!("plan refused: {m}")).with_field("plan")
                 })?;
-                e.persist(&mut job);
+                // Answer only once the job is on disk.
+                e.persist(&mut job).await;
                 let id = e.start(job);
                 Ok(SubmitReply { job_id: id })
             }

@@ -65,6 +65,14 @@ pub struct Candidate {
     pub score: f64,
 }
 
+/// Cache-key prefix of compound lookups (kept apart from plain key lookups).
+const COMPOUND_MARK: char = '\u{1}';
+/// Shortest German word split as a compound, shortest head recognised in one.
+const MIN_COMPOUND: usize = 8;
+const MIN_COMPOUND_HEAD: usize = 5;
+/// Match quality of a compound whose head is a name word.
+const COMPOUND_SCORE: f64 = 0.8;
+
 /// Match quality of a reference phrase relative to a named value.
 const REFERENCE_SCORE: f64 = 0.6;
 
@@ -279,6 +287,29 @@ impl Gazetteer {
         out
     }
 
+    /// German compounds ending in a known name word ("Edelstahlarmband" → "Stahlarmband"):
+    /// the head of a compound names the thing, the rest only qualifies it.
+    fn compound_keys(&self, k: &str) -> Vec<(String, f64)> {
+        let n = k.chars().count();
+        if n < MIN_COMPOUND || k.chars().any(|c| c.is_ascii_digit()) {
+            return vec![];
+        }
+        let mut out: Vec<(String, f64)> = self
+            .index
+            .keys()
+            .filter(|c| {
+                let cn = c.chars().count();
+                cn >= MIN_COMPOUND_HEAD && cn + 3 <= n && k.ends_with(c.as_str())
+            })
+            .map(|c| (c.clone(), COMPOUND_SCORE))
+            .collect();
+        // The longest head is the most specific name ("Stahlarmband", not "Armband").
+        let longest = out.iter().map(|(c, _)| c.chars().count()).max().unwrap_or(0);
+        out.retain(|(c, _)| c.chars().count() == longest);
+        out.sort_by(|a, b| a.0.cmp(&b.0));
+        out
+    }
+
     /// Finds the mentions in a tokenised utterance: references, values and numbers, without
     /// overlaps (longer and better matches win).
     pub fn find(&self, toks: &[Tok]) -> Vec<Mention> {
@@ -302,7 +333,22 @@ impl Gazetteer {
             };
             let known = self.known_words.contains(&t.norm);
             let mut en = lookup(key(Lang::En, &t.norm));
-            let mut de = lookup(key(Lang::De, &t.norm));
+            let de_key = key(Lang::De, &t.norm);
+            let mut de = lookup(de_key.clone());
+            if !known && de.iter().all(|(_, q)| *q < 1.0) {
+                let compounds = match cache.as_deref_mut() {
+                    Some(c) => c
+                        .entry(format!("{COMPOUND_MARK}{de_key}"))
+                        .or_insert_with(|| self.compound_keys(&de_key))
+                        .clone(),
+                    None => self.compound_keys(&de_key),
+                };
+                for (k, q) in compounds {
+                    if !de.iter().any(|(c, _)| *c == k) {
+                        de.push((k, q));
+                    }
+                }
+            }
             if known {
                 en.retain(|(_, q)| *q >= 1.0);
                 de.retain(|(_, q)| *q >= 1.0);
@@ -379,6 +425,11 @@ impl Gazetteer {
                     continue;
                 }
                 if !full && !distinctive {
+                    continue;
+                }
+                // A partial name must be spelt right: a misheard word that resembles part of
+                // a long name ("stick" ~ "Stück" of "graues Stück") is no mention.
+                if !full && total < len as f64 - 1e-9 {
                     continue;
                 }
                 let mut score = total / m as f64;

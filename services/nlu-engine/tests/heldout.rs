@@ -1,5 +1,7 @@
-//! Held-out evaluation on the scenario eval sets (tasks/*/eval/nlu.yaml) against fixture specs
-//! equivalent to those scenarios. Prints the report (run with --nocapture to see it).
+//! Held-out evaluation against fixture specs modelled on the two scenarios, with held-out sets
+//! written for those specs (`tests/fixtures/heldout_*.yaml`, first versions of the scenario
+//! sets). The scenario sets `tasks/*/eval/nlu.yaml` are checked against the real task library
+//! and KB in `skillmesh-nlu` (tests/real_eval.rs). Run with --nocapture to see the report.
 
 use skillmesh_nlu_engine::{eval, eval::load_cases, CorpusSpec, Model};
 
@@ -10,7 +12,8 @@ fn run(fixture: &str, eval_file: &str) -> skillmesh_nlu_engine::EvalReport {
     )
     .unwrap();
     let cases =
-        load_cases(&std::fs::read_to_string(format!("{dir}/../../{eval_file}")).unwrap()).unwrap();
+        load_cases(&std::fs::read_to_string(format!("{dir}/tests/fixtures/{eval_file}")).unwrap())
+            .unwrap();
     assert!(cases.len() >= 60, "{eval_file}: only {} cases", cases.len());
     let t = std::time::Instant::now();
     let model = Model::train(&spec).unwrap();
@@ -43,7 +46,7 @@ fn run(fixture: &str, eval_file: &str) -> skillmesh_nlu_engine::EvalReport {
 
 #[test]
 fn mrk40_heldout() {
-    let r = run("mrk40.yaml", "tasks/mrk40/eval/nlu.yaml");
+    let r = run("mrk40.yaml", "heldout_mrk40.yaml");
     // Measured 0.954 / 0.985 (targets 0.95 / 0.90); the floors catch regressions.
     assert!(
         r.intent_accuracy >= 0.9,
@@ -60,7 +63,7 @@ fn mrk40_heldout() {
 
 #[test]
 fn study_heldout() {
-    let r = run("study.yaml", "tasks/study/eval/nlu.yaml");
+    let r = run("study.yaml", "heldout_study.yaml");
     // Measured 0.984 / 0.984.
     assert!(
         r.intent_accuracy >= 0.95,

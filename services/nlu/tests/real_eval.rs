@@ -9,7 +9,7 @@ fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-fn report(scenario: &str) -> EvalReport {
+fn report(scenario: &str, file: &str) -> EvalReport {
     let r = root();
     let lib = skillmesh_taskmodel::TaskLibrary::load_dir(&r.join("tasks").join(scenario))
         .unwrap_or_else(|p| panic!("tasks/{scenario}: {p}"));
@@ -17,11 +17,11 @@ fn report(scenario: &str) -> EvalReport {
         .unwrap_or_else(|e| panic!("kb/{scenario}: {:?}", e.first().map(|e| e.to_string())));
     let spec = corpus_spec(&lib, &kb);
     let model = Model::train(&spec).expect("the real corpus trains");
-    let path = r.join("tasks").join(scenario).join("eval/nlu.yaml");
+    let path = r.join("tasks").join(scenario).join("eval").join(file);
     let cases = load_cases(&std::fs::read_to_string(&path).unwrap()).unwrap();
     let rep = eval(&model, &cases);
     eprintln!(
-        "{scenario}: {} sentences, intent {:.1} %, entities {:.1} %, bands {:?}",
+        "{scenario}/{file}: {} sentences, intent {:.1} %, entities {:.1} %, bands {:?}",
         rep.total,
         rep.intent_accuracy * 100.0,
         rep.entity_exact_rate * 100.0,
@@ -74,10 +74,20 @@ fn check(rep: &EvalReport) {
 
 #[test]
 fn mrk40_held_out_set_meets_the_aims() {
-    check(&report("mrk40"));
+    check(&report("mrk40", "nlu.yaml"));
 }
 
 #[test]
 fn study_held_out_set_meets_the_aims() {
-    check(&report("study"));
+    check(&report("study", "nlu.yaml"));
+}
+
+#[test]
+fn mrk40_second_held_out_set_meets_the_aims() {
+    check(&report("mrk40", "nlu_unseen.yaml"));
+}
+
+#[test]
+fn study_second_held_out_set_meets_the_aims() {
+    check(&report("study", "nlu_unseen.yaml"));
 }

@@ -9,6 +9,8 @@ pub mod props;
 
 pub use config::{SimClock, SimConfig, SimDefaults};
 pub use driver::{SimDriver, Step};
+/// What `SimConfig::robots` and `SimConfig::site` are made of.
+pub use skillmesh_adapter::{Point, RobotInfo, Site};
 
 use skillmesh_adapter::{follow_kb, Adapter, AdapterConfig, AdapterError, KbError};
 use skillmesh_bus::Bus;

@@ -1,0 +1,583 @@
+//! Stages 2–4: unfold, simulate per binding of the free variables on a KB copy, and turn
+//! the execution paths into task-requirement combinations (§6.2.2–6.2.3).
+//!
+//! A combination is one way through the skill selectors with the free variables kept
+//! symbolic: the simulation has to run with concrete values, so it runs once per binding,
+//! and the traces that took the same selector alternatives and have the same robot-node
+//! sequence are merged back into one task requirement. An action location that follows
+//! the binding (`location_B`, also where the KB copy only knows it as "where the object is
+//! now", like the way back of `inspect_object`) becomes the variable again; one that is
+//! the same under every binding stays concrete. Traces that cannot be merged so stay
+//! separate combinations, one per binding.
+
+use crate::refusal::{join_words, refusal, RefusalExt};
+use serde_json::Value;
+use skillmesh_kb_client::OntologyView;
+use skillmesh_ontology::KnowledgeBase;
+use skillmesh_proto::planner::{Refusal, Stage};
+use skillmesh_proto::TaskCall;
+use skillmesh_skills::{Binding, Domains, LocationTerm, Robot, SimpleRequirement, TaskRequirement};
+use skillmesh_taskmodel::model::Kind;
+use skillmesh_taskmodel::run::{Completion, ExceptionContext, Run, RunOptions, SegmentStart, Step};
+use skillmesh_taskmodel::simulate::{free_variable_uses, TraceEnd};
+use skillmesh_taskmodel::{simulate, KbWorld, Overlay, SimOptions, TaskGraph, Trace};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+
+/// How many free-variable bindings are simulated at most.
+pub const MAX_BINDINGS: usize = 256;
+
+/// One task-requirement combination (see the module documentation).
+#[derive(Clone, Debug)]
+pub struct Combination {
+    pub label: String,
+    /// Skill selector → alternative.
+    pub choices: BTreeMap<String, String>,
+    pub requirement: TaskRequirement,
+    /// Per variable of the requirement, the values it was simulated with.
+    pub domains: Domains,
+    /// Per robot requirement, why its segment starts (task start, turnover, branch).
+    pub starts: Vec<String>,
+    /// The simulated traces, one per binding.
+    pub traces: Vec<(Binding, Trace)>,
+}
+
+impl Combination {
+    /// The trace whose binding agrees with `partial` (a requirement's own variables).
+    pub fn trace_index(&self, partial: &[(&str, &str)]) -> Option<usize> {
+        self.traces.iter().position(|(b, _)| {
+            partial
+                .iter()
+                .all(|(k, v)| b.get(*k).map(String::as_str) == Some(*v))
+        })
+    }
+}
+
+/// What the simulation found.
+pub struct Paths {
+    pub combinations: Vec<Combination>,
+    /// Free variable → the locations it was simulated with.
+    pub variables: Vec<(String, Vec<String>)>,
+    pub bindings: usize,
+    pub traces: usize,
+    /// Execution paths the simulation ruled out: (label, why).
+    pub failures: Vec<(String, String)>,
+    /// Plain-words account of how the combinations come about.
+    pub why: Vec<String>,
+}
+
+fn start_text(s: &SegmentStart) -> String {
+    match s {
+        SegmentStart::TaskStart => "start".into(),
+        SegmentStart::Turnover { node } => format!("after turnover {node}"),
+        SegmentStart::ParallelBranch { node, branch } => format!("parallel {node}/{branch}"),
+        SegmentStart::AfterJoin { node } => format!("after join {node}"),
+    }
+}
+
+fn location_str(a: &skillmesh_taskmodel::RobotAction) -> String {
+    match &a.location.value {
+        Value::String(s) => s.clone(),
+        other => other.to_string(),
+    }
+}
+
+/// Same selector choices and the same robot nodes per segment.
+type Shape = (BTreeMap<String, String>, Vec<Vec<(String, String)>>);
+
+fn shape(t: &Trace) -> Shape {
+    (
+        t.choices.clone(),
+        t.requirements()
+            .iter()
+            .map(|(_, acts)| acts.iter().map(|a| (a.node_id.clone(), a.skill.clone())).collect())
+            .collect(),
+    )
+}
+
+/// The location term of action `k` of segment `j` over a group of traces, or `None` when
+/// its value varies in a way no variable explains.
+fn term(group: &[(Binding, Trace)], j: usize, k: usize) -> Option<LocationTerm> {
+    let acts: Vec<&skillmesh_taskmodel::RobotAction> = group
+        .iter()
+        .map(|(_, t)| t.requirements()[j].1[k])
+        .collect();
+    let values: Vec<String> = acts.iter().map(|a| location_str(a)).collect();
+    if let Some(v) = &acts[0].location.free_variable {
+        if acts.iter().all(|a| a.location.free_variable.as_ref() == Some(v)) {
+            return Some(LocationTerm::var(v.clone()));
+        }
+    }
+    if values.iter().all(|v| v == &values[0]) {
+        return Some(LocationTerm::loc(values[0].clone()));
+    }
+    let vars: BTreeSet<&String> = group.iter().flat_map(|(b, _)| b.keys()).collect();
+    vars.into_iter()
+        .find(|v| {
+            group
+                .iter()
+                .zip(&values)
+                .all(|((b, _), val)| b.get(*v) == Some(val))
+        })
+        .map(|v| LocationTerm::var(v.clone()))
+}
+
+/// The symbolic requirement of a group, if every location can be expressed.
+fn symbolic(group: &[(Binding, Trace)]) -> Option<TaskRequirement> {
+    let first = &group[0].1;
+    let segs = first.requirements();
+    let mut segments = Vec::with_capacity(segs.len());
+    for (j, (_, acts)) in segs.iter().enumerate() {
+        let mut seg = Vec::with_capacity(acts.len());
+        for (k, a) in acts.iter().enumerate() {
+            seg.push(SimpleRequirement::at(a.skill.clone(), term(group, j, k)?));
+        }
+        segments.push(seg);
+    }
+    Some(skillmesh_skills::task_requirement(&segments))
+}
+
+fn combination(group: Vec<(Binding, Trace)>, requirement: TaskRequirement) -> Combination {
+    let mut domains = Domains::new();
+    for v in requirement.variables() {
+        let vals: BTreeSet<String> = group.iter().filter_map(|(b, _)| b.get(v).cloned()).collect();
+        domains.insert(v.to_string(), vals);
+    }
+    let starts = group[0]
+        .1
+        .requirements()
+        .iter()
+        .map(|(s, _)| start_text(&s.start))
+        .collect();
+    Combination {
+        label: String::new(),
+        choices: group[0].1.choices.clone(),
+        requirement,
+        domains,
+        starts,
+        traces: group,
+    }
+}
+
+/// Where a free variable may point: where in-service robots offer every skill of the robot
+/// nodes that use it, among the instances of its concepts.
+fn domains_of(
+    task: &TaskGraph,
+    kb: &KnowledgeBase,
+    robots: &[Robot],
+) -> Result<Vec<(String, Vec<String>)>, Refusal> {
+    let mut out = Vec::new();
+    for u in free_variable_uses(task) {
+        let skills: BTreeSet<&str> = u.constrained_by.iter().map(|(_, s)| s.as_str()).collect();
+        let mut dom: Option<BTreeSet<String>> = None;
+        let mut lacking = Vec::new();
+        for skill in &skills {
+            let at: BTreeSet<String> = robots
+                .iter()
+                .filter(|r| r.in_service)
+                .filter_map(|r| r.skillset.locations(skill))
+                .flatten()
+                .cloned()
+                .collect();
+            if at.is_empty() {
+                lacking.push(skill.to_string());
+            }
+            dom = Some(match dom {
+                None => at,
+                Some(d) => d.intersection(&at).cloned().collect(),
+            });
+        }
+        let mut dom: Vec<String> = dom
+            .unwrap_or_else(|| kb.locations().into_iter().collect())
+            .into_iter()
+            .filter(|l| u.concepts.iter().all(|c| kb.isa(l, c)))
+            .collect();
+        dom.sort();
+        if dom.is_empty() {
+            let named = if lacking.is_empty() {
+                skills.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+            } else {
+                lacking.clone()
+            };
+            let could: Vec<String> = robots
+                .iter()
+                .filter(|r| !r.in_service && named.iter().any(|s| r.skillset.has(s)))
+                .map(|r| r.id.clone())
+                .collect();
+            let (en_why, de_why) = if could.is_empty() {
+                (String::new(), String::new())
+            } else {
+                (
+                    format!(
+                        " ({} could, but {} out of service or not on the bus)",
+                        join_words(&could, "and"),
+                        if could.len() == 1 { "it is" } else { "they are" }
+                    ),
+                    format!(
+                        " ({} könnte es, ist aber außer Betrieb oder nicht erreichbar)",
+                        join_words(&could, "und")
+                    ),
+                )
+            };
+            let en = format!(
+                "No robot can {} anywhere the task could take place{en_why}, so there is no place for {}.",
+                join_words(&named, "and"),
+                u.name
+            );
+            let de = format!(
+                "Kein Roboter kann irgendwo {}{de_why}, daher gibt es keinen Ort für {}.",
+                join_words(&named, "und"),
+                u.name
+            );
+            return Err(refusal(Stage::Requirements, "no_robot", en, de)
+                .with_data("variable", u.name.clone())
+                .with_data("skills", named)
+                .with_data("unavailable", could));
+        }
+        out.push((u.name.clone(), dom));
+    }
+    Ok(out)
+}
+
+/// Simulates the unfolded task once per binding and builds the combinations.
+pub fn paths(
+    call: &TaskCall,
+    task: &TaskGraph,
+    args: &BTreeMap<String, Value>,
+    kb: &KnowledgeBase,
+    robots: &[Robot],
+) -> Result<Paths, Refusal> {
+    let variables = domains_of(task, kb, robots)?;
+    let mut bindings: Vec<Binding> = vec![Binding::new()];
+    for (name, dom) in &variables {
+        bindings = bindings
+            .into_iter()
+            .flat_map(|b| {
+                dom.iter().map(move |l| {
+                    let mut b = b.clone();
+                    b.insert(name.clone(), l.clone());
+                    b
+                })
+            })
+            .collect();
+        if bindings.len() > MAX_BINDINGS {
+            return Err(refusal(
+                Stage::Simulate,
+                "too_many_bindings",
+                format!("The free variables can be placed in more than {MAX_BINDINGS} ways; I cannot try them all."),
+                format!("Die freien Variablen lassen sich auf mehr als {MAX_BINDINGS} Arten belegen; so viele kann ich nicht prüfen."),
+            ));
+        }
+    }
+    let view = OntologyView(kb);
+    let opts = SimOptions {
+        run: skillmesh_kb_client::run_options(call),
+        ..Default::default()
+    };
+    let mut groups: Vec<(Shape, Vec<(Binding, Trace)>)> = Vec::new();
+    let mut index: HashMap<Shape, usize> = HashMap::new();
+    let mut failures: Vec<(String, String, Binding, Trace)> = Vec::new();
+    let mut traces = 0;
+    for b in &bindings {
+        let bv: BTreeMap<String, Value> = b
+            .iter()
+            .map(|(k, v)| (k.clone(), Value::String(v.clone())))
+            .collect();
+        let ts = simulate(task, args, &bv, &view, &opts).map_err(|e| {
+            refusal(
+                Stage::Simulate,
+                "simulation",
+                format!("The task cannot be simulated: {e}."),
+                format!("Die Aufgabe lässt sich nicht simulieren: {e}."),
+            )
+        })?;
+        for t in ts {
+            traces += 1;
+            match &t.end {
+                TraceEnd::Done => {}
+                TraceEnd::Exception { message, .. } | TraceEnd::Error { message } => {
+                    failures.push((t.label(), message.clone(), b.clone(), t));
+                    continue;
+                }
+            }
+            let s = shape(&t);
+            match index.get(&s) {
+                Some(&i) => groups[i].1.push((b.clone(), t)),
+                None => {
+                    index.insert(s.clone(), groups.len());
+                    groups.push((s, vec![(b.clone(), t)]));
+                }
+            }
+        }
+    }
+    if groups.is_empty() {
+        return Err(simulation_refusal(call, task, args, kb, &failures));
+    }
+    groups.sort_by(|a, b| a.0.cmp(&b.0));
+    let mut combinations = Vec::new();
+    for (_, group) in groups {
+        match symbolic(&group) {
+            Some(req) => combinations.push(combination(group, req)),
+            None => {
+                for one in group {
+                    let single = vec![one];
+                    let req = symbolic(&single).expect("a single trace is always expressible");
+                    combinations.push(combination(single, req));
+                }
+            }
+        }
+    }
+    for (i, c) in combinations.iter_mut().enumerate() {
+        let choices: Vec<String> = c.choices.iter().map(|(k, v)| format!("{k}={v}")).collect();
+        c.label = format!(
+            "#{} [{}] {} robot requirement(s): {}",
+            i + 1,
+            choices.join(", "),
+            c.requirement.len(),
+            c.starts.join(" | ")
+        );
+    }
+    let why = explain_counts(&combinations, &variables, bindings.len(), traces);
+    Ok(Paths {
+        combinations,
+        variables,
+        bindings: bindings.len(),
+        traces,
+        failures: failures.into_iter().map(|(l, m, _, _)| (l, m)).collect(),
+        why,
+    })
+}
+
+/// Why there are as many combinations as there are: the alternatives per call site
+/// (selectors grouped by the scope of the inlined call they belong to) multiply.
+fn explain_counts(
+    combinations: &[Combination],
+    variables: &[(String, Vec<String>)],
+    bindings: usize,
+    traces: usize,
+) -> Vec<String> {
+    let mut scopes: BTreeMap<String, BTreeSet<Vec<(String, String)>>> = BTreeMap::new();
+    for c in combinations {
+        let mut per: BTreeMap<String, Vec<(String, String)>> = BTreeMap::new();
+        for (k, v) in &c.choices {
+            let (scope, local) = match k.rfind('/') {
+                Some(i) => (k[..i].to_string(), k[i + 1..].to_string()),
+                None => ("(task)".to_string(), k.clone()),
+            };
+            per.entry(scope).or_default().push((local, v.clone()));
+        }
+        for (s, tuple) in per {
+            scopes.entry(s).or_default().insert(tuple);
+        }
+    }
+    let mut out = Vec::new();
+    let mut factors = Vec::new();
+    for (scope, alts) in &scopes {
+        factors.push(alts.len().to_string());
+        let list: Vec<String> = alts
+            .iter()
+            .map(|t| t.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(" "))
+            .collect();
+        out.push(format!(
+            "call site `{scope}`: {} alternative(s) through its skill selectors: {}",
+            alts.len(),
+            list.join("; ")
+        ));
+    }
+    let product: usize = scopes.values().map(|a| a.len()).product();
+    let vars: Vec<String> = variables
+        .iter()
+        .map(|(v, d)| format!("{v} ∈ {{{}}}", d.join(", ")))
+        .collect();
+    out.push(format!(
+        "{} task-requirement combination(s) = {} (alternatives per call site multiplied{}); free variables stay symbolic{}; {} binding(s) × combinations = {} simulated execution path(s)",
+        combinations.len(),
+        if factors.is_empty() { "1".to_string() } else { factors.join(" × ") },
+        if product == combinations.len() { "" } else { ", some split per binding or ruled out" },
+        if vars.is_empty() { String::new() } else { format!(" ({})", vars.join(", ")) },
+        bindings,
+        traces
+    ));
+    out
+}
+
+/// Replays one execution path (its choices, its binding) in `language` up to its exception;
+/// returns the exception and the run (for the variables at that point).
+fn replay(
+    task: &TaskGraph,
+    args: &BTreeMap<String, Value>,
+    binding: &Binding,
+    choices: &BTreeMap<String, String>,
+    options: RunOptions,
+    kb: &KnowledgeBase,
+) -> Option<(ExceptionContext, Run)> {
+    let bv: BTreeMap<String, Value> = binding
+        .iter()
+        .map(|(k, v)| (k.clone(), Value::String(v.clone())))
+        .collect();
+    let mut run = Run::new(task.clone(), args.clone(), bv, options).ok()?;
+    run.choose_all(choices).ok()?;
+    let view = OntologyView(kb);
+    let mut world = Overlay::new(&view);
+    for _ in 0..100_000 {
+        match run.step(&world) {
+            Step::Robot { actions } => {
+                for a in actions {
+                    let outputs = task
+                        .skills
+                        .get(&a.skill)
+                        .map(|s| s.outputs.iter().map(|(k, o)| (k.clone(), o.simulated.clone())).collect())
+                        .unwrap_or_default();
+                    let c = Completion {
+                        outcome: "success".into(),
+                        robot: None,
+                        outputs,
+                    };
+                    for e in run.complete(a.action_id, c).ok()? {
+                        world.apply(&e).ok()?;
+                    }
+                }
+            }
+            Step::Exception(ctx) => return Some((ctx, run)),
+            Step::Choose { .. } | Step::Waiting { .. } | Step::Done | Step::Error { .. } => {
+                return None
+            }
+            Step::Say { .. } | Step::Log { .. } => {}
+        }
+    }
+    None
+}
+
+/// Names interpolated in a text (`{object}` → `object`), identifiers only.
+fn named(text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut rest = text;
+    while let Some(open) = rest.find('{') {
+        let after = &rest[open + 1..];
+        let Some(close) = after.find('}') else { break };
+        let name = after[..close].trim();
+        if !name.is_empty() && name.chars().all(|c| c.is_alphanumeric() || c == '_') && !out.iter().any(|n| n == name) {
+            out.push(name.to_string());
+        }
+        rest = &after[close + 1..];
+    }
+    out
+}
+
+/// The top-level parameter a scoped variable is a copy of (through call arguments and
+/// plain assignments), if any.
+fn parameter_of(task: &TaskGraph, scoped: &str) -> Option<String> {
+    for p in &task.parameters {
+        let mut aliases = BTreeSet::from([p.name.clone()]);
+        loop {
+            let before = aliases.len();
+            task.root.walk(&mut |n| match &n.kind {
+                Kind::Compute { assign, .. } => {
+                    for a in assign {
+                        if aliases.contains(&format!("{}{}", n.scope, a.value.trim())) {
+                            aliases.insert(format!("{}{}", n.scope, a.var));
+                        }
+                    }
+                }
+                Kind::Enter { callee_scope, args, .. } => {
+                    for (k, v) in args {
+                        if aliases.contains(&format!("{}{}", n.scope, v.trim())) {
+                            aliases.insert(format!("{callee_scope}{k}"));
+                        }
+                    }
+                }
+                _ => {}
+            });
+            if aliases.len() == before {
+                break;
+            }
+        }
+        if aliases.contains(scoped) {
+            return Some(p.name.clone());
+        }
+    }
+    None
+}
+
+/// A refusal for a task whose every path fails in the simulation. An exception node's id
+/// (its last part) is the cause, its sentence the message (English and German), and the
+/// values it names are the data; when it names `expected`, the parameter that value came
+/// from is the one at fault.
+fn simulation_refusal(
+    call: &TaskCall,
+    task: &TaskGraph,
+    args: &BTreeMap<String, Value>,
+    kb: &KnowledgeBase,
+    failures: &[(String, String, Binding, Trace)],
+) -> Refusal {
+    let Some((label, message, binding, trace)) = failures
+        .iter()
+        .find(|f| matches!(f.3.end, TraceEnd::Exception { .. }))
+        .or_else(|| failures.first())
+    else {
+        return refusal(
+            Stage::Simulate,
+            "no_path",
+            "The task has no execution path.",
+            "Die Aufgabe hat keinen Ausführungspfad.",
+        );
+    };
+    let TraceEnd::Exception { node, .. } = &trace.end else {
+        return refusal(
+            Stage::Simulate,
+            "simulation_failed",
+            format!("The simulation of the task failed: {message}."),
+            format!("Die Simulation der Aufgabe ist gescheitert: {message}."),
+        )
+        .with_data("path", label.clone());
+    };
+    let cause = node.rsplit('/').next().unwrap_or(node).to_string();
+    let options = |lang: &str| RunOptions {
+        language: lang.into(),
+        ..skillmesh_kb_client::run_options(call)
+    };
+    let en = replay(task, args, binding, &trace.choices, options("en"), kb);
+    let de = replay(task, args, binding, &trace.choices, options("de"), kb);
+    let en_text = en.as_ref().map(|(c, _)| c.message.clone()).unwrap_or_else(|| message.clone());
+    let de_text = de.as_ref().map(|(c, _)| c.message.clone()).unwrap_or_else(|| message.clone());
+    let mut r = refusal(Stage::Simulate, &cause, en_text, de_text)
+        .with_data("node", node.clone())
+        .with_data("path", label.clone());
+    if let (Some((_, run)), Some(n)) = (&en, task.find(node)) {
+        if let Kind::Exception { text, .. } = &n.kind {
+            let mut names: Vec<String> = Vec::new();
+            for t in text.values() {
+                for name in named(t) {
+                    if !names.contains(&name) {
+                        names.push(name);
+                    }
+                }
+            }
+            for name in &names {
+                if let Some(v) = run.variable(&format!("{}{name}", n.scope)) {
+                    r.data.insert(name.clone(), v.clone());
+                }
+            }
+            let fault = if names.iter().any(|n| n == "expected") {
+                parameter_of(task, &format!("{}expected", n.scope))
+            } else {
+                names.iter().find_map(|name| parameter_of(task, &format!("{}{name}", n.scope)))
+            };
+            r.parameter = fault;
+        }
+    }
+    r
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_in_texts_are_identifiers_once() {
+        assert_eq!(
+            named("The {object} is not in the {expected}, it is at the {actual}. {object} {a + b}"),
+            vec!["object", "expected", "actual"]
+        );
+        assert!(named("no names").is_empty());
+    }
+}
