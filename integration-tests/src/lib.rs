@@ -226,44 +226,8 @@ impl Mesh {
 
     /// `skillmesh chat --json --session S` fed with `lines`; returns every JSON line it printed
     /// and whether it exited successfully.
-    pub fn chat(
-        &self,
-        session: &str,
-        lang: Option<&str>,
-        lines: &[&str],
-    ) -> (Vec<serde_json::Value>, bool) {
-        use std::io::Write;
-        let mut args = vec![
-            "chat",
-            "--json",
-            "--session",
-            session,
-            "--connect",
-            &self.endpoint,
-        ];
-        if let Some(l) = lang {
-            args.extend(["--lang", l]);
-        }
-        let mut child = Command::new(&self.bin)
-            .args(&args)
-            .env("SKILLMESH_LOG", "warn")
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        {
-            let mut stdin = child.stdin.take().unwrap();
-            for l in lines {
-                writeln!(stdin, "{l}").unwrap();
-            }
-        }
-        let out = child.wait_with_output().unwrap();
-        let events = String::from_utf8_lossy(&out.stdout)
-            .lines()
-            .filter_map(|l| serde_json::from_str(l).ok())
-            .collect();
-        (events, out.status.success())
+    pub fn chat(&self, session: &str, lang: Option<&str>, lines: &[&str]) -> (Vec<serde_json::Value>, bool) {
+        chat(&self.bin, &self.endpoint, session, lang, lines)
     }
 
     /// A client session of the test itself on this mesh.
@@ -286,4 +250,31 @@ impl Drop for Mesh {
             .arg(&self.state_dir)
             .output();
     }
+}
+
+/// `skillmesh chat --json --session S --connect ENDPOINT` fed with `lines`; returns every
+/// JSON line it printed and whether it exited successfully.
+pub fn chat(bin: &Path, endpoint: &str, session: &str, lang: Option<&str>, lines: &[&str]) -> (Vec<serde_json::Value>, bool) {
+    use std::io::Write;
+    let mut args = vec!["chat", "--json", "--session", session, "--connect", endpoint];
+    if let Some(l) = lang {
+        args.extend(["--lang", l]);
+    }
+    let mut child = Command::new(bin)
+        .args(&args)
+        .env("SKILLMESH_LOG", "warn")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    {
+        let mut stdin = child.stdin.take().unwrap();
+        for l in lines {
+            writeln!(stdin, "{l}").unwrap();
+        }
+    }
+    let out = child.wait_with_output().unwrap();
+    let events = String::from_utf8_lossy(&out.stdout).lines().filter_map(|l| serde_json::from_str(l).ok()).collect();
+    (events, out.status.success())
 }

@@ -186,6 +186,26 @@ pub fn not_a(lang: Lang, label: &str, concept_label: &str) -> String {
     }
 }
 
+/// "The ball 1 is part of the workpiece (at the shipping table); I cannot take it on its own."
+pub fn part_of(lang: Lang, label: &str, whole: &str, place: Option<&str>) -> String {
+    match (lang, place) {
+        (Lang::En, Some(at)) => format!(
+            "The {label} is part of the {whole}, which is at the {at}; I cannot take it on its own."
+        ),
+        (Lang::En, None) => {
+            format!("The {label} is part of the {whole}; I cannot take it on its own.")
+        }
+        (Lang::De, Some(at)) => format!(
+            "{} ist Teil von {whole}, das sich bei {at} befindet; einzeln kann ich es nicht nehmen.",
+            capitalise(label)
+        ),
+        (Lang::De, None) => format!(
+            "{} ist Teil von {whole}; einzeln kann ich es nicht nehmen.",
+            capitalise(label)
+        ),
+    }
+}
+
 /// "The red is a colour, not a location."
 pub fn wrong_kind(lang: Lang, label: &str, is: Option<&str>, expected: &str) -> String {
     match (lang, is) {

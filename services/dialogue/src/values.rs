@@ -40,6 +40,9 @@ pub enum ProblemKind {
     NotANumber,
     /// "it" / "my workpiece" with nothing to refer to.
     Unresolved,
+    /// The object is somewhere it cannot be taken from: built into a workpiece (§5.2.3: "an
+    /// object is requested ... but this object only is available at location y").
+    Elsewhere,
 }
 
 /// Why a value does not fit, with the sentence for the worker.
@@ -183,7 +186,29 @@ impl Grounder<'_> {
             let msg = phrases::not_a(self.lang, &label, &self.concept_label(missing));
             return Err(self.problem(ProblemKind::NotA, msg));
         }
+        if p.kind == ParamKind::Instance {
+            if let Some(whole) = self.built_into(id) {
+                let place = self
+                    .ctx
+                    .property(&whole, "location")
+                    .and_then(|v| v.as_str().map(|l| self.label(l)));
+                let msg = phrases::part_of(self.lang, &label, &self.label(&whole), place.as_deref());
+                return Err(self.problem(ProblemKind::Elsewhere, msg));
+            }
+        }
         Ok(Value::String(id.to_string()))
+    }
+
+    /// The object `id` is built into (its `location` is another object, not a place or a
+    /// robot carrying it): a robot cannot take it away on its own.
+    fn built_into(&self, id: &str) -> Option<String> {
+        let l = self.ctx.property(id, "location")?.as_str()?.to_string();
+        (l != id
+            && self.ctx.is_instance(&l)
+            && !self.is_location(&l)
+            && !self.ctx.isa(&l, "Robot")
+            && !self.ctx.isa(&l, "Zone"))
+        .then_some(l)
     }
 
     fn is_location_concept(&self, c: &str) -> bool {

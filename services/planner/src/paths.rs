@@ -94,19 +94,18 @@ fn shape(t: &Trace) -> Shape {
     )
 }
 
-/// The location term of action `k` of segment `j` over a group of traces, or `None` when
-/// its value varies in a way no variable explains.
-fn term(group: &[(Binding, Trace)], j: usize, k: usize) -> Option<LocationTerm> {
-    let acts: Vec<&skillmesh_taskmodel::RobotAction> = group
-        .iter()
-        .map(|(_, t)| t.requirements()[j].1[k])
-        .collect();
-    let values: Vec<String> = acts.iter().map(|a| location_str(a)).collect();
+type Segments<'t> = Vec<Vec<&'t skillmesh_taskmodel::RobotAction>>;
+
+/// The location term of action `k` of segment `j` over a group of traces (`segs[i]` are
+/// trace i's segments), or `None` when its value varies in a way no variable explains.
+fn term(group: &[(Binding, Trace)], segs: &[Segments<'_>], j: usize, k: usize) -> Option<LocationTerm> {
+    let acts: Vec<&skillmesh_taskmodel::RobotAction> = segs.iter().map(|s| s[j][k]).collect();
     if let Some(v) = &acts[0].location.free_variable {
         if acts.iter().all(|a| a.location.free_variable.as_ref() == Some(v)) {
             return Some(LocationTerm::var(v.clone()));
         }
     }
+    let values: Vec<String> = acts.iter().map(|a| location_str(a)).collect();
     if values.iter().all(|v| v == &values[0]) {
         return Some(LocationTerm::loc(values[0].clone()));
     }
@@ -123,13 +122,15 @@ fn term(group: &[(Binding, Trace)], j: usize, k: usize) -> Option<LocationTerm> 
 
 /// The symbolic requirement of a group, if every location can be expressed.
 fn symbolic(group: &[(Binding, Trace)]) -> Option<TaskRequirement> {
-    let first = &group[0].1;
-    let segs = first.requirements();
-    let mut segments = Vec::with_capacity(segs.len());
-    for (j, (_, acts)) in segs.iter().enumerate() {
+    let segs: Vec<Segments<'_>> = group
+        .iter()
+        .map(|(_, t)| t.requirements().into_iter().map(|(_, a)| a).collect())
+        .collect();
+    let mut segments = Vec::with_capacity(segs[0].len());
+    for (j, acts) in segs[0].iter().enumerate() {
         let mut seg = Vec::with_capacity(acts.len());
         for (k, a) in acts.iter().enumerate() {
-            seg.push(SimpleRequirement::at(a.skill.clone(), term(group, j, k)?));
+            seg.push(SimpleRequirement::at(a.skill.clone(), term(group, &segs, j, k)?));
         }
         segments.push(seg);
     }

@@ -1,0 +1,252 @@
+//! The questions for the robots' adapters (`check` per action, `estimate` per robot
+//! requirement's actions), their answers, and the estimator/check the search asks.
+//!
+//! Every distinct action and every distinct segment (the actions of one robot requirement
+//! of one simulated path) is interned once, so a question is asked once per robot however
+//! many paths share it. A robot that gives no answer is unavailable for that action: its
+//! check fails with "did not answer", never an error of the planner.
+//!
+//! The search memoises answers per robot requirement *content* (capabilities and
+//! locations): two robot requirements of one task requirement with equal content (fetching
+//! at the storage on the way out, putting down there on the way back) get one answer. So the
+//! answer for a requirement is made content-wide here: the longest estimate and every
+//! check of the segments sharing its content. That keeps the search's memo exact.
+
+use crate::paths::Combination;
+use skillmesh_proto::robot::RobotAction as WireAction;
+use skillmesh_skills::{ActionCheck, Query, Robot, RobotRequirement, RuntimeEstimator};
+use std::collections::{BTreeSet, HashMap};
+
+/// Interned actions and segments of all combinations.
+#[derive(Clone, Debug, Default)]
+pub struct ActionTable {
+    pub actions: Vec<WireAction>,
+    action_ix: HashMap<String, u32>,
+    /// Per segment: its action ids in order.
+    pub segments: Vec<Vec<u32>>,
+    segment_ix: HashMap<Vec<u32>, u32>,
+}
+
+fn key_of(a: &WireAction) -> String {
+    format!(
+        "{}@{}:{}",
+        a.skill,
+        a.location,
+        serde_json::to_string(&a.inputs).unwrap_or_default()
+    )
+}
+
+impl ActionTable {
+    pub fn action(&mut self, a: WireAction) -> u32 {
+        let k = key_of(&a);
+        if let Some(&i) = self.action_ix.get(&k) {
+            return i;
+        }
+        let i = self.actions.len() as u32;
+        self.actions.push(a);
+        self.action_ix.insert(k, i);
+        i
+    }
+
+    pub fn segment(&mut self, actions: Vec<u32>) -> u32 {
+        if let Some(&i) = self.segment_ix.get(&actions) {
+            return i;
+        }
+        let i = self.segments.len() as u32;
+        self.segments.push(actions.clone());
+        self.segment_ix.insert(actions, i);
+        i
+    }
+
+    pub fn segment_actions(&self, segment: u32) -> impl Iterator<Item = &WireAction> {
+        self.segments[segment as usize]
+            .iter()
+            .map(|&a| &self.actions[a as usize])
+    }
+}
+
+/// Robot index (into `Prepared::robots`) with an action or segment id.
+pub type RobotItem = (usize, u32);
+
+/// What to ask the adapters.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Questions {
+    pub checks: BTreeSet<RobotItem>,
+    pub estimates: BTreeSet<RobotItem>,
+}
+
+/// What the adapters answered; a missing entry is a robot that did not answer.
+#[derive(Clone, Debug, Default)]
+pub struct Answers {
+    pub checks: HashMap<RobotItem, Result<(), String>>,
+    /// Seconds for a segment's actions, from where the robot is now.
+    pub estimates: HashMap<RobotItem, f64>,
+}
+
+/// Can `r` (in service) use every action's skill at its location?
+pub fn can_do_all<'a>(r: &Robot, mut actions: impl Iterator<Item = &'a WireAction>) -> bool {
+    r.in_service
+        && actions.all(|a| {
+            r.skillset
+                .locations(&a.skill)
+                .is_some_and(|l| l.contains(&a.location))
+        })
+}
+
+/// The estimator and the check of one combination, over the collected answers.
+pub struct Oracle<'a> {
+    pub combination: &'a Combination,
+    /// Per trace of the combination, per robot requirement: the segment id.
+    pub segments: &'a [Vec<u32>],
+    pub table: &'a ActionTable,
+    pub answers: &'a Answers,
+    pub robot_ix: &'a HashMap<String, usize>,
+    /// Per robot requirement: the requirements with equal content (itself included).
+    pub same: Vec<Vec<usize>>,
+}
+
+impl<'a> Oracle<'a> {
+    pub fn new(
+        combination: &'a Combination,
+        segments: &'a [Vec<u32>],
+        table: &'a ActionTable,
+        answers: &'a Answers,
+        robot_ix: &'a HashMap<String, usize>,
+    ) -> Self {
+        let rrs: &[RobotRequirement] = combination.requirement.requirements();
+        let same = rrs
+            .iter()
+            .map(|a| (0..rrs.len()).filter(|&j| &rrs[j] == a).collect())
+            .collect();
+        Oracle {
+            combination,
+            segments,
+            table,
+            answers,
+            robot_ix,
+            same,
+        }
+    }
+
+    fn estimate_at(&self, robot: usize, trace: usize, index: usize) -> f64 {
+        self.same[index]
+            .iter()
+            .map(|&j| {
+                self.answers
+                    .estimates
+                    .get(&(robot, self.segments[trace][j]))
+                    .copied()
+                    .unwrap_or(f64::INFINITY)
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// The estimate of the segment itself (not content-wide), for the plan's actions.
+    pub fn segment_estimate(&self, robot: usize, trace: usize, index: usize) -> Option<f64> {
+        self.answers
+            .estimates
+            .get(&(robot, self.segments[trace][index]))
+            .copied()
+    }
+
+    fn check_at(&self, robot_id: &str, robot: usize, trace: usize, index: usize) -> Result<(), String> {
+        for &j in &self.same[index] {
+            let seg = self.segments[trace][j];
+            if !self.answers.estimates.contains_key(&(robot, seg)) {
+                return Err(format!("{robot_id} did not answer how long it would take"));
+            }
+            for (&a, action) in self.table.segments[seg as usize]
+                .iter()
+                .zip(self.table.segment_actions(seg))
+            {
+                match self.answers.checks.get(&(robot, a)) {
+                    Some(Ok(())) => {}
+                    Some(Err(reason)) => {
+                        return Err(format!(
+                            "{robot_id} cannot {} at {}: {reason}",
+                            action.skill, action.location
+                        ))
+                    }
+                    None => {
+                        return Err(format!(
+                            "{robot_id} did not answer whether it can {} at {}",
+                            action.skill, action.location
+                        ))
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The check for robot `robot_id` serving requirement `index` under trace `trace`.
+    pub fn check_trace(&self, robot_id: &str, trace: usize, index: usize) -> Result<(), String> {
+        let Some(&r) = self.robot_ix.get(robot_id) else {
+            return Err(format!("{robot_id} is not known to the planner"));
+        };
+        self.check_at(robot_id, r, trace, index)
+    }
+}
+
+impl Oracle<'_> {
+    /// The traces a query's binding selects: those agreeing on the requirement's own
+    /// variables (all of them for a requirement without variables).
+    fn agreeing<'q>(&'q self, q: &'q Query<'_>) -> impl Iterator<Item = usize> + 'q {
+        self.combination
+            .traces
+            .iter()
+            .enumerate()
+            .filter(|(_, (b, _))| {
+                q.bound
+                    .iter()
+                    .all(|(k, v)| b.get(*k).map(String::as_str) == Some(*v))
+            })
+            .map(|(i, _)| i)
+    }
+}
+
+impl RuntimeEstimator for Oracle<'_> {
+    /// The longest over the traces the binding selects (they differ only in variables the
+    /// requirement does not use).
+    fn estimate(&self, q: &Query<'_>) -> f64 {
+        let Some(&r) = self.robot_ix.get(&q.robot.id) else {
+            return f64::INFINITY;
+        };
+        let mut any = false;
+        let mut worst: f64 = 0.0;
+        for t in self.agreeing(q) {
+            any = true;
+            worst = worst.max(self.estimate_at(r, t, q.index));
+        }
+        if any {
+            worst
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// The smallest per-trace estimate: never above any estimate.
+    fn lower_bound(&self, robot: &Robot, index: usize, _requirement: &RobotRequirement) -> f64 {
+        let Some(&r) = self.robot_ix.get(&robot.id) else {
+            return 0.0;
+        };
+        (0..self.combination.traces.len())
+            .map(|t| self.estimate_at(r, t, index))
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
+impl ActionCheck for Oracle<'_> {
+    fn check(&self, q: &Query<'_>) -> Result<(), String> {
+        let mut any = false;
+        for t in self.agreeing(q) {
+            any = true;
+            self.check_trace(&q.robot.id, t, q.index)?;
+        }
+        if any {
+            Ok(())
+        } else {
+            Err("no simulated path for this binding".into())
+        }
+    }
+}
