@@ -417,6 +417,13 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
             .all(|n| n.command.is_some_and(|c| before_pause.contains(&c))),
         "commands started while paused: {started_while_paused:#?}"
     );
+    assert!(
+        events
+            .nodes(job)
+            .iter()
+            .any(|n| n.seq > paused.seq && n.state == NodeState::Paused),
+        "nodes not started yet show as paused (Fig. 105)"
+    );
     let v = control(&bus, job, ControlAction::Resume).await.unwrap();
     assert_ne!(v.state, JobState::Paused);
     let (state, reason) = events.end(job).await;
@@ -470,16 +477,25 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
     mesh.cli_json(&["kb", "set", "steel_band", "location", "kuka_cell", "--json"]);
     control(&bus, job, ControlAction::Resume).await.unwrap();
     let (state, reason) = events.end(job).await;
-    let replanned = events.kinds(job).into_iter().any(|k| {
-        matches!(
-            k,
+    let replanned: Vec<String> = events
+        .kinds(job)
+        .into_iter()
+        .filter_map(|k| match k {
             JobEventKind::Job {
                 state: JobState::Replanning,
-                ..
-            }
-        )
-    });
-    assert!(replanned, "{:#?}", events.kinds(job));
+                reason,
+            } => reason,
+            _ => None,
+        })
+        .collect();
+    assert!(
+        replanned
+            .iter()
+            .any(|r| r.contains("steel_band") && r.contains("kuka_cell")),
+        "{:#?}",
+        events.kinds(job)
+    );
+    eprintln!("[7] world change mid-job: {replanned:?}");
     assert_eq!(state, JobState::Succeeded, "{reason:?}");
     assert_eq!(kb_location(&mesh, "steel_band"), "workbench");
 
@@ -618,6 +634,12 @@ async fn a_killed_executor_resumes_and_a_killed_adapter_is_replanned_around() {
         killed.elapsed()
     );
     assert_ne!(mesh_pid(&mesh, &["service", "executor"]), Some(pid));
+    let log = mesh.log("executor");
+    assert!(log.contains("resuming job"), "the restarted executor resumed the job");
+    eprintln!(
+        "[5] in-flight commands asked about by id after the restart: {}",
+        log.matches("asking about a command in flight").count()
+    );
     assert_eq!(kb_location(&mesh, "edelgold_a_plus"), "workbench");
     let mut seen = BTreeMap::new();
     for r in &robots {

@@ -248,9 +248,20 @@ async fn nlu_parses_exports_and_retrains_on_a_kb_change_over_the_bus() {
     bus.close().await;
 
     // Rasa: YAML with version "3.1", intents with examples, the new label in the data.
-    let out = mesh.cli(&["nlu", "export", "--format", "rasa"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let rasa_text = String::from_utf8(out.stdout).unwrap();
+    // (Exports go to files: `run_cli` reads the output only after the exit, and a pipe holds
+    // less than an export.)
+    let exports = scratch("nlu-export");
+    let export = |format: &str, lang: Option<&str>| -> String {
+        let file = exports.join(format!("{format}.out"));
+        let mut args = vec!["nlu", "export", "--format", format, "-o", file.to_str().unwrap()];
+        if let Some(l) = lang {
+            args.extend(["--lang", l]);
+        }
+        let out = mesh.cli(&args);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        std::fs::read_to_string(&file).unwrap()
+    };
+    let rasa_text = export("rasa", None);
     let rasa: serde_yaml::Value = serde_yaml::from_str(&rasa_text).expect("rasa export is YAML");
     assert_eq!(rasa["version"].as_str(), Some("3.1"));
     let nlu = rasa["nlu"].as_sequence().expect("an nlu: list");
@@ -267,17 +278,12 @@ async fn nlu_parses_exports_and_retrains_on_a_kb_change_over_the_bus() {
     assert!(rasa_text.contains("Nordlicht N7"), "the retrained corpus names the new housing");
 
     // Mix (TRSX): well-formed XML with the intents.
-    let out = mesh.cli(&["nlu", "export", "--format", "mix", "--lang", "de"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let trsx = String::from_utf8(out.stdout).unwrap();
+    let trsx = export("mix", Some("de"));
     well_formed_xml(&trsx).unwrap_or_else(|e| panic!("TRSX is not well-formed: {e}"));
     assert!(trsx.contains("<intent name=\"bring_object\""), "{}", &trsx[..trsx.len().min(400)]);
 
     // JSGF grammar, to a file.
-    let file = scratch("nlu-export").join("grammar.jsgf");
-    let out = mesh.cli(&["nlu", "export", "--format", "jsgf", "-o", file.to_str().unwrap()]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let jsgf = std::fs::read_to_string(&file).unwrap();
+    let jsgf = export("jsgf", None);
     assert!(jsgf.starts_with("#JSGF"), "{}", &jsgf[..jsgf.len().min(200)]);
     assert!(jsgf.contains("public <"), "a public rule");
 

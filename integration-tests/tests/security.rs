@@ -1,8 +1,10 @@
 //! The secured deployment of `deploy/secure/` as real processes on loopback: a router
-//! with user/password authentication and access control, services and adapters logged
-//! in with their own users. Allowed users get the mesh working end to end; a client
-//! without credentials cannot join; a worker's credentials can read but can neither
-//! command a robot, nor change the KB, nor pose as a robot.
+//! with user/password authentication and access control, the KB, NLU, dialogue,
+//! planner, executor and adapters logged in with their own users. Allowed users get the
+//! mesh working end to end (an operator runs a job, a worker has one done by talking to
+//! the dialogue manager); a client without credentials cannot join; a worker's
+//! credentials can read but can neither command a robot, nor change the KB, nor pose as
+//! a robot.
 //!
 //! ACL denials are silent drops in Zenoh, so every denial is asserted as the absence
 //! of an effect within a deadline, next to a positive control that shows the same
@@ -163,6 +165,60 @@ async fn command_log(bus: &Bus) -> CommandLog {
     .unwrap()
 }
 
+/// `skillmesh chat --json` with `utterances` on stdin; the console must exit 0 within a
+/// minute. Returns its JSON lines. (stdout is drained while it runs: no pipe can fill.)
+fn chat(bin: &Path, config: &Path, utterances: &[&str]) -> Vec<serde_json::Value> {
+    use std::io::{Read, Write};
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(bin)
+        .args(["chat", "--json", "--zenoh-config", s(config)])
+        .env("SKILLMESH_LOG", "warn")
+        .env_remove("SKILLMESH_CONNECT")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    for u in utterances {
+        writeln!(stdin, "{u}").unwrap();
+    }
+    drop(stdin);
+    let mut stdout = child.stdout.take().unwrap();
+    let reader = std::thread::spawn(move || {
+        let mut text = String::new();
+        stdout.read_to_string(&mut text).unwrap();
+        text
+    });
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        if start.elapsed() > Duration::from_secs(60) {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("`skillmesh chat` did not end within 60 s");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let text = reader.join().unwrap();
+    let mut err = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut err)
+        .unwrap();
+    assert!(
+        status.success(),
+        "`skillmesh chat` failed ({status}): {text}{err}"
+    );
+    text.lines()
+        .map(|l| serde_json::from_str(l).unwrap_or_else(|e| panic!("{e}: {l}")))
+        .collect()
+}
+
 fn stderr(out: &std::process::Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
@@ -226,6 +282,32 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
             s(&cfg.client("executor")),
         ],
     );
+    let _nlu = Proc::spawn(
+        bin,
+        "nlu",
+        &dir,
+        &[
+            "service",
+            "nlu",
+            "--tasks",
+            s(&tasks_dir),
+            "--zenoh-config",
+            s(&cfg.client("nlu")),
+        ],
+    );
+    let _dialogue = Proc::spawn(
+        bin,
+        "dialogue",
+        &dir,
+        &[
+            "service",
+            "dialogue",
+            "--tasks",
+            s(&tasks_dir),
+            "--zenoh-config",
+            s(&cfg.client("dialogue")),
+        ],
+    );
     // YuMi for the command checks; the robots bring_object is planned with in MRK4.0.
     let mut adapters = Vec::new();
     for t in [
@@ -255,7 +337,7 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
 
     // The operator (a person with job rights) sees every service and robot come up.
     let operator = open_as(&cfg.client("operator")).await.unwrap();
-    for service in ["kb", "planner", "executor"] {
+    for service in ["kb", "planner", "executor", "nlu", "dialogue"] {
         wait_service(&operator, service, Duration::from_secs(30)).await;
     }
     for robot in ["yumi_1", "mobipick_1", "baxter_1", "mir_toolbox_1"] {
@@ -497,7 +579,7 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
         bin,
         &[
             "run",
-            "bring_object(object=edelgold_b_minus)",
+            "bring_object(object=edelgold_a_plus)",
             "--json",
             "--zenoh-config",
             s(&cfg.client("operator")),
@@ -520,16 +602,52 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
         &[
             "kb",
             "show",
+            "edelgold_a_plus",
+            "--json",
+            "--zenoh-config",
+            s(&worker_cfg),
+        ],
+    );
+    assert_eq!(
+        location_of(&housing),
+        "workbench",
+        "the executor's KB effects of the job must pass the ACL: {housing}"
+    );
+
+    // --- a worker talks to the dialogue manager, which gets the job done ----------------
+    let started = Instant::now();
+    let lines = chat(bin, &worker_cfg, &["bring me the EdelGold B minus", "yes"]);
+    let said = |kind: &str| {
+        lines
+            .iter()
+            .any(|l| l["type"] == "system" && l["kind"] == kind)
+    };
+    assert!(
+        said("confirm") && said("announce") && said("done"),
+        "{lines:#?}"
+    );
+    assert!(
+        lines
+            .iter()
+            .any(|l| l["type"] == "job" && l["state"] == "succeeded"),
+        "{lines:#?}"
+    );
+    eprintln!(
+        "worker's chat job on the secured mesh took {:?}",
+        started.elapsed()
+    );
+    let housing = cli_json(
+        bin,
+        &[
+            "kb",
+            "show",
             "edelgold_b_minus",
             "--json",
             "--zenoh-config",
             s(&worker_cfg),
         ],
     );
-    assert!(
-        housing["revision"].as_u64().unwrap() > old_revision + 1,
-        "the executor's KB effects of the job must pass the ACL: {housing}"
-    );
+    assert_eq!(location_of(&housing), "workbench", "{housing}");
     operator.close().await;
     eprintln!("security test done in {:?}", t0.elapsed());
 }
@@ -636,7 +754,7 @@ fn deploy_configs_parse_and_secure_users_match_the_dictionary() {
         );
     }
     for subject in acl["subjects"].as_array().unwrap() {
-        for user in subject["usernames"].as_array().unwrap() {
+        for user in subject["usernames"].as_array().into_iter().flatten() {
             let user = user.as_str().unwrap();
             assert!(
                 dict.contains_key(user),

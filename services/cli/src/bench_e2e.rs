@@ -45,15 +45,20 @@ pub struct Args {
 
 /// Sentences for the two directions; the first one the NLU accepts outright (≥ 0.8, so no
 /// confirmation question) is used.
-const BRING: [&str; 3] = [
+const BRING: [&str; 6] = [
     "Please bring me the EdelGold B-",
     "bring me the EdelGold B-",
+    "bring me EdelGold B-",
+    "I need the EdelGold B-",
+    "hand me the EdelGold B-",
     "Could you bring me the EdelGold B-",
 ];
-const RETURN: [&str; 3] = [
+const RETURN: [&str; 5] = [
     "Move the EdelGold B- to the storage",
+    "move EdelGold B- to storage",
     "Please move the EdelGold B- to the storage",
     "Take the EdelGold B- to the storage",
+    "put the EdelGold B- on the storage",
 ];
 
 enum Heard {
@@ -124,9 +129,12 @@ fn summary(mut v: Vec<f64>) -> serde_json::Value {
     })
 }
 
-/// The first sentence of `candidates` the NLU reads as `intent` with confidence ≥ 0.8.
+/// The first sentence of `candidates` the NLU reads as `intent` with confidence ≥ 0.8 (no
+/// confirmation question); else the best one read as `intent` (its confirmation is answered
+/// and the sample is timed from the "yes").
 async fn pick(bus: &Bus, candidates: &[&str], intent: &str) -> anyhow::Result<(String, f64)> {
     let mut seen = vec![];
+    let mut best: Option<(String, f64)> = None;
     for c in candidates {
         let req = ParseRequest {
             text: c.to_string(),
@@ -137,9 +145,56 @@ async fn pick(bus: &Bus, candidates: &[&str], intent: &str) -> anyhow::Result<(S
         if r.intent == intent && r.confidence >= 0.8 {
             return Ok((c.to_string(), r.confidence));
         }
+        if r.intent == intent && r.confidence >= 0.5 && best.as_ref().is_none_or(|b| b.1 < r.confidence) {
+            best = Some((c.to_string(), r.confidence));
+        }
         seen.push(format!("{c:?} → {} {:.2}", r.intent, r.confidence));
     }
-    anyhow::bail!("no sentence the NLU accepts outright as {intent}: {}", seen.join("; "))
+    best.ok_or_else(|| {
+        anyhow::anyhow!("no sentence the NLU reads as {intent}: {}", seen.join("; "))
+    })
+}
+
+/// The two big queries on the path timed from the bench itself (a round trip each, so two
+/// loopback hops plus the work): an NLU parse of the bring sentence and a plan for it.
+async fn direct_hops(bus: &Bus, bring: &str) -> serde_json::Value {
+    let (mut nlu, mut plan) = (vec![], vec![]);
+    for _ in 0..30 {
+        let req = ParseRequest {
+            text: bring.to_string(),
+            lang: Some("en".into()),
+            intents: vec![],
+        };
+        let t = Instant::now();
+        if bus
+            .query::<_, ParseReply>(keys::NLU_PARSE, &req, Duration::from_secs(10))
+            .await
+            .is_ok()
+        {
+            nlu.push(t.elapsed().as_secs_f64() * 1000.0);
+        }
+        let call = skillmesh_proto::TaskCall {
+            task: "bring_object".into(),
+            args: [("object".to_string(), json!("edelgold_b_minus"))].into(),
+            session: None,
+            worker_location: Some("workbench".into()),
+            lang: Some("en".into()),
+        };
+        let req = skillmesh_proto::planner::PlanRequest {
+            call,
+            exclude_robots: vec![],
+            exhaustive: false,
+        };
+        let t = Instant::now();
+        if bus
+            .query::<_, skillmesh_proto::planner::PlanReply>(keys::PLANNER_PLAN, &req, Duration::from_secs(10))
+            .await
+            .is_ok()
+        {
+            plan.push(t.elapsed().as_secs_f64() * 1000.0);
+        }
+    }
+    json!({"nlu_parse_query": summary(nlu), "planner_plan_query": summary(plan)})
 }
 
 /// Times of one sample, in ms after the utterance was published.
@@ -152,6 +207,8 @@ struct Sample {
     job: Option<Uuid>,
     ended: bool,
     refused: Option<String>,
+    /// The NLU was unsure; the sample is timed from the "yes".
+    confirmed: bool,
 }
 
 pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
@@ -202,8 +259,9 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
 
     let run_id = &Uuid::new_v4().to_string()[..8];
     let mut total = vec![];
-    let (mut to_announce, mut to_job, mut to_node, mut node_to_command) = (vec![], vec![], vec![], vec![]);
+    let (mut to_announce, mut to_job, mut to_node) = (vec![], vec![], vec![]);
     let mut failures = vec![];
+    let mut confirmed = 0usize;
     // Command events seen before their job was known to be ours.
     let mut commands: HashMap<Uuid, Instant> = HashMap::new();
     let mut nodes: HashMap<Uuid, Instant> = HashMap::new();
@@ -218,9 +276,9 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
             utterance_id: Some(Uuid::new_v4()),
         };
         let key = keys::dialogue_user(&session);
-        let t0 = Instant::now();
+        let mut t0 = Instant::now();
         bus.publish(&key, &u).await?;
-        let ms = |t: Instant| t.saturating_duration_since(t0).as_secs_f64() * 1000.0;
+        let ms = |t: Instant, t0: Instant| t.saturating_duration_since(t0).as_secs_f64() * 1000.0;
         let mut s = Sample::default();
         let deadline = t0 + Duration::from_secs(a.sample_timeout);
         while !(s.ended && s.command_running.is_some()) && s.refused.is_none() {
@@ -231,10 +289,21 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
             match heard {
                 Heard::System(m) if m.session == session => match m.kind {
                     SystemKind::Announce => {
-                        s.announce.get_or_insert(ms(at));
+                        s.announce.get_or_insert(ms(at, t0));
                     }
                     SystemKind::Done | SystemKind::Failure if m.job_id.is_none() => {
                         s.refused = Some(m.text)
+                    }
+                    SystemKind::Confirm if !s.confirmed => {
+                        // Mid confidence: answer yes and time from the answer.
+                        s.confirmed = true;
+                        t0 = Instant::now();
+                        let yes = UserUtterance {
+                            text: "yes".into(),
+                            utterance_id: Some(Uuid::new_v4()),
+                            ..u.clone()
+                        };
+                        bus.publish(&key, &yes).await?;
                     }
                     SystemKind::Question | SystemKind::Confirm | SystemKind::Rephrase => {
                         s.refused = Some(m.text)
@@ -247,7 +316,7 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
                         continue;
                     }
                     s.job.get_or_insert(ev.job_id);
-                    s.job_event.get_or_insert(ms(at));
+                    s.job_event.get_or_insert(ms(at, t0));
                     match &ev.kind {
                         JobEventKind::Node { state: NodeState::Running, .. } => {
                             nodes.entry(ev.job_id).or_insert(at);
@@ -269,10 +338,10 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
             }
             if let Some(j) = s.job {
                 if let Some(t) = commands.get(&j) {
-                    s.command_running.get_or_insert(ms(*t));
+                    s.command_running.get_or_insert(ms(*t, t0));
                 }
                 if let Some(t) = nodes.get(&j) {
-                    s.node_running.get_or_insert(ms(*t));
+                    s.node_running.get_or_insert(ms(*t, t0));
                 }
             }
         }
@@ -286,11 +355,11 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
         if i < a.warmup {
             continue;
         }
+        if s.confirmed {
+            confirmed += 1;
+        }
         if let Some(c) = s.command_running {
             total.push(c);
-            if let Some(n) = s.node_running {
-                node_to_command.push(c - n);
-            }
         }
         if let Some(x) = s.announce {
             to_announce.push(x);
@@ -304,6 +373,7 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
         // Let every mirror (planner, dialogue) take in the job's KB effects.
         tokio::time::sleep(Duration::from_millis(20)).await;
     }
+    let hops = direct_hops(&bus, &bring).await;
     bus.close().await;
     Ok(json!({
         "benchmark": "e2e",
@@ -311,14 +381,15 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
         "mesh": if a.mesh.is_some() { "given" } else { "started by the bench" },
         "utterances": [ {"text": bring, "confidence": bring_conf}, {"text": ret, "confidence": ret_conf} ],
         "samples": total.len(),
+        "samples_confirmed_first": confirmed,
         "warmup": a.warmup,
         "utterance_to_first_command": summary(total),
         "stages": {
             "utterance_to_announce": summary(to_announce),
             "utterance_to_first_job_event": summary(to_job),
             "utterance_to_first_node_running": summary(to_node),
-            "node_running_to_adapter_running": summary(node_to_command),
         },
+        "hops_measured_directly": hops,
         "failures": failures,
     }))
 }

@@ -339,3 +339,62 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
         ExitCode::SUCCESS
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn line(kind: SystemKind, job: Option<Uuid>) -> Seen {
+        Seen::System(SystemUtterance {
+            session: "s".into(),
+            text: String::new(),
+            lang: "en".into(),
+            kind,
+            awaiting_input: matches!(kind, SystemKind::Question | SystemKind::Confirm),
+            awaiting_parameter: None,
+            job_id: job,
+            utterance_id: None,
+        })
+    }
+
+    fn job(id: Uuid, seq: u64, state: JobState) -> Seen {
+        Seen::Job(JobEvent {
+            job_id: id,
+            seq,
+            session: Some("s".into()),
+            kind: JobEventKind::Job {
+                state,
+                reason: None,
+            },
+        })
+    }
+
+    #[test]
+    fn a_job_counts_until_it_ends_and_its_end_is_told() {
+        let mut t = Tracker::default();
+        t.sent();
+        t.see(&line(SystemKind::Announce, None));
+        assert_eq!(t.running(), 1, "an announced plan is a job to wait for");
+        let id = Uuid::new_v4();
+        t.see(&job(id, 1, JobState::Running));
+        assert_eq!(t.running(), 1);
+        t.see(&job(id, 2, JobState::Succeeded));
+        assert_eq!(t.running(), 0);
+        assert!(!t.told.contains(&id), "the done line has not come yet");
+        t.see(&line(SystemKind::Done, Some(id)));
+        assert!(t.ends_told());
+        assert_eq!(t.failed(), 0);
+    }
+
+    #[test]
+    fn a_job_event_before_the_announcement_is_not_waited_for_twice() {
+        let mut t = Tracker::default();
+        t.sent();
+        let id = Uuid::new_v4();
+        t.see(&job(id, 1, JobState::Running));
+        t.see(&line(SystemKind::Announce, None));
+        t.see(&job(id, 2, JobState::Failed));
+        assert_eq!(t.running(), 0, "the job seen first is the announced one");
+        assert_eq!(t.failed(), 1);
+    }
+}

@@ -75,9 +75,17 @@ pub async fn request_plan(
 }
 
 fn human_refusal(r: &Refusal) -> String {
-    let mut s = format!("refused at {:?}: {}", r.stage, r.message);
+    let mut s = format!(
+        "refused at {} ({}): {}",
+        format!("{:?}", r.stage).to_lowercase(),
+        r.cause,
+        r.message
+    );
     if let Some(p) = &r.parameter {
         s.push_str(&format!(" (parameter `{p}`)"));
+    }
+    if let Some(de) = r.messages.get("de") {
+        s.push_str(&format!("\n  de: {de}"));
     }
     s
 }
@@ -106,14 +114,34 @@ pub fn human_plan(p: &Plan, explain: bool) -> String {
             out.push_str(&format!("  {}: {}\n", c.combination, cols.join(" ")));
         }
         if !p.rejected.is_empty() {
-            out.push_str("\nrejected:\n");
+            // Grouped by stage and reason: the same check fails in many combinations.
+            let mut groups: Vec<(String, Vec<&skillmesh_proto::planner::Rejection>)> = Vec::new();
             for r in &p.rejected {
+                let key = format!("[{}] {}", format!("{:?}", r.stage).to_lowercase(), r.reason);
+                match groups.iter_mut().find(|(k, _)| *k == key) {
+                    Some((_, v)) => v.push(r),
+                    None => groups.push((key, vec![r])),
+                }
+            }
+            out.push_str(&format!("\nrejected ({}):\n", p.rejected.len()));
+            for (key, rs) in &groups {
+                let combos: std::collections::BTreeSet<&str> =
+                    rs.iter().map(|r| r.combination.as_str()).collect();
+                let examples: Vec<String> = rs
+                    .iter()
+                    .take(3)
+                    .filter(|r| !r.candidate.is_empty())
+                    .map(|r| format!("{{{}}}", r.candidate.join(", ")))
+                    .collect();
                 out.push_str(&format!(
-                    "  [{:?}] {} {}: {}\n",
-                    r.stage,
-                    r.combination,
-                    r.candidate.join("+"),
-                    r.reason
+                    "  {key}\n    {} candidate(s) in {} combination(s){}\n",
+                    rs.len(),
+                    combos.len(),
+                    if examples.is_empty() {
+                        String::new()
+                    } else {
+                        format!(", e.g. {}", examples.join(" "))
+                    }
                 ));
             }
         }

@@ -4,7 +4,7 @@ use crate::context::{task_specs, KbContext};
 use skillmesh_bus::{announce, Bus};
 use skillmesh_dialogue::{Action, Event, Lang, Session, TaskSpec};
 use skillmesh_kb_client::KbMirror;
-use skillmesh_proto::dialogue::UserUtterance;
+use skillmesh_proto::dialogue::{SystemUtterance, UserUtterance};
 use skillmesh_proto::executor::{
     ControlAction, JobControl, JobEvent, JobView, SubmitReply, SubmitRequest,
 };
@@ -84,19 +84,15 @@ impl Shared {
         session: &mut Session,
         actions: Vec<Action>,
         utterance_id: Option<uuid::Uuid>,
+        lines: &mpsc::UnboundedSender<SystemUtterance>,
     ) {
         let mut queue: VecDeque<Action> = actions.into();
         while let Some(action) = queue.pop_front() {
             let follow_up = match action {
                 Action::Say(say) => {
-                    let line = session.to_utterance(&say, utterance_id);
-                    if let Err(e) = self
-                        .bus
-                        .publish(&keys::dialogue_system(session.id()), &line)
-                        .await
-                    {
-                        tracing::warn!("could not publish a system line: {e}");
-                    }
+                    // Published in order by the session's publisher, off the path to the
+                    // executor (the announcement does not delay the submit).
+                    let _ = lines.send(session.to_utterance(&say, utterance_id));
                     None
                 }
                 Action::RequestPlan(mut call) => {
@@ -177,6 +173,16 @@ impl Shared {
 /// One session's actor: events are handled strictly in order.
 async fn session_actor(shared: Arc<Shared>, id: String, mut rx: mpsc::UnboundedReceiver<Input>) {
     let mut session: Option<Session> = None;
+    let (lines, mut to_publish) = mpsc::unbounded_channel::<SystemUtterance>();
+    let bus = shared.bus.clone();
+    let key = keys::dialogue_system(&id);
+    tokio::spawn(async move {
+        while let Some(line) = to_publish.recv().await {
+            if let Err(e) = bus.publish(&key, &line).await {
+                tracing::warn!("could not publish a system line: {e}");
+            }
+        }
+    });
     while let Some(input) = rx.recv().await {
         match input {
             Input::User(u) => {
@@ -200,13 +206,13 @@ async fn session_actor(shared: Arc<Shared>, id: String, mut rx: mpsc::UnboundedR
                     },
                     &ctx,
                 );
-                shared.perform(s, actions, u.utterance_id).await;
+                shared.perform(s, actions, u.utterance_id, &lines).await;
             }
             Input::Job(ev) => {
                 let Some(s) = session.as_mut() else { continue };
                 let ctx = shared.ctx();
                 let actions = s.handle(Event::Job(ev), &ctx);
-                shared.perform(s, actions, None).await;
+                shared.perform(s, actions, None, &lines).await;
             }
         }
     }

@@ -21,7 +21,15 @@
 //!   declares those) by the snake rule, with cells of this session's unfinished jobs taken;
 //! - manual joins are reported as `joined_to`/`location` = workpiece, `joined_by: hand`, and
 //!   the finished concept is added once housing, clockwork, glass and band are joined;
-//! - `Event::Submitted`/`SubmitFailed` answer the oldest outstanding `Action::Submit`.
+//! - `Event::Submitted`/`SubmitFailed` answer the oldest outstanding `Action::Submit`;
+//! - every utterance is parsed without an intent filter, also while confirming: a worker may
+//!   answer "You want me to ...?" with a corrected request, which a yes/no-only parse hides;
+//! - objects are `LocationEntity`s too (they have a location, §4.1): what the memory keeps
+//!   and the announcement names is anything that is not a `Location`, `Zone` or `Robot`;
+//! - an instance parameter cannot take a part built into something (its `location` is
+//!   another object): the dialogue says where it is and asks again (§5.2.3);
+//! - a manual join is only noted for a part at hand (at the worker's place, or with the
+//!   workpiece); otherwise the dialogue says where the part is and the KB stays as it is.
 //!
 //! service wiring: lead (`service.rs` will connect sessions to the bus).
 

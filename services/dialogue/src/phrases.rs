@@ -335,6 +335,9 @@ pub fn segment_skill(
 ) -> String {
     let verb = skill_verb(lang, skill);
     match (lang, object) {
+        // A drive without a load goes somewhere ("moves to the storage").
+        (Lang::En, None) if skill == "move" => format!("{robot} {verb} to the {place}"),
+        (Lang::De, None) if skill == "move" => format!("{robot} {verb} zum Ort „{place}“"),
         (Lang::En, Some(o)) => format!("{robot} {verb} the {o} at the {place}"),
         (Lang::En, None) => format!("{robot} {verb} at the {place}"),
         (Lang::De, Some(o)) => format!("{robot} {verb} {o} am Ort „{place}“"),
@@ -493,6 +496,19 @@ pub fn manual_no_workpiece(lang: Lang) -> String {
         "Du hast noch kein aktuelles Werkstück, deshalb kann ich das nicht vermerken.",
     )
     .into()
+}
+
+/// The worker reports joining a part that is not at hand.
+pub fn manual_not_here(lang: Lang, part: &str, at: &str) -> String {
+    match lang {
+        Lang::En => format!(
+            "The {part} is not at your place, it is at the {at}, so I have not noted it."
+        ),
+        Lang::De => format!(
+            "{} ist nicht bei dir, sondern bei {at}; deshalb habe ich es nicht vermerkt.",
+            capitalise(part)
+        ),
+    }
 }
 
 pub fn manual_already(lang: Lang, part: &str, workpiece: &str) -> String {

@@ -1118,6 +1118,23 @@ impl Session {
                 SystemKind::Info,
             )];
         }
+        // The worker can only have joined what is at hand (§5.2.3: a part that is elsewhere
+        // is explained, and the KB is left as it is).
+        let part_at = ctx
+            .property(&part, "location")
+            .and_then(|v| v.as_str().map(str::to_string));
+        let wp_at = ctx
+            .property(&wp, "location")
+            .and_then(|v| v.as_str().map(str::to_string));
+        if let Some(at) = part_at.filter(|at| {
+            *at != self.worker_location && *at != wp && Some(at) != wp_at.as_ref()
+        }) {
+            let at_label = ctx.label(&at, lang).unwrap_or(at.clone());
+            return vec![self.say(
+                phrases::manual_not_here(lang, &part_label, &at_label),
+                SystemKind::Info,
+            )];
+        }
         let mut changes = manual::join_changes(&part, &wp);
         self.memory.joined.insert((part.clone(), wp.clone()));
         self.memory.note(&part);

@@ -71,7 +71,7 @@ pub fn value_label<C: DialogueContext + ?Sized>(ctx: &C, value: &Value, lang: La
     }
 }
 
-/// Fills `{param}` placeholders; `None` when one has no value.
+/// Fills `{param}` placeholders; a parameter without a value is "something".
 fn fill<C: DialogueContext + ?Sized>(
     template: &str,
     args: &BTreeMap<String, Value>,
@@ -84,11 +84,16 @@ fn fill<C: DialogueContext + ?Sized>(
         out.push_str(&rest[..open]);
         let close = rest[open..].find('}')? + open;
         let name = &rest[open + 1..close];
-        let label = value_label(ctx, args.get(name)?, lang);
+        // A value not given yet is "something" ("You want me to bring something to you?").
+        let (label, missing) = match args.get(name) {
+            Some(v) => (value_label(ctx, v, lang), false),
+            None => (lang.pick("something", "etwas").to_string(), true),
+        };
         // Words the worker said ("my current workpiece") bring their own determiner.
-        let own = ["my ", "your ", "this ", "that ", "it"]
-            .iter()
-            .any(|d| label.to_lowercase().starts_with(d));
+        let own = missing
+            || ["my ", "your ", "this ", "that ", "it"]
+                .iter()
+                .any(|d| label.to_lowercase().starts_with(d));
         if own && out.ends_with("the ") {
             out.truncate(out.len() - 4);
         }
@@ -200,10 +205,18 @@ mod tests {
             phrase(&NoKb, "bring_object", None, &a, Lang::De),
             "EdelGold B- zu dir bringen"
         );
-        // A placeholder without a value: the generic phrase with what is there.
+        // A placeholder without a value is "something" (a request still missing a parameter).
         assert_eq!(
             phrase(&NoKb, "move_object", None, &a, Lang::En),
-            "do \"move object\" (object: EdelGold B-)"
+            "move the EdelGold B- to something"
+        );
+        assert_eq!(
+            phrase(&NoKb, "bring_object", None, &args(&[]), Lang::En),
+            "bring something to you"
+        );
+        assert_eq!(
+            phrase(&NoKb, "bring_object", None, &args(&[]), Lang::De),
+            "etwas zu dir bringen"
         );
         let a = args(&[("n", 3.into()), ("ok", true.into())]);
         assert_eq!(

@@ -37,7 +37,10 @@ static RECORDS: AtomicU64 = AtomicU64::new(0);
 
 /// (fsyncs, records) committed by every group journal of this process, for benchmarks.
 pub fn journal_stats() -> (u64, u64) {
-    (FSYNCS.load(Ordering::Relaxed), RECORDS.load(Ordering::Relaxed))
+    (
+        FSYNCS.load(Ordering::Relaxed),
+        RECORDS.load(Ordering::Relaxed),
+    )
 }
 
 type Waiter = (JobRecord, oneshot::Sender<Result<(), String>>);
@@ -112,7 +115,11 @@ mod tests {
         let many = serde_json::to_string(&vec![rec(2), rec(3)]).unwrap();
         let seqs: Vec<u64> = [one, many]
             .iter()
-            .flat_map(|l| serde_json::from_str::<JournalLine>(l).unwrap().into_records())
+            .flat_map(|l| {
+                serde_json::from_str::<JournalLine>(l)
+                    .unwrap()
+                    .into_records()
+            })
             .map(|r| r.seq)
             .collect();
         assert_eq!(seqs, vec![1, 2, 3]);

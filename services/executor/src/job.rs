@@ -7,11 +7,11 @@
 
 use crate::robots::Outcome;
 use serde::{Deserialize, Serialize};
+use skillmesh_ontology::KnowledgeBase;
 use skillmesh_proto::executor::{JobState, JobView, NodeState, NodeStatus};
 use skillmesh_proto::planner::Plan;
 use skillmesh_proto::robot::RobotAction as WireAction;
 use skillmesh_taskmodel::{RobotAction, Run, TaskGraph};
-use skillmesh_ontology::KnowledgeBase;
 use std::collections::BTreeMap;
 use uuid::Uuid;
 
@@ -312,5 +312,208 @@ impl Job {
             return Some(o.outcome.clone());
         }
         None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+    use skillmesh_proto::kb::{Change, ChangeSet};
+    use skillmesh_proto::planner::{Chosen, CostBreakdown, PlannedAction};
+    use skillmesh_proto::TaskCall;
+    use skillmesh_taskmodel::{Step, TaskLibrary};
+
+    const SKILLS: &str = r#"
+skills:
+  move:
+    outcomes: [success, navigation_error, error, robot_lost]
+  grab:
+    inputs: {object: {type: instance}}
+    outcomes: [success, error]
+"#;
+    // `go` models navigation_error and the fault robot_lost by name; `take` only error.
+    const TASK: &str = r#"
+id: t
+description: test
+callable: true
+nodes:
+  - {id: start, type: entry, next: go}
+  - {id: go, type: robot, skill: move, location: "'storage'", on: {success: take, navigation_error: lost, robot_lost: lost, error: lost}}
+  - {id: take, type: robot, skill: grab, location: "'storage'", inputs: {object: "'edelgold_b_minus'"}, on: {success: done, error: lost}}
+  - {id: lost, type: exception, text: {en: "lost"}}
+  - {id: done, type: end}
+"#;
+
+    fn plan() -> Plan {
+        let lib = TaskLibrary::from_sources(Some(("skills.yaml", SKILLS)), &[("t.yaml", TASK)]);
+        assert!(lib.load_problems.is_empty(), "{:?}", lib.load_problems);
+        let graph = skillmesh_taskmodel::unfold(&lib, "t").unwrap();
+        let action = |node: &str, skill: &str| PlannedAction {
+            node_id: node.into(),
+            robot: "r1".into(),
+            skill: skill.into(),
+            location: "storage".into(),
+            inputs: Default::default(),
+            estimate_s: 1.0,
+        };
+        Plan {
+            plan_id: Uuid::new_v4(),
+            call: TaskCall::parse("t()").unwrap(),
+            args: Default::default(),
+            graph: serde_json::to_value(graph).unwrap(),
+            kb_revision: 0,
+            itax: "ID".into(),
+            chosen: Chosen {
+                combination: "c".into(),
+                robots: vec!["r1".into()],
+                assignment: [("go", "r1"), ("take", "r1")]
+                    .iter()
+                    .map(|(a, b)| (a.to_string(), b.to_string()))
+                    .collect(),
+                bindings: Default::default(),
+                cost: CostBreakdown {
+                    total: 0.0,
+                    robots: vec![],
+                },
+            },
+            actions: vec![action("go", "move"), action("take", "grab")],
+            selector_choices: Default::default(),
+            requirements: vec![],
+            candidates: vec![],
+            rejected: vec![],
+            explanation: vec![],
+            combinations_considered: 0,
+            planning_ms: 0.0,
+        }
+    }
+
+    fn outcome(o: &str) -> Outcome {
+        Outcome {
+            outcome: o.into(),
+            message: None,
+        }
+    }
+
+    #[test]
+    fn faults_take_only_transitions_modelled_by_their_own_name() {
+        let job = Job::new(plan()).unwrap();
+        // (node, skill, reported, expected input to the interpreter; None = re-plan)
+        let cases = [
+            ("go", "move", "success", Some("success")),
+            ("go", "move", "navigation_error", Some("navigation_error")),
+            (
+                "go",
+                "move",
+                crate::robots::ROBOT_LOST,
+                Some(crate::robots::ROBOT_LOST),
+            ),
+            ("go", "move", crate::robots::DEADLINE_MISSED, None),
+            ("take", "grab", "error", Some("error")),
+            // `take` models `error`, but a vanished robot did not report an error.
+            ("take", "grab", crate::robots::ROBOT_LOST, None),
+            ("take", "grab", crate::robots::REJECTED, None),
+            // An outcome the skill does not declare cannot be fed to the interpreter.
+            ("take", "grab", "navigation_error", None),
+        ];
+        for (node, skill, reported, expected) in cases {
+            assert_eq!(
+                job.outcome_for_run(node, skill, &outcome(reported))
+                    .as_deref(),
+                expected,
+                "{node} reporting {reported}"
+            );
+        }
+    }
+
+    fn mrk40() -> KnowledgeBase {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../kb/mrk40");
+        skillmesh_ontology::fs::load_dir(dir).unwrap()
+    }
+
+    #[test]
+    fn a_moved_object_is_a_deviation_a_held_one_is_not() {
+        let mut kb = mrk40();
+        let mut job = Job::new(plan()).unwrap();
+        let kbv = skillmesh_kb_client::OntologyView(&kb);
+        let Step::Robot { actions } = job.run.step(&kbv) else {
+            panic!("the run starts with a robot action")
+        };
+        job.run
+            .complete(
+                actions[0].action_id,
+                skillmesh_taskmodel::Completion::outcome("success"),
+            )
+            .unwrap();
+        let Step::Robot { actions } = job.run.step(&kbv) else {
+            panic!("then the grab")
+        };
+        let take = actions[0].clone();
+        assert_eq!(take.node_id, "take");
+        assert_eq!(
+            job.deviation(&take, &kb),
+            None,
+            "the housing is in the storage"
+        );
+        let set = |kb: &mut KnowledgeBase, at: &str| {
+            kb.apply(&ChangeSet {
+                expected_revision: None,
+                changes: vec![Change::SetProperty {
+                    id: "edelgold_b_minus".into(),
+                    property: "location".into(),
+                    value: json!(at),
+                }],
+            })
+            .unwrap();
+        };
+        set(&mut kb, "yumi_cell");
+        let d = job.deviation(&take, &kb).expect("moved away");
+        assert!(
+            d.contains("edelgold_b_minus") && d.contains("yumi_cell"),
+            "{d}"
+        );
+        set(&mut kb, "mobipick_1");
+        assert_eq!(
+            job.deviation(&take, &kb),
+            None,
+            "held by a robot: not judged"
+        );
+    }
+
+    #[test]
+    fn a_job_restores_from_its_journal_records_with_its_commands_in_flight() {
+        let kb = mrk40();
+        let mut job = Job::new(plan()).unwrap();
+        let first = job.record();
+        assert!(first.plan.is_some(), "the first record carries the plan");
+        let Step::Robot { actions } = job.run.step(&skillmesh_kb_client::OntologyView(&kb)) else {
+            panic!()
+        };
+        let f = InFlight {
+            action_id: actions[0].action_id,
+            command_id: Uuid::new_v4(),
+            robot: "r1".into(),
+            node_id: "go".into(),
+            action: WireAction {
+                skill: "move".into(),
+                location: "storage".into(),
+                inputs: Default::default(),
+                objects: Default::default(),
+            },
+            estimate_s: 1.0,
+        };
+        job.in_flight.insert(f.action_id, f.clone());
+        let second = job.record();
+        assert!(second.plan.is_none(), "the plan is journaled once");
+        // Through JSON, as the journal stores them.
+        let lines: Vec<JobRecord> = [first, second]
+            .iter()
+            .map(|r| serde_json::from_str(&serde_json::to_string(r).unwrap()).unwrap())
+            .collect();
+        let back = Job::from_records(&lines).unwrap();
+        assert_eq!(back.id, job.id);
+        assert_eq!(back.in_flight[&f.action_id].command_id, f.command_id);
+        assert_eq!(back.run.pending(), job.run.pending());
+        assert!(Job::from_records(&lines[1..]).is_err(), "no plan, no job");
     }
 }

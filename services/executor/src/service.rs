@@ -59,6 +59,14 @@ enum Msg {
     },
 }
 
+/// What a node event says besides the node and its state.
+struct NodeDetail {
+    robot: Option<String>,
+    skill: Option<String>,
+    outcome: Option<String>,
+    command_id: Option<Uuid>,
+}
+
 struct JobHandle {
     job: Arc<Mutex<Job>>,
     wake: Arc<Notify>,
@@ -111,11 +119,14 @@ impl Exec {
         job: &Arc<Mutex<Job>>,
         node_id: &str,
         state: NodeState,
-        robot: Option<String>,
-        skill: Option<String>,
-        outcome: Option<String>,
-        command_id: Option<Uuid>,
+        detail: NodeDetail,
     ) {
+        let NodeDetail {
+            robot,
+            skill,
+            outcome,
+            command_id,
+        } = detail;
         {
             let mut j = job.lock().unwrap();
             let entry = j.nodes.entry(node_id.to_string()).or_insert(NodeStatus {
@@ -159,6 +170,32 @@ impl Exec {
         saved.await;
         tracing::info!(state = ?state, reason = reason.as_deref().unwrap_or(""), "job state");
         self.publish(job, JobEventKind::Job { state, reason }).await;
+    }
+
+    /// Moves every node in state `from` to `to` (pause and resume), publishing each.
+    async fn mark_waiting(&self, job: &Arc<Mutex<Job>>, from: NodeState, to: NodeState) {
+        let nodes: Vec<NodeStatus> = job
+            .lock()
+            .unwrap()
+            .nodes
+            .values()
+            .filter(|n| n.state == from)
+            .cloned()
+            .collect();
+        for n in nodes {
+            self.set_node(
+                job,
+                &n.node_id,
+                to,
+                NodeDetail {
+                    robot: n.robot,
+                    skill: n.skill,
+                    outcome: None,
+                    command_id: None,
+                },
+            )
+            .await;
+        }
     }
 
     /// Sends one command in the background; its outcome comes back on `tx`.
@@ -341,10 +378,12 @@ impl Exec {
                         &job,
                         &ctx.node_id,
                         NodeState::Failed,
-                        None,
-                        None,
-                        None,
-                        None,
+                        NodeDetail {
+                            robot: None,
+                            skill: None,
+                            outcome: None,
+                            command_id: None,
+                        },
                     )
                     .await;
                     self.set_state(&job, JobState::Exception, Some(ctx.message))
@@ -375,10 +414,12 @@ impl Exec {
                 job,
                 &f.node_id,
                 NodeState::Disabled,
-                Some(f.robot.clone()),
-                Some(f.action.skill.clone()),
-                None,
-                Some(f.command_id),
+                NodeDetail {
+                    robot: Some(f.robot.clone()),
+                    skill: Some(f.action.skill.clone()),
+                    outcome: None,
+                    command_id: Some(f.command_id),
+                },
             )
             .await;
         }
@@ -449,10 +490,12 @@ impl Exec {
                 job,
                 &f.node_id,
                 NodeState::Waiting,
-                Some(f.robot.clone()),
-                Some(f.action.skill.clone()),
-                None,
-                Some(f.command_id),
+                NodeDetail {
+                    robot: Some(f.robot.clone()),
+                    skill: Some(f.action.skill.clone()),
+                    outcome: None,
+                    command_id: Some(f.command_id),
+                },
             )
             .await;
             self.dispatch(job, f, tx.clone());
@@ -486,10 +529,12 @@ impl Exec {
                         job,
                         &f.node_id,
                         NodeState::Running,
-                        Some(f.robot.clone()),
-                        Some(f.action.skill.clone()),
-                        None,
-                        Some(f.command_id),
+                        NodeDetail {
+                            robot: Some(f.robot.clone()),
+                            skill: Some(f.action.skill.clone()),
+                            outcome: None,
+                            command_id: Some(f.command_id),
+                        },
                     )
                     .await;
                 }
@@ -527,10 +572,12 @@ impl Exec {
                 job,
                 &f.node_id,
                 NodeState::Failed,
-                Some(f.robot.clone()),
-                Some(f.action.skill.clone()),
-                Some(outcome.outcome.clone()),
-                Some(f.command_id),
+                NodeDetail {
+                    robot: Some(f.robot.clone()),
+                    skill: Some(f.action.skill.clone()),
+                    outcome: Some(outcome.outcome.clone()),
+                    command_id: Some(f.command_id),
+                },
             )
             .await;
             let reason = format!(
@@ -582,10 +629,12 @@ impl Exec {
                     job,
                     &f.node_id,
                     state,
-                    Some(f.robot.clone()),
-                    Some(f.action.skill.clone()),
-                    Some(run_outcome),
-                    Some(f.command_id),
+                    NodeDetail {
+                        robot: Some(f.robot.clone()),
+                        skill: Some(f.action.skill.clone()),
+                        outcome: Some(run_outcome),
+                        command_id: Some(f.command_id),
+                    },
                 )
                 .await;
             }
@@ -664,10 +713,12 @@ impl Exec {
                         job,
                         &f.node_id,
                         state,
-                        Some(f.robot.clone()),
-                        Some(f.action.skill.clone()),
-                        Some(outcome.outcome.clone()),
-                        Some(f.command_id),
+                        NodeDetail {
+                            robot: Some(f.robot.clone()),
+                            skill: Some(f.action.skill.clone()),
+                            outcome: Some(outcome.outcome.clone()),
+                            command_id: Some(f.command_id),
+                        },
                     )
                     .await;
                 }
@@ -935,9 +986,16 @@ pub async fn run(
                     ControlAction::Pause => {
                         job.lock().unwrap().paused = true;
                         e.set_state(&job, JobState::Paused, None).await;
+                        // Fig. 105: nodes not started yet show as paused.
+                        e.mark_waiting(&job, NodeState::Waiting, NodeState::Paused)
+                            .await;
                     }
                     ControlAction::Resume => {
-                        job.lock().unwrap().paused = false;
+                        let was_paused = std::mem::replace(&mut job.lock().unwrap().paused, false);
+                        if was_paused {
+                            e.mark_waiting(&job, NodeState::Paused, NodeState::Waiting)
+                                .await;
+                        }
                         e.set_state(&job, JobState::Running, None).await;
                     }
                     ControlAction::Cancel => {

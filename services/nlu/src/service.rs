@@ -78,18 +78,23 @@ async fn train(spec: CorpusSpec) -> anyhow::Result<(Model, f64)> {
     .await?
 }
 
-async fn publish_model(bus: &Bus, t: &Trained, train_ms: f64) {
-    let ev = ModelEvent {
+/// The event announcing a model (built before any await: the state lock is not held across).
+fn model_event(t: &Trained, train_ms: f64) -> ModelEvent {
+    ModelEvent {
         version: t.version,
         kb_revision: t.kb_revision,
-        sentences: 0,
+        sentences: t.model.stats.sentences,
         intents: t.model.intents().len(),
         train_ms,
-    };
+    }
+}
+
+async fn publish_model(bus: &Bus, ev: ModelEvent) {
     tracing::info!(
-        version = t.version,
-        kb_revision = t.kb_revision,
-        train_ms,
+        version = ev.version,
+        kb_revision = ev.kb_revision,
+        sentences = ev.sentences,
+        train_ms = ev.train_ms,
         "nlu model ready"
     );
     if let Err(e) = bus.publish(keys::NLU_MODEL, &ev).await {
@@ -115,7 +120,8 @@ pub async fn run(
         version: 1,
         kb_revision: current.revision(),
     }));
-    publish_model(&bus, &state.read().unwrap(), ms).await;
+    let ev = model_event(&state.read().unwrap(), ms);
+    publish_model(&bus, ev).await;
 
     let s = state.clone();
     let _parse = bus
@@ -204,31 +210,15 @@ pub async fn run(
             }
             match train(spec.clone()).await {
                 Ok((model, ms)) => {
-                    {
+                    let ev = {
                         let mut t = s.write().unwrap();
                         t.model = Arc::new(model);
                         t.spec = spec;
                         t.version += 1;
                         t.kb_revision = rev;
-                    }
-                    let (version, kb_revision, intents) = {
-                        let t = s.read().unwrap();
-                        (t.version, t.kb_revision, t.model.intents().len())
+                        model_event(&t, ms)
                     };
-                    let ev = ModelEvent {
-                        version,
-                        kb_revision,
-                        sentences: 0,
-                        intents,
-                        train_ms: ms,
-                    };
-                    tracing::info!(
-                        version,
-                        kb_revision,
-                        train_ms = ms,
-                        "nlu retrained after a KB change"
-                    );
-                    let _ = b.publish(keys::NLU_MODEL, &ev).await;
+                    publish_model(&b, ev).await;
                 }
                 Err(e) => tracing::error!("retraining failed, keeping the previous model: {e}"),
             }

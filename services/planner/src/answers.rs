@@ -15,7 +15,8 @@
 use crate::paths::Combination;
 use skillmesh_proto::robot::RobotAction as WireAction;
 use skillmesh_skills::{ActionCheck, Query, Robot, RobotRequirement, RuntimeEstimator};
-use std::collections::{BTreeSet, HashMap};
+use serde_json::Value;
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 /// Interned actions and segments of all combinations.
 #[derive(Clone, Debug, Default)]
@@ -27,23 +28,34 @@ pub struct ActionTable {
     segment_ix: HashMap<Vec<u32>, u32>,
 }
 
-fn key_of(a: &WireAction) -> String {
+fn key_of(skill: &str, location: &str, inputs: &BTreeMap<String, Value>) -> String {
     format!(
-        "{}@{}:{}",
-        a.skill,
-        a.location,
-        serde_json::to_string(&a.inputs).unwrap_or_default()
+        "{skill}@{location}:{}",
+        serde_json::to_string(inputs).unwrap_or_default()
     )
 }
 
 impl ActionTable {
-    pub fn action(&mut self, a: WireAction) -> u32 {
-        let k = key_of(&a);
+    /// The id of an action (skill, location, inputs); `objects` (the KB facts the adapters
+    /// need) is only computed for an action not seen before.
+    pub fn action(
+        &mut self,
+        skill: &str,
+        location: &str,
+        inputs: &BTreeMap<String, Value>,
+        objects: impl FnOnce() -> BTreeMap<String, BTreeMap<String, Value>>,
+    ) -> u32 {
+        let k = key_of(skill, location, inputs);
         if let Some(&i) = self.action_ix.get(&k) {
             return i;
         }
         let i = self.actions.len() as u32;
-        self.actions.push(a);
+        self.actions.push(WireAction {
+            skill: skill.to_string(),
+            location: location.to_string(),
+            inputs: inputs.clone(),
+            objects: objects(),
+        });
         self.action_ix.insert(k, i);
         i
     }

@@ -228,7 +228,14 @@ pub fn decide(
         }
     }
     let Some((ci, cand)) = best else {
-        let mut r = no_plan(&unsatisfiable, &check_reasons);
+        // The checks' own words first (the search reports a missing estimate as a number).
+        let mut reasons: Vec<String> = rejected
+            .iter()
+            .filter(|r| r.stage == Stage::Check)
+            .map(|r| r.reason.clone())
+            .collect();
+        reasons.extend(check_reasons);
+        let mut r = no_plan(&unsatisfiable, &reasons);
         if !p.unavailable.is_empty() {
             r = r.with_data(
                 "unavailable",

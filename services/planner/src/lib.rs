@@ -1,12 +1,37 @@
 //! The task generator and assigner (thesis §6.1–6.3, Fig. 65).
 //!
-//! [`pipeline`] is pure: initialize → unfold → simulate per free-variable binding on a KB
-//! copy → requirements per execution path → the robot questions to ask → match, check,
-//! cost and assign. [`service`] asks the adapters those questions over the bus in
-//! between and serves `skillmesh/planner/plan`.
+//! Pure stages: [`initialize`] (arguments against types and concepts), [`paths`] (unfold,
+//! simulate per free-variable binding on a KB copy, task-requirement combinations with the
+//! free variables symbolic), [`pipeline::Prepared::questions`] (what to ask the robots),
+//! [`decide`] (match, check, cost, assign, and the explanation). [`service`] asks the
+//! adapters over the bus in between and serves `skillmesh/planner/plan`; [`local`] answers
+//! in-process from the KB for the benchmark ([`bench`]) and tests.
 
+pub mod answers;
+pub mod bench;
+pub mod decide;
+pub mod initialize;
+pub mod local;
+pub mod paths;
 pub mod pipeline;
+pub mod refusal;
 pub mod service;
 
-pub use pipeline::{Answers, Prepared};
+pub use answers::{Answers, Questions};
+pub use decide::{decide, DecideOptions};
+pub use pipeline::{fleet_from_kb, prepare, FleetState, Prepared};
 pub use service::{run, PlannerConfig};
+
+/// Text of a robot requirement: `{(grab, {storage, $location_B}), (move, {...})}`.
+pub fn describe_requirement(rr: &skillmesh_skills::RobotRequirement) -> String {
+    let parts: Vec<String> = rr
+        .entries()
+        .map(|(c, ls)| {
+            format!(
+                "({c}, {{{}}})",
+                ls.iter().map(|l| l.to_string()).collect::<Vec<_>>().join(", ")
+            )
+        })
+        .collect();
+    format!("{{{}}}", parts.join(", "))
+}

@@ -68,7 +68,7 @@ pub struct Paths {
 fn start_text(s: &SegmentStart) -> String {
     match s {
         SegmentStart::TaskStart => "start".into(),
-        SegmentStart::Turnover { node } => format!("after turnover {node}"),
+        SegmentStart::Turnover { node } => format!("turnover {node}"),
         SegmentStart::ParallelBranch { node, branch } => format!("parallel {node}/{branch}"),
         SegmentStart::AfterJoin { node } => format!("after join {node}"),
     }
@@ -330,12 +330,16 @@ pub fn paths(
     for (i, c) in combinations.iter_mut().enumerate() {
         let choices: Vec<String> = c.choices.iter().map(|(k, v)| format!("{k}={v}")).collect();
         c.label = format!(
-            "#{} [{}] {} robot requirement(s): {}",
+            "#{} [{}] {} robot requirement(s)",
             i + 1,
             choices.join(", "),
-            c.requirement.len(),
-            c.starts.join(" | ")
+            c.requirement.len()
         );
+        // A turnover or parallel branch splits the path: the robot may change there
+        // (Definition 9 lets one robot serve both sides, so both alternatives stay open).
+        for s in c.starts.iter().skip(1) {
+            c.choices.insert(s.clone(), "same or another robot".into());
+        }
     }
     let why = explain_counts(&combinations, &variables, bindings.len(), traces);
     Ok(Paths {
@@ -359,7 +363,7 @@ fn explain_counts(
     let mut scopes: BTreeMap<String, BTreeSet<Vec<(String, String)>>> = BTreeMap::new();
     for c in combinations {
         let mut per: BTreeMap<String, Vec<(String, String)>> = BTreeMap::new();
-        for (k, v) in &c.choices {
+        for (k, v) in &c.traces[0].1.choices {
             let (scope, local) = match k.rfind('/') {
                 Some(i) => (k[..i].to_string(), k[i + 1..].to_string()),
                 None => ("(task)".to_string(), k.clone()),

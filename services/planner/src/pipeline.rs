@@ -10,7 +10,6 @@ use serde_json::Value;
 use skillmesh_kb_client::action_objects;
 use skillmesh_ontology::KnowledgeBase;
 use skillmesh_proto::planner::{Refusal, Stage};
-use skillmesh_proto::robot::RobotAction as WireAction;
 use skillmesh_proto::TaskCall;
 use skillmesh_skills::Robot;
 use skillmesh_taskmodel::{TaskGraph, TaskLibrary};
@@ -83,15 +82,10 @@ pub struct Prepared {
     pub why: Vec<String>,
 }
 
-fn wire_action(kb: &KnowledgeBase, a: &skillmesh_taskmodel::RobotAction) -> WireAction {
-    WireAction {
-        skill: a.skill.clone(),
-        location: match &a.location.value {
-            Value::String(s) => s.clone(),
-            other => other.to_string(),
-        },
-        inputs: a.inputs.clone(),
-        objects: action_objects(kb, &a.inputs),
+fn location_of(a: &skillmesh_taskmodel::RobotAction) -> String {
+    match &a.location.value {
+        Value::String(s) => s.clone(),
+        other => other.to_string(),
     }
 }
 
@@ -124,7 +118,14 @@ pub fn prepare(
                 t.requirements()
                     .iter()
                     .map(|(_, acts)| {
-                        let ids = acts.iter().map(|a| table.action(wire_action(kb, a))).collect();
+                        let ids = acts
+                            .iter()
+                            .map(|a| {
+                                table.action(&a.skill, &location_of(a), &a.inputs, || {
+                                    action_objects(kb, &a.inputs)
+                                })
+                            })
+                            .collect();
                         table.segment(ids)
                     })
                     .collect()

@@ -1,9 +1,17 @@
 //! Bus wiring: `skillmesh/planner/plan` — prepare, ask the adapters, decide.
+//!
+//! Robots whose adapter is not alive on the bus are unavailable before anything is asked;
+//! an adapter that does not answer a question in time leaves that answer missing (the robot
+//! is then unavailable for it). The executor's queued work per robot enters the cost. Skill
+//! usage ("highly used skills", §6.3.2) grows from executed robot actions (the executor's
+//! job events), starting from the configured seed; planning alone does not change it.
 
-use crate::pipeline::{decide, fleet_from_kb, prepare, Answers, CheckKey, EstimateKey, Prepared};
+use crate::answers::Answers;
+use crate::decide::{decide, DecideOptions};
+use crate::pipeline::{fleet_from_kb, prepare, Prepared};
 use skillmesh_bus::{announce, Bus};
 use skillmesh_kb_client::KbMirror;
-use skillmesh_proto::executor::QueueReply;
+use skillmesh_proto::executor::{JobEvent, JobEventKind, NodeState, QueueReply};
 use skillmesh_proto::planner::{PlanReply, PlanRequest};
 use skillmesh_proto::robot::{CheckReply, CheckRequest, EstimateReply, EstimateRequest};
 use skillmesh_proto::{keys, Empty, ErrorReply};
@@ -34,82 +42,83 @@ struct Planner {
     plans: Mutex<u64>,
 }
 
-/// Asks every adapter question concurrently; a robot that does not answer is simply
-/// left without an answer (and so unavailable for that action).
+enum Reply {
+    Check((usize, u32), Result<(), String>),
+    Estimate((usize, u32), f64),
+}
+
+/// Asks every adapter question concurrently; a robot that does not answer (or answers
+/// with an error) is left without an answer and so unavailable for that question.
 pub async fn ask_robots(bus: &Bus, p: &Prepared, deadline: Duration) -> Answers {
-    let (checks, estimates) = p.questions();
-    let mut set: JoinSet<
-        Result<
-            (
-                Option<(CheckKey, Result<(), String>)>,
-                Option<(EstimateKey, f64)>,
-            ),
-            (),
-        >,
-    > = JoinSet::new();
-    for k in checks {
-        let Some(action) = p.actions.get(&k.action).cloned() else {
-            continue;
-        };
+    let q = p.questions();
+    let mut set: JoinSet<Option<Reply>> = JoinSet::new();
+    for (r, a) in q.checks {
+        let robot = p.robots[r].id.clone();
+        let action = p.table.actions[a as usize].clone();
         let bus = bus.clone();
         set.spawn(async move {
             let req = CheckRequest {
-                robot: k.robot.clone(),
+                robot: robot.clone(),
                 action,
             };
             match bus
-                .query::<_, CheckReply>(&keys::robot_check(&k.robot), &req, deadline)
+                .query::<_, CheckReply>(&keys::robot_check(&robot), &req, deadline)
                 .await
             {
-                Ok(r) => Ok((
-                    Some((
-                        k,
-                        if r.ok {
-                            Ok(())
-                        } else {
-                            Err(r.reason.unwrap_or_else(|| "declined".into()))
-                        },
-                    )),
-                    None,
+                Ok(rep) => Some(Reply::Check(
+                    (r, a),
+                    if rep.ok {
+                        Ok(())
+                    } else {
+                        Err(rep.reason.unwrap_or_else(|| "declined".into()))
+                    },
                 )),
                 Err(e) => {
-                    tracing::debug!(robot = %k.robot, "no check answer: {e}");
-                    Err(())
+                    tracing::debug!(robot = %robot, "no check answer: {e}");
+                    None
                 }
             }
         });
     }
-    for k in estimates {
-        let actions: Vec<_> = k
-            .actions
-            .iter()
-            .filter_map(|a| p.actions.get(a).cloned())
-            .collect();
+    for (r, s) in q.estimates {
+        let robot = p.robots[r].id.clone();
+        let actions = p.table.segment_actions(s).cloned().collect();
         let bus = bus.clone();
         set.spawn(async move {
             let req = EstimateRequest {
-                robot: k.robot.clone(),
+                robot: robot.clone(),
                 from_location: None,
                 actions,
             };
             match bus
-                .query::<_, EstimateReply>(&keys::robot_estimate(&k.robot), &req, deadline)
+                .query::<_, EstimateReply>(&keys::robot_estimate(&robot), &req, deadline)
                 .await
             {
-                Ok(r) => Ok((None, Some((k, r.seconds)))),
-                Err(_) => Err(()),
+                Ok(rep) if rep.seconds.is_finite() && rep.seconds >= 0.0 => {
+                    Some(Reply::Estimate((r, s), rep.seconds))
+                }
+                Ok(rep) => {
+                    tracing::debug!(robot = %robot, "unusable estimate {}", rep.seconds);
+                    None
+                }
+                Err(e) => {
+                    tracing::debug!(robot = %robot, "no estimate: {e}");
+                    None
+                }
             }
         });
     }
     let mut answers = Answers::default();
     while let Some(done) = set.join_next().await {
-        if let Ok(Ok((c, e))) = done {
-            if let Some((k, v)) = c {
+        match done {
+            Ok(Some(Reply::Check(k, v))) => {
                 answers.checks.insert(k, v);
             }
-            if let Some((k, v)) = e {
+            Ok(Some(Reply::Estimate(k, v))) => {
                 answers.estimates.insert(k, v);
             }
+            Ok(None) => {}
+            Err(e) => tracing::warn!("a robot question task failed: {e}"),
         }
     }
     answers
@@ -124,35 +133,40 @@ impl Planner {
             .await
             .map(|q| q.queued_s)
             .unwrap_or_default();
-        // A robot whose adapter is not on the bus cannot be planned.
         let alive = self
             .bus
             .alive(keys::ROBOT_ALIVE_ANY, Duration::from_millis(500))
             .await
             .unwrap_or_default();
-        let mut exclude = req.exclude_robots.clone();
+        let mut exclude: BTreeMap<String, String> = req
+            .exclude_robots
+            .iter()
+            .map(|r| (r.clone(), "excluded by the request".to_string()))
+            .collect();
         for r in kb.robots() {
             if !alive.contains(&keys::robot_alive(&r)) {
-                exclude.push(r);
+                exclude
+                    .entry(r)
+                    .or_insert_with(|| "no adapter on the bus".to_string());
             }
         }
-        let robots = fleet_from_kb(&kb, &exclude, &queued);
-        let prepared = match prepare(&req.call, &kb, &self.lib, robots) {
+        let fleet = fleet_from_kb(&kb, &exclude, &queued);
+        let prepared = match prepare(&req.call, &kb, &self.lib, fleet) {
             Ok(p) => p,
-            Err(refusal) => return PlanReply::Refused { refusal },
+            Err(refusal) => {
+                tracing::info!(task = %req.call.task, stage = ?refusal.stage, "refused: {}", refusal.message);
+                return PlanReply::Refused { refusal };
+            }
         };
         let answers = ask_robots(&self.bus, &prepared, self.cfg.robot_deadline).await;
-        let model = self.cost.lock().unwrap().clone();
-        match decide(&prepared, &answers, &model, req.exhaustive) {
+        let model = self.cost.lock().unwrap_or_else(|e| e.into_inner()).clone();
+        let opts = DecideOptions {
+            exhaustive: req.exhaustive,
+            ..Default::default()
+        };
+        match decide(&prepared, &answers, &model, &opts) {
             Ok(plan) => {
-                if let Some(c) = prepared
-                    .combinations
-                    .iter()
-                    .find(|c| c.label == plan.chosen.combination)
-                {
-                    self.cost.lock().unwrap().record_usage(&c.requirement);
-                }
-                *self.plans.lock().unwrap() += 1;
+                *self.plans.lock().unwrap_or_else(|e| e.into_inner()) += 1;
                 tracing::info!(task = %req.call.task, robots = ?plan.chosen.robots, cost = plan.chosen.cost.total, ms = plan.planning_ms, "planned");
                 PlanReply::Planned {
                     plan: Box::new(plan),
@@ -163,6 +177,23 @@ impl Planner {
                 PlanReply::Refused { refusal }
             }
         }
+    }
+}
+
+/// Counts every robot action the executor finished as one use of its skill.
+fn record_executed(cost: &Mutex<CostModel>, ev: &JobEvent) {
+    if let JobEventKind::Node {
+        state: NodeState::Finished,
+        skill: Some(skill),
+        ..
+    } = &ev.kind
+    {
+        *cost
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .usage
+            .entry(skill.clone())
+            .or_default() += 1.0;
     }
 }
 
@@ -186,6 +217,15 @@ pub async fn run(
         cfg,
         plans: Mutex::new(0),
     });
+    let events = bus.subscribe::<JobEvent>(keys::EXECUTOR_EVENTS_ANY).await?;
+    let p = planner.clone();
+    let usage = tokio::spawn(async move {
+        while let Some(incoming) = events.recv().await {
+            if let Ok(ev) = incoming.msg {
+                record_executed(&p.cost, &ev);
+            }
+        }
+    });
     let p = planner.clone();
     let _plan = bus
         .serve(keys::PLANNER_PLAN, move |_ctx, req: PlanRequest| {
@@ -200,12 +240,47 @@ pub async fn run(
     let p = planner.clone();
     let _presence = announce(&bus, "planner", move || {
         let mut m = serde_json::Map::new();
-        m.insert("plans".into(), (*p.plans.lock().unwrap()).into());
+        m.insert(
+            "plans".into(),
+            (*p.plans.lock().unwrap_or_else(|e| e.into_inner())).into(),
+        );
         m.insert("tasks".into(), p.lib.tasks.len().into());
         m
     })
     .await?;
     shutdown.await;
+    usage.abort();
     tracing::info!("planner stopping");
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_finished_robot_actions_count_as_usage() {
+        let cost = Mutex::new(CostModel::default());
+        let ev = |state, skill: Option<&str>| JobEvent {
+            job_id: uuid::Uuid::nil(),
+            seq: 0,
+            session: None,
+            kind: JobEventKind::Node {
+                node_id: "n".into(),
+                state,
+                robot: Some("r".into()),
+                skill: skill.map(String::from),
+                outcome: None,
+                command_id: None,
+            },
+        };
+        record_executed(&cost, &ev(NodeState::Running, Some("grab")));
+        record_executed(&cost, &ev(NodeState::Finished, Some("grab")));
+        record_executed(&cost, &ev(NodeState::Finished, Some("grab")));
+        record_executed(&cost, &ev(NodeState::Failed, Some("move")));
+        record_executed(&cost, &ev(NodeState::Finished, None));
+        let usage = cost.into_inner().unwrap().usage;
+        assert_eq!(usage.get("grab"), Some(&2.0));
+        assert_eq!(usage.get("move"), None);
+    }
 }

@@ -1,0 +1,227 @@
+//! The recognizer's grammar comes from the NLU's JSGF export (one grammar, shared with the
+//! NLU: the thesis's lesson of §5.1.3). This module reads what the decoder needs from it: the
+//! vocabulary (for the dictionary) and the grammar narrowed to one awaited parameter.
+
+use std::collections::BTreeSet;
+
+use crate::VoiceError;
+
+/// Rules of the exported grammar that answer any question (`yes`, `no`, `cancel`).
+pub const ANSWER_RULES: [&str; 3] = ["affirm", "deny", "cancel"];
+
+/// One rule definition `<name> = body;` (public or not).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Rule {
+    pub name: String,
+    pub public: bool,
+    pub body: String,
+}
+
+/// A parsed JSGF grammar: header and rules, in order.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Jsgf {
+    pub name: String,
+    pub rules: Vec<Rule>,
+}
+
+fn strip_comments(src: &str) -> String {
+    let mut out = String::with_capacity(src.len());
+    for line in src.lines() {
+        let l = match line.find("//") {
+            Some(i) => &line[..i],
+            None => line,
+        };
+        out.push_str(l);
+        out.push('\n');
+    }
+    out
+}
+
+impl Jsgf {
+    /// Parses the subset the NLU writes: `#JSGF` header, `grammar X;`, `[public] <r> = ...;`.
+    pub fn parse(src: &str) -> Result<Jsgf, VoiceError> {
+        let text = strip_comments(src);
+        let mut name = None;
+        let mut rules = vec![];
+        for (i, stmt) in text.split(';').enumerate() {
+            let s = stmt.trim();
+            if s.is_empty() {
+                continue;
+            }
+            let s = if s.starts_with("#JSGF") {
+                match s.find('\n') {
+                    Some(nl) => s[nl..].trim(),
+                    None => continue,
+                }
+            } else {
+                s
+            };
+            if s.is_empty() {
+                continue;
+            }
+            if let Some(g) = s.strip_prefix("grammar ") {
+                name = Some(g.trim().to_string());
+                continue;
+            }
+            let (public, rest) = match s.strip_prefix("public ") {
+                Some(r) => (true, r.trim()),
+                None => (false, s),
+            };
+            let Some((lhs, body)) = rest.split_once('=') else {
+                return Err(VoiceError::Grammar(format!(
+                    "JSGF statement {} is not a rule: `{}`",
+                    i + 1,
+                    s.chars().take(60).collect::<String>()
+                )));
+            };
+            let lhs = lhs.trim();
+            let Some(n) = lhs.strip_prefix('<').and_then(|x| x.strip_suffix('>')) else {
+                return Err(VoiceError::Grammar(format!(
+                    "JSGF rule name `{lhs}` is not in <angle brackets>"
+                )));
+            };
+            rules.push(Rule {
+                name: n.to_string(),
+                public,
+                body: body.trim().to_string(),
+            });
+        }
+        let name = name.ok_or_else(|| VoiceError::Grammar("JSGF has no `grammar NAME;`".into()))?;
+        if !rules.iter().any(|r| r.public) {
+            return Err(VoiceError::Grammar(format!("JSGF grammar {name} has no public rule")));
+        }
+        Ok(Jsgf { name, rules })
+    }
+
+    pub fn rule(&self, name: &str) -> Option<&Rule> {
+        self.rules.iter().find(|r| r.name == name)
+    }
+
+    /// Every spoken word of every rule (lowercase).
+    pub fn vocabulary(&self) -> BTreeSet<String> {
+        let mut out = BTreeSet::new();
+        for r in &self.rules {
+            let mut in_ref = false;
+            let mut word = String::new();
+            for c in r.body.chars().chain(std::iter::once(' ')) {
+                match c {
+                    '<' => in_ref = true,
+                    '>' => in_ref = false,
+                    _ if in_ref => {}
+                    c if c.is_alphanumeric() || c == '\'' || c == '-' || c == '_' => word.push(c),
+                    _ => {
+                        if !word.is_empty() {
+                            out.insert(word.to_lowercase());
+                            word.clear();
+                        }
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// Parameter slots: rule names `<intent>__<parameter>` the NLU writes for slot values.
+    pub fn parameter_rules(&self, parameter: &str) -> Vec<&str> {
+        let suffix = format!("__{parameter}");
+        self.rules
+            .iter()
+            .filter(|r| r.name.ends_with(&suffix))
+            .map(|r| r.name.as_str())
+            .collect()
+    }
+
+    /// The grammar narrowed to one awaited parameter: its values (from every intent that has
+    /// such a parameter) plus yes/no/cancel, optionally led by a few carrier words ("the").
+    /// None when no rule holds that parameter.
+    pub fn narrowed(&self, parameter: &str) -> Option<String> {
+        let slots = self.parameter_rules(parameter);
+        if slots.is_empty() {
+            return None;
+        }
+        let mut alts: Vec<String> = vec![format!(
+            "[the | a | an | my | to the | to] ({})",
+            slots.iter().map(|s| format!("<{s}>")).collect::<Vec<_>>().join(" | ")
+        )];
+        for a in ANSWER_RULES {
+            if self.rule(a).is_some() {
+                alts.push(format!("<{a}>"));
+            }
+        }
+        Some(self.with_public("answer", &alts.join(" | ")))
+    }
+
+    /// JSGF text with a new public rule `<top>` and every old rule kept, made private.
+    pub fn with_public(&self, top: &str, body: &str) -> String {
+        let mut s = format!("#JSGF V1.0;\n\ngrammar {};\n\npublic <{top}> = {body};\n\n", self.name);
+        for r in &self.rules {
+            s.push_str(&format!("<{}> = {};\n", r.name, r.body));
+        }
+        s
+    }
+
+    /// JSGF text of this grammar (as given).
+    pub fn to_text(&self) -> String {
+        let mut s = format!("#JSGF V1.0;\n\ngrammar {};\n\n", self.name);
+        for r in &self.rules {
+            let p = if r.public { "public " } else { "" };
+            s.push_str(&format!("{p}<{}> = {};\n", r.name, r.body));
+        }
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const G: &str = "#JSGF V1.0;\n\ngrammar skillmesh;\n\n\
+        public <command> = <bring_object> | <affirm> | <cancel>;\n\n\
+        <bring_object> = (bring me <bring_object__object>) | (i need [the | a] <bring_object__object>);\n\
+        <bring_object__object> = edelgold b minus | precise clock a3;\n\
+        <move_object__object> = crystalclear 45 mm;\n\
+        <affirm> = (yes [please]); // comment\n\
+        <cancel> = (cancel);\n";
+
+    #[test]
+    fn parses_rules_and_vocabulary() {
+        let g = Jsgf::parse(G).unwrap();
+        assert_eq!(g.name, "skillmesh");
+        assert_eq!(g.rules.len(), 6);
+        assert!(g.rules[0].public && !g.rules[1].public);
+        let v = g.vocabulary();
+        for w in ["bring", "edelgold", "a3", "45", "mm", "yes", "cancel"] {
+            assert!(v.contains(w), "{w} missing from {v:?}");
+        }
+        assert!(!v.contains("bring_object__object") && !v.contains("comment"), "{v:?}");
+    }
+
+    #[test]
+    fn narrows_to_every_rule_of_the_parameter_plus_answers() {
+        let g = Jsgf::parse(G).unwrap();
+        assert_eq!(g.parameter_rules("object"), ["bring_object__object", "move_object__object"]);
+        let n = g.narrowed("object").unwrap();
+        assert!(n.contains("public <answer> = [the | a | an | my | to the | to] (<bring_object__object> | <move_object__object>) | <affirm> | <cancel>;"), "{n}");
+        // The narrowed grammar parses again and keeps the rules it refers to, all private.
+        let back = Jsgf::parse(&n).unwrap();
+        assert_eq!(back.rules.iter().filter(|r| r.public).count(), 1);
+        assert!(back.rule("bring_object__object").is_some());
+        assert_eq!(g.narrowed("colour"), None);
+    }
+
+    #[test]
+    fn bad_grammars_are_named() {
+        let e = Jsgf::parse("grammar x;\n<a> = b;").unwrap_err().to_string();
+        assert!(e.contains("no public rule"), "{e}");
+        let e = Jsgf::parse("grammar x;\npublic a = b;").unwrap_err().to_string();
+        assert!(e.contains("angle brackets"), "{e}");
+        let e = Jsgf::parse("public <a> = b;").unwrap_err().to_string();
+        assert!(e.contains("grammar NAME"), "{e}");
+    }
+
+    #[test]
+    fn round_trips_text() {
+        let g = Jsgf::parse(G).unwrap();
+        assert_eq!(Jsgf::parse(&g.to_text()).unwrap(), g);
+    }
+}

@@ -1,0 +1,342 @@
+//! A minimal binding of the pocketsphinx library that Debian ships (0.8+5prealpha,
+//! `libpocketsphinx.so.3` + `libsphinxbase.so.3`), loaded at run time.
+//!
+//! Why our own binding: the `pocketsphinx` 0.6 crate declares the older 0.8 signatures
+//! (`ps_start_utt(ps, uttid)`, `ps_get_hyp(ps, &score, &uttid)`), which corrupt the stack on the
+//! 5prealpha library. Why loaded at run time (dlopen) rather than linked: every crate that
+//! depends on the voice service (the `skillmesh` binary) would otherwise need the `-dev`
+//! package to build; this way the workspace builds anywhere and only a voice service started on
+//! a machine without pocketsphinx fails, with a message saying which package is missing.
+//! Why in-process rather than a helper process: a decoder lives as long as the service, so the
+//! model is loaded once, and audio does not cross another pipe.
+
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::path::{Path, PathBuf};
+
+use libloading::Library;
+
+use crate::VoiceError;
+
+type CmdLnParseR =
+    unsafe extern "C" fn(*mut c_void, *const c_void, i32, *const *const c_char, i32) -> *mut c_void;
+type PsArgs = unsafe extern "C" fn() -> *const c_void;
+type PsInit = unsafe extern "C" fn(*mut c_void) -> *mut c_void;
+type PsFree = unsafe extern "C" fn(*mut c_void) -> c_int;
+type CmdLnFreeR = unsafe extern "C" fn(*mut c_void) -> c_int;
+type PsLoadDict =
+    unsafe extern "C" fn(*mut c_void, *const c_char, *const c_char, *const c_char) -> c_int;
+type PsSetJsgfString = unsafe extern "C" fn(*mut c_void, *const c_char, *const c_char) -> c_int;
+type PsSetAllphoneFile = unsafe extern "C" fn(*mut c_void, *const c_char, *const c_char) -> c_int;
+type PsSetSearch = unsafe extern "C" fn(*mut c_void, *const c_char) -> c_int;
+type PsStartUtt = unsafe extern "C" fn(*mut c_void) -> c_int;
+type PsEndUtt = unsafe extern "C" fn(*mut c_void) -> c_int;
+type PsProcessRaw = unsafe extern "C" fn(*mut c_void, *const i16, usize, c_int, c_int) -> c_int;
+type PsGetHyp = unsafe extern "C" fn(*mut c_void, *mut i32) -> *const c_char;
+type PsGetNFrames = unsafe extern "C" fn(*mut c_void) -> c_int;
+type PsGetLogmath = unsafe extern "C" fn(*mut c_void) -> *mut c_void;
+type LogmathLog = unsafe extern "C" fn(*mut c_void, f64) -> i32;
+
+/// The library's entry points, resolved once.
+struct Api {
+    cmd_ln_parse_r: CmdLnParseR,
+    cmd_ln_free_r: CmdLnFreeR,
+    ps_args: PsArgs,
+    ps_init: PsInit,
+    ps_free: PsFree,
+    ps_load_dict: PsLoadDict,
+    ps_set_jsgf_string: PsSetJsgfString,
+    ps_set_allphone_file: PsSetAllphoneFile,
+    ps_set_search: PsSetSearch,
+    ps_start_utt: PsStartUtt,
+    ps_end_utt: PsEndUtt,
+    ps_process_raw: PsProcessRaw,
+    ps_get_hyp: PsGetHyp,
+    ps_get_n_frames: PsGetNFrames,
+    ps_get_logmath: PsGetLogmath,
+    logmath_log: LogmathLog,
+    // Keep the libraries loaded for as long as the pointers above are used.
+    _ps: Library,
+    _sb: Library,
+}
+
+const PS_LIBS: &[&str] = &["libpocketsphinx.so.3", "libpocketsphinx.so"];
+const SB_LIBS: &[&str] = &["libsphinxbase.so.3", "libsphinxbase.so"];
+const INSTALL_HINT: &str = "install the Debian packages `pocketsphinx pocketsphinx-en-us`";
+
+fn open(names: &[&str]) -> Result<Library, VoiceError> {
+    let mut last = String::new();
+    for n in names {
+        // SAFETY: loading a C library runs its initialisers; pocketsphinx's have no side effects.
+        match unsafe { Library::new(n) } {
+            Ok(l) => return Ok(l),
+            Err(e) => last = e.to_string(),
+        }
+    }
+    Err(VoiceError::Engine(format!(
+        "cannot load {}: {last} ({INSTALL_HINT})",
+        names[0]
+    )))
+}
+
+macro_rules! sym {
+    ($lib:expr, $name:literal) => {{
+        // SAFETY: the type alias matches the declaration in the 5prealpha headers.
+        let s = unsafe { $lib.get(concat!($name, "\0").as_bytes()) }.map_err(|e| {
+            VoiceError::Engine(format!(
+                "pocketsphinx has no `{}`: {e} (expected the 5prealpha library Debian ships)",
+                $name
+            ))
+        })?;
+        *s
+    }};
+}
+
+impl Api {
+    fn load() -> Result<Api, VoiceError> {
+        let sb = open(SB_LIBS)?;
+        let ps = open(PS_LIBS)?;
+        Ok(Api {
+            cmd_ln_parse_r: sym!(sb, "cmd_ln_parse_r"),
+            cmd_ln_free_r: sym!(sb, "cmd_ln_free_r"),
+            logmath_log: sym!(sb, "logmath_log"),
+            ps_args: sym!(ps, "ps_args"),
+            ps_init: sym!(ps, "ps_init"),
+            ps_free: sym!(ps, "ps_free"),
+            ps_load_dict: sym!(ps, "ps_load_dict"),
+            ps_set_jsgf_string: sym!(ps, "ps_set_jsgf_string"),
+            ps_set_allphone_file: sym!(ps, "ps_set_allphone_file"),
+            ps_set_search: sym!(ps, "ps_set_search"),
+            ps_start_utt: sym!(ps, "ps_start_utt"),
+            ps_end_utt: sym!(ps, "ps_end_utt"),
+            ps_process_raw: sym!(ps, "ps_process_raw"),
+            ps_get_hyp: sym!(ps, "ps_get_hyp"),
+            ps_get_n_frames: sym!(ps, "ps_get_n_frames"),
+            ps_get_logmath: sym!(ps, "ps_get_logmath"),
+            _ps: ps,
+            _sb: sb,
+        })
+    }
+}
+
+/// Where the acoustic model, dictionary and phone language model are.
+#[derive(Clone, Debug)]
+pub struct ModelPaths {
+    /// Acoustic model folder (`-hmm`).
+    pub hmm: PathBuf,
+    /// The full pronunciation dictionary (read to generate the small grammar dictionary).
+    pub dict: PathBuf,
+    /// Phone n-gram for the free phone loop the rejection score compares against.
+    pub phone_lm: PathBuf,
+}
+
+impl ModelPaths {
+    /// The en-us model of Debian's `pocketsphinx-en-us`, or `$SKILLMESH_SPHINX_MODEL` (a folder
+    /// laid out like `/usr/share/pocketsphinx/model/en-us`).
+    pub fn en_us() -> ModelPaths {
+        let root = std::env::var_os("SKILLMESH_SPHINX_MODEL")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| PathBuf::from("/usr/share/pocketsphinx/model/en-us"));
+        ModelPaths {
+            hmm: root.join("en-us"),
+            dict: root.join("cmudict-en-us.dict"),
+            phone_lm: root.join("en-us-phone.lm.bin"),
+        }
+    }
+
+    /// Every path exists, or an error naming the first that does not.
+    pub fn check(&self) -> Result<(), VoiceError> {
+        for p in [&self.hmm, &self.dict, &self.phone_lm] {
+            if !p.exists() {
+                return Err(VoiceError::Engine(format!(
+                    "speech model file {} is missing ({INSTALL_HINT})",
+                    p.display()
+                )));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// One search's result on one utterance.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RawHyp {
+    pub text: String,
+    /// Path score (log base 1.0001 as pocketsphinx keeps it; more negative is worse).
+    pub score: i32,
+    pub frames: i32,
+}
+
+/// A live pocketsphinx decoder. Not thread-safe: use from one thread at a time.
+pub struct Decoder {
+    api: Api,
+    ps: *mut c_void,
+    config: *mut c_void,
+}
+
+// SAFETY: the decoder is only ever used through `&mut self` (one thread at a time); the library
+// keeps no thread-local state.
+unsafe impl Send for Decoder {}
+
+fn cstr(s: &str, what: &str) -> Result<CString, VoiceError> {
+    CString::new(s).map_err(|_| VoiceError::Engine(format!("{what} contains a NUL byte")))
+}
+
+fn path_str(p: &Path) -> Result<CString, VoiceError> {
+    cstr(&p.display().to_string(), "a model path")
+}
+
+/// Name of the phone-loop search used for the rejection score.
+pub const PHONE_SEARCH: &str = "_phones";
+
+impl Decoder {
+    /// Loads the acoustic model once, with `dict` as the (small, generated) dictionary.
+    pub fn new(model: &ModelPaths, dict: &Path) -> Result<Decoder, VoiceError> {
+        model.check()?;
+        let api = Api::load()?;
+        let args: Vec<CString> = [
+            "-hmm".to_string(),
+            model.hmm.display().to_string(),
+            "-dict".to_string(),
+            dict.display().to_string(),
+            "-logfn".to_string(),
+            "/dev/null".to_string(),
+        ]
+        .iter()
+        .map(|s| cstr(s, "a decoder argument"))
+        .collect::<Result<_, _>>()?;
+        let argv: Vec<*const c_char> = args.iter().map(|a| a.as_ptr()).collect();
+        // SAFETY: argv holds argc valid C strings that outlive the call; defn comes from ps_args.
+        let config = unsafe {
+            (api.cmd_ln_parse_r)(
+                std::ptr::null_mut(),
+                (api.ps_args)(),
+                argv.len() as i32,
+                argv.as_ptr(),
+                1,
+            )
+        };
+        if config.is_null() {
+            return Err(VoiceError::Engine(
+                "pocketsphinx rejected the decoder arguments".into(),
+            ));
+        }
+        // SAFETY: config is a valid cmd_ln_t.
+        let ps = unsafe { (api.ps_init)(config) };
+        if ps.is_null() {
+            // SAFETY: config is ours to free.
+            unsafe { (api.cmd_ln_free_r)(config) };
+            return Err(VoiceError::Engine(format!(
+                "pocketsphinx could not load the model {} with dictionary {}",
+                model.hmm.display(),
+                dict.display()
+            )));
+        }
+        let mut d = Decoder { api, ps, config };
+        let lm = path_str(&model.phone_lm)?;
+        let name = cstr(PHONE_SEARCH, "search name")?;
+        // SAFETY: ps is valid, the strings outlive the call.
+        if unsafe { (d.api.ps_set_allphone_file)(d.ps, name.as_ptr(), lm.as_ptr()) } < 0 {
+            return Err(VoiceError::Engine(format!(
+                "pocketsphinx could not load the phone model {}",
+                model.phone_lm.display()
+            )));
+        }
+        d.ps_ok()?;
+        Ok(d)
+    }
+
+    fn ps_ok(&mut self) -> Result<(), VoiceError> {
+        if self.ps.is_null() {
+            Err(VoiceError::Engine("decoder is gone".into()))
+        } else {
+            Ok(())
+        }
+    }
+
+    /// Replaces the dictionary (searches must be set again afterwards).
+    pub fn load_dict(&mut self, dict: &Path) -> Result<(), VoiceError> {
+        let p = path_str(dict)?;
+        // SAFETY: ps valid, p outlives the call; NULL filler dict keeps the model's own.
+        let rc = unsafe {
+            (self.api.ps_load_dict)(self.ps, p.as_ptr(), std::ptr::null(), std::ptr::null())
+        };
+        if rc < 0 {
+            return Err(VoiceError::Engine(format!(
+                "pocketsphinx could not load dictionary {}",
+                dict.display()
+            )));
+        }
+        Ok(())
+    }
+
+    /// Adds (or replaces) a named grammar search from JSGF text.
+    pub fn set_jsgf(&mut self, name: &str, jsgf: &str) -> Result<(), VoiceError> {
+        let n = cstr(name, "search name")?;
+        let g = cstr(jsgf, "the grammar")?;
+        // SAFETY: ps valid, strings outlive the call.
+        let rc = unsafe { (self.api.ps_set_jsgf_string)(self.ps, n.as_ptr(), g.as_ptr()) };
+        if rc < 0 {
+            return Err(VoiceError::Grammar(format!(
+                "pocketsphinx rejected grammar `{name}` (a word without pronunciation, or a JSGF syntax error)"
+            )));
+        }
+        Ok(())
+    }
+
+    /// Decodes one whole utterance (16 kHz mono samples) with the named search.
+    pub fn decode(&mut self, search: &str, samples: &[i16]) -> Result<RawHyp, VoiceError> {
+        let n = cstr(search, "search name")?;
+        // SAFETY: all calls get the valid decoder and buffers that outlive them.
+        unsafe {
+            if (self.api.ps_set_search)(self.ps, n.as_ptr()) < 0 {
+                return Err(VoiceError::Engine(format!("no search named `{search}`")));
+            }
+            if (self.api.ps_start_utt)(self.ps) < 0 {
+                return Err(VoiceError::Engine("could not start an utterance".into()));
+            }
+            let rc = (self.api.ps_process_raw)(self.ps, samples.as_ptr(), samples.len(), 0, 1);
+            let end = (self.api.ps_end_utt)(self.ps);
+            if rc < 0 || end < 0 {
+                return Err(VoiceError::Engine("decoding the audio failed".into()));
+            }
+            let mut score: i32 = 0;
+            let hyp = (self.api.ps_get_hyp)(self.ps, &mut score);
+            let text = if hyp.is_null() {
+                String::new()
+            } else {
+                CStr::from_ptr(hyp).to_string_lossy().into_owned()
+            };
+            let frames = (self.api.ps_get_n_frames)(self.ps);
+            Ok(RawHyp {
+                text,
+                score,
+                frames,
+            })
+        }
+    }
+
+    /// Converts a pocketsphinx log score to natural log (the library's log base is 1.0001).
+    pub fn ln(&self, score: i32) -> f64 {
+        // SAFETY: the logmath object belongs to the live decoder.
+        unsafe {
+            let lm = (self.api.ps_get_logmath)(self.ps);
+            let one = (self.api.logmath_log)(lm, std::f64::consts::E);
+            score as f64 / one as f64
+        }
+    }
+}
+
+impl Drop for Decoder {
+    fn drop(&mut self) {
+        // SAFETY: both were created by us and are freed once.
+        unsafe {
+            if !self.ps.is_null() {
+                (self.api.ps_free)(self.ps);
+            }
+            if !self.config.is_null() {
+                (self.api.cmd_ln_free_r)(self.config);
+            }
+        }
+        self.ps = std::ptr::null_mut();
+    }
+}
