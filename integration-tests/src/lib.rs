@@ -101,9 +101,10 @@ impl Drop for Proc {
     }
 }
 
-/// Runs `bin args...` to completion (a CLI call) with a deadline.
+/// Runs `bin args...` to completion (a CLI call) with a deadline. Output is drained while
+/// the child runs, so a large `--json` answer cannot fill the pipe and stall it.
 pub fn run_cli(bin: &Path, args: &[&str]) -> Output {
-    let mut child = Command::new(bin)
+    let child = Command::new(bin)
         .args(args)
         .env("SKILLMESH_LOG", "warn")
         .env_remove("SKILLMESH_CONNECT")
@@ -112,21 +113,17 @@ pub fn run_cli(bin: &Path, args: &[&str]) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    let start = std::time::Instant::now();
-    loop {
-        if child.try_wait().unwrap().is_some() {
-            return child.wait_with_output().unwrap();
+    let pid = child.id();
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(child.wait_with_output());
+    });
+    match rx.recv_timeout(Duration::from_secs(90)) {
+        Ok(out) => out.unwrap(),
+        Err(_) => {
+            unsafe_kill(pid, "KILL");
+            panic!("`skillmesh {}` did not finish within 90 s", args.join(" "));
         }
-        if start.elapsed() > Duration::from_secs(60) {
-            let _ = child.kill();
-            let out = child.wait_with_output().unwrap();
-            panic!(
-                "`skillmesh {}` did not finish within 60 s; stderr: {}",
-                args.join(" "),
-                String::from_utf8_lossy(&out.stderr)
-            );
-        }
-        std::thread::sleep(Duration::from_millis(10));
     }
 }
 

@@ -62,7 +62,7 @@ fn twenty_sessions_at_once_on_fifty_robots_all_jobs_end() {
             let (bin, ep) = (mesh.bin.clone(), mesh.endpoint.clone());
             let name = name.to_string();
             std::thread::spawn(move || {
-                let out = chat(&bin, &ep, &format!("load-{name}"), Some("en"), &[&format!("Please bring me the {name} band")]);
+                let out = chat(&bin, &ep, &format!("load-{name}"), Some("en"), &[&format!("Please bring me the {name} band"), "yes"]);
                 (name, out)
             })
         })

@@ -88,7 +88,7 @@ fn section_7_4_inspect_edelgold_over_the_bus() {
         .as_array()
         .unwrap()
         .iter()
-        .find(|c| c["combination"] == label)
+        .find(|c| label.starts_with(&format!("{} ", c["combination"].as_str().unwrap())))
         .unwrap();
     let got: BTreeSet<BTreeSet<String>> = set["collections"]
         .as_array()
@@ -114,7 +114,14 @@ fn section_7_4_inspect_edelgold_over_the_bus() {
         .as_array()
         .unwrap()
         .iter()
-        .filter(|r| r["combination"] == label && r["stage"] == "check")
+        .filter(|r| {
+            r["stage"] == "check"
+                && r["combination"]
+                    .as_str()
+                    .unwrap()
+                    .split(' ')
+                    .any(|id| label.starts_with(&format!("{id} ")))
+        })
         .collect();
     assert_eq!(drone.len(), 4, "{drone:#?}");
     for r in &drone {

@@ -98,6 +98,9 @@ impl BusConfig {
         };
         set(&mut c, "mode", format!("\"{}\"", self.mode.as_str()))?;
         set(&mut c, "scouting/multicast/enabled", "false".into())?;
+        // Routers time out the queries they route after this; planning a task for a busy
+        // fleet can take longer than Zenoh's 10 s default, and callers set their own deadlines.
+        set(&mut c, "queries_default_timeout", "120000".into())?;
         set(
             &mut c,
             "connect/endpoints",

@@ -99,10 +99,11 @@ impl Bus {
     pub async fn open(cfg: &BusConfig) -> Result<Bus, BusError> {
         let zcfg = cfg.to_zenoh().map_err(BusError::Zenoh)?;
         let session = zenoh::open(zcfg).await.map_err(|e| {
-            BusError::Zenoh(format!(
-                "cannot join the bus at {:?}: {e} (is the mesh running? `skillmesh up`)",
-                cfg.connect
-            ))
+            let target = match &cfg.config_file {
+                Some(f) => format!("with the config {}", f.display()),
+                None => format!("at {:?}", cfg.connect),
+            };
+            BusError::Zenoh(format!("cannot join the bus {target}: {e} (is the mesh running? `skillmesh up`)"))
         })?;
         Ok(Bus { session })
     }

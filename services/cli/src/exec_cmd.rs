@@ -25,6 +25,9 @@ pub struct PlanArgs {
     /// Enumerate every combination instead of the pruned search.
     #[arg(long)]
     pub exhaustive: bool,
+    /// With --json: include the unfolded execution graph (large; the executor gets it anyway).
+    #[arg(long)]
+    pub graph: bool,
     #[command(flatten)]
     pub client: ClientArgs,
 }
@@ -186,6 +189,25 @@ pub fn human_plan(p: &Plan, explain: bool) -> String {
     out
 }
 
+/// The plan as one line of JSON; the unfolded graph only on request (it is most of the
+/// size, and callers that read the output through a pipe should not block on it).
+fn plan_json(p: &Plan, graph: bool) -> anyhow::Result<String> {
+    let mut v = serde_json::to_value(p)?;
+    if !graph {
+        let nodes = p
+            .graph
+            .pointer("/root/nodes")
+            .and_then(|n| n.as_object())
+            .map_or(0, |n| n.len());
+        v["graph"] = serde_json::json!({
+            "omitted": "pass --graph to include the unfolded execution graph",
+            "task": p.graph.get("id").cloned().unwrap_or_default(),
+            "top_level_nodes": nodes,
+        });
+    }
+    Ok(serde_json::to_string(&v)?)
+}
+
 pub async fn plan(a: PlanArgs) -> anyhow::Result<ExitCode> {
     let call = parse_call(&a.call)?;
     let bus = a.client.open().await?;
@@ -193,7 +215,11 @@ pub async fn plan(a: PlanArgs) -> anyhow::Result<ExitCode> {
     bus.close().await;
     match reply? {
         PlanReply::Planned { plan } => {
-            emit(a.json, &plan, |p| human_plan(p, a.explain));
+            if a.json {
+                println!("{}", plan_json(&plan, a.graph)?);
+            } else {
+                emit(false, &plan, |p| human_plan(p, a.explain));
+            }
             Ok(ExitCode::SUCCESS)
         }
         PlanReply::Refused { refusal } => {

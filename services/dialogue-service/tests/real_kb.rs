@@ -285,3 +285,25 @@ fn the_worker_session_of_7_5_over_the_real_kb() {
         r#"ship_object({"object": String("edelgold_b_minus")})"#
     );
 }
+
+/// In German: a report of a part not at hand, then a part built in, each explained in German.
+#[test]
+fn parts_elsewhere_are_explained_in_german() {
+    let mut ctx = world("mrk40");
+    let mut s = Session::new("w", Some(skillmesh_dialogue::Lang::De), "workbench");
+    let a = s.handle(parse("Bring mir das EdelGold B-", "bring_object", 0.9, &[("object", "edelgold_b_minus")]), &ctx);
+    run_job(&mut s, &ctx, &a);
+    set(&mut ctx, vec![at("edelgold_b_minus", "workbench")]);
+    let a = s.handle(parse("Ich habe das Precise Clock A3 eingeschraubt", "bring_object", 0.48, &[("object", "precise_clock_a3")]), &ctx);
+    assert!(reports(&a).is_empty(), "{a:?}");
+    assert!(texts(&a).join(" ").contains("ist nicht bei dir"), "{a:?}");
+    set(&mut ctx, vec![at("precise_clock_a3", "workbench")]);
+    let a = s.handle(parse("Ich habe das Uhrwerk eingeschraubt", "bring_object", 0.48, &[("object", "clockwork")]), &ctx);
+    let r = reports(&a);
+    assert_eq!(r.len(), 1, "{a:?}");
+    set(&mut ctx, r[0].changes.clone());
+    let a = s.handle(parse("Bring mir das Precise Clock A3", "bring_object", 0.9, &[("object", "precise_clock_a3")]), &ctx);
+    let t = texts(&a).join(" ");
+    assert!(t.contains("ist Teil von EdelGold B-"), "{t}");
+    assert!(t.contains("Was soll ich dir bringen?"), "{t}");
+}

@@ -1105,7 +1105,21 @@ impl Session {
                 (false, None, c) => c.map(|c| c.to_string()),
             }
         };
-        let Some(part) = from_entities.or_else(from_memory) else {
+        // Nothing remembered (the part came another way): the one such part at hand.
+        let from_place = || -> Option<String> {
+            let concepts = if named.is_empty() { &rule.parts } else { &named };
+            let here: BTreeSet<String> = concepts
+                .iter()
+                .flat_map(|c| ctx.instances_of(c))
+                .filter(|id| !joined.contains(id))
+                .filter(|id| {
+                    ctx.property(id, "location")
+                        .is_some_and(|l| l.as_str() == Some(self.worker_location.as_str()))
+                })
+                .collect();
+            (here.len() == 1).then(|| here.into_iter().next().unwrap())
+        };
+        let Some(part) = from_entities.or_else(from_memory).or_else(from_place) else {
             return vec![self.say(phrases::manual_which_part(lang), SystemKind::Info)];
         };
         let (part_label, wp_label) = (

@@ -240,6 +240,30 @@ impl Job {
         }
     }
 
+    /// Estimated seconds of the plan's robot actions not begun yet, per robot (running
+    /// commands are counted by the robot pool); nothing for an ended job.
+    pub fn remaining_work(&self) -> BTreeMap<String, f64> {
+        let mut out = BTreeMap::new();
+        if self.state.is_final() {
+            return out;
+        }
+        let begun: std::collections::BTreeSet<&str> = self
+            .in_flight
+            .values()
+            .map(|f| f.node_id.as_str())
+            .collect();
+        for a in &self.plan.actions {
+            let open = self
+                .nodes
+                .get(&a.node_id)
+                .is_none_or(|n| matches!(n.state, NodeState::Waiting | NodeState::Paused));
+            if open && !begun.contains(a.node_id.as_str()) {
+                *out.entry(a.robot.clone()).or_default() += a.estimate_s.max(0.0);
+            }
+        }
+        out
+    }
+
     /// The robot the plan put on this action's node.
     pub fn robot_for(&self, action: &RobotAction) -> Option<String> {
         self.plan.chosen.assignment.get(&action.node_id).cloned()
@@ -478,6 +502,16 @@ nodes:
             None,
             "held by a robot: not judged"
         );
+    }
+
+    #[test]
+    fn remaining_work_counts_actions_not_begun_and_nothing_once_ended() {
+        let mut job = Job::new(plan()).unwrap();
+        assert_eq!(job.remaining_work().get("r1"), Some(&2.0));
+        job.nodes.get_mut("go").unwrap().state = NodeState::Finished;
+        assert_eq!(job.remaining_work().get("r1"), Some(&1.0));
+        job.state = JobState::Cancelled;
+        assert!(job.remaining_work().is_empty());
     }
 
     #[test]

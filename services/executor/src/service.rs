@@ -160,6 +160,10 @@ impl Exec {
     async fn set_state(&self, job: &Arc<Mutex<Job>>, state: JobState, reason: Option<String>) {
         let saved = {
             let mut j = job.lock().unwrap();
+            if j.state.is_final() {
+                // An ended job stays ended (e.g. cancelled while its last step ran).
+                return;
+            }
             j.state = state;
             j.reason = reason.clone();
             if state.is_final() {
@@ -992,11 +996,13 @@ pub async fn run(
                     }
                     ControlAction::Resume => {
                         let was_paused = std::mem::replace(&mut job.lock().unwrap().paused, false);
+                        // Resuming a job that is not paused changes nothing (it may be
+                        // re-planning).
                         if was_paused {
                             e.mark_waiting(&job, NodeState::Paused, NodeState::Waiting)
                                 .await;
+                            e.set_state(&job, JobState::Running, None).await;
                         }
-                        e.set_state(&job, JobState::Running, None).await;
                     }
                     ControlAction::Cancel => {
                         e.set_state(
@@ -1018,9 +1024,20 @@ pub async fn run(
         .serve(keys::EXECUTOR_QUEUE, move |_ctx, _req: Empty| {
             let e = e.clone();
             async move {
-                Ok(QueueReply {
-                    queued_s: e.robots.queued(),
-                })
+                let jobs: Vec<Arc<Mutex<Job>>> = e
+                    .jobs
+                    .lock()
+                    .unwrap()
+                    .values()
+                    .map(|h| h.job.clone())
+                    .collect();
+                let mut queued_s = e.robots.queued();
+                for j in jobs {
+                    for (robot, s) in j.lock().unwrap().remaining_work() {
+                        *queued_s.entry(robot).or_default() += s;
+                    }
+                }
+                Ok(QueueReply { queued_s })
             }
         })
         .await?;

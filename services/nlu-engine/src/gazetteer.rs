@@ -517,3 +517,68 @@ impl Gazetteer {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::spec::{EntityValue, IntentSpec, SlotSpec};
+    use std::collections::BTreeMap;
+
+    fn value(id: &str, en: &[&str], de: &[&str]) -> EntityValue {
+        let mut synonyms = BTreeMap::new();
+        synonyms.insert(Lang::En, en.iter().map(|s| s.to_string()).collect());
+        synonyms.insert(Lang::De, de.iter().map(|s| s.to_string()).collect());
+        EntityValue {
+            id: id.into(),
+            synonyms,
+        }
+    }
+
+    fn gazetteer() -> Gazetteer {
+        let mut templates = BTreeMap::new();
+        templates.insert(Lang::En, vec!["bring me {object}".to_string()]);
+        templates.insert(Lang::De, vec!["bring mir {object}".to_string()]);
+        Gazetteer::build(&CorpusSpec {
+            intents: vec![IntentSpec {
+                name: "bring_object".into(),
+                templates,
+                slots: vec![SlotSpec {
+                    name: "object".into(),
+                    entity: "thing".into(),
+                    values: vec![
+                        value("start_piece", &["grey start piece"], &["graues Stück"]),
+                        value("band", &["band"], &["Armband"]),
+                        value("steel_band", &["steel band"], &["Stahlarmband"]),
+                    ],
+                    references: true,
+                }],
+            }],
+            seed: None,
+        })
+    }
+
+    fn values(g: &Gazetteer, text: &str) -> Vec<String> {
+        g.find(&text::tokenize(text))
+            .into_iter()
+            .map(|m| m.candidates[0].value.clone())
+            .collect()
+    }
+
+    #[test]
+    fn a_misspelt_word_is_no_partial_name() {
+        let g = gazetteer();
+        // "stick" is one edit from "Stück", but only part of "graues Stück".
+        assert!(values(&g, "stick it").iter().all(|v| v != "start_piece"));
+        // Spelt right, the distinctive word alone still names it.
+        assert_eq!(values(&g, "das Stück"), ["start_piece"]);
+    }
+
+    #[test]
+    fn a_compound_is_recognised_by_its_longest_head() {
+        let g = gazetteer();
+        assert_eq!(values(&g, "ein Edelstahlarmband"), ["steel_band"]);
+        assert_eq!(values(&g, "ein Lederarmband"), ["band"]);
+        // Short words are no compounds.
+        assert!(values(&g, "Arm").is_empty());
+    }
+}

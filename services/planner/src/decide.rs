@@ -82,18 +82,29 @@ fn explain_combination(
             verdict.is_ok()
         });
         if !passes {
-            rejected.push(Rejection {
-                candidate: ids.clone(),
-                combination: c.label.clone(),
-                stage: Stage::Check,
-                reason: first_reason.unwrap_or_else(|| "no simulated path for its binding".into()),
-            });
+            let reason = first_reason.unwrap_or_else(|| "no simulated path for its binding".into());
+            // One entry per (collection, reason): the same check fails in many combinations.
+            match rejected
+                .iter_mut()
+                .find(|r| r.stage == Stage::Check && r.candidate == ids && r.reason == reason)
+            {
+                Some(r) => {
+                    r.combination.push(' ');
+                    r.combination.push_str(&c.id);
+                }
+                None => rejected.push(Rejection {
+                    candidate: ids.clone(),
+                    combination: c.id.clone(),
+                    stage: Stage::Check,
+                    reason,
+                }),
+            }
         }
         collections.push(ids);
     }
     (
         CandidateSet {
-            combination: c.label.clone(),
+            combination: c.id.clone(),
             collections,
         },
         en.truncated,
@@ -378,7 +389,12 @@ pub fn decide(
         if capped { ", stopped at its cap" } else { "" }
     ));
     explanation.push(format!(
-        "check: {} candidate collection(s) ruled out by the robots' checks",
+        "check: {} candidate collection(s) ruled out by the robots' checks ({} distinct with their reasons)",
+        rejected
+            .iter()
+            .filter(|r| r.stage == Stage::Check)
+            .map(|r| r.combination.split(' ').count())
+            .sum::<usize>(),
         rejected.iter().filter(|r| r.stage == Stage::Check).count()
     ));
     explanation.push(format!(

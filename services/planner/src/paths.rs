@@ -29,6 +29,9 @@ pub const MAX_BINDINGS: usize = 256;
 /// One task-requirement combination (see the module documentation).
 #[derive(Clone, Debug)]
 pub struct Combination {
+    /// `#N`, the start of the label (rejections name combinations by it).
+    pub id: String,
+    /// `#N` and the selector alternatives.
     pub label: String,
     /// Skill selector → alternative.
     pub choices: BTreeMap<String, String>,
@@ -150,6 +153,7 @@ fn combination(group: Vec<(Binding, Trace)>, requirement: TaskRequirement) -> Co
         .map(|(s, _)| start_text(&s.start))
         .collect();
     Combination {
+        id: String::new(),
         label: String::new(),
         choices: group[0].1.choices.clone(),
         requirement,
@@ -329,16 +333,13 @@ pub fn paths(
     }
     for (i, c) in combinations.iter_mut().enumerate() {
         let choices: Vec<String> = c.choices.iter().map(|(k, v)| format!("{k}={v}")).collect();
-        c.label = format!(
-            "#{} [{}] {} robot requirement(s)",
-            i + 1,
-            choices.join(", "),
-            c.requirement.len()
-        );
-        // A turnover or parallel branch splits the path: the robot may change there
-        // (Definition 9 lets one robot serve both sides, so both alternatives stay open).
+        c.id = format!("#{}", i + 1);
+        c.label = format!("{} {}", c.id, choices.join(" "));
+        // A turnover or parallel branch splits the path: the robot may change there or not
+        // (Definition 9 lets one robot serve both sides), so that alternative stays "open"
+        // until the assignment; the plan's explanation says how each was resolved.
         for s in c.starts.iter().skip(1) {
-            c.choices.insert(s.clone(), "same or another robot".into());
+            c.choices.insert(s.clone(), "open".into());
         }
     }
     let why = explain_counts(&combinations, &variables, bindings.len(), traces);

@@ -81,7 +81,8 @@ fn single_robot_legs_have_exactly_the_six_candidate_collections_and_the_drone_is
         .expect("the single-robot combination");
     assert_eq!(single.robot_requirements.len(), 3, "{single:?}");
     assert!(single.robot_requirements[2].contains("$location_B"), "{single:?}");
-    let cands = plan.candidates.iter().find(|c| c.combination == single.label).unwrap();
+    let id = single.label.split(' ').next().unwrap();
+    let cands = plan.candidates.iter().find(|c| c.combination == id).unwrap();
     let got: BTreeSet<BTreeSet<String>> =
         cands.collections.iter().map(|c| c.iter().cloned().collect()).collect();
     let want: BTreeSet<BTreeSet<String>> = [
@@ -99,7 +100,7 @@ fn single_robot_legs_have_exactly_the_six_candidate_collections_and_the_drone_is
     let drone: Vec<_> = plan
         .rejected
         .iter()
-        .filter(|r| r.combination == single.label && r.stage == Stage::Check)
+        .filter(|r| r.stage == Stage::Check && r.combination.split(' ').any(|id| single.label.starts_with(&format!("{id} "))))
         .collect();
     assert_eq!(drone.len(), 4, "every collection with the drone: {drone:#?}");
     for r in &drone {

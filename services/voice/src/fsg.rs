@@ -164,6 +164,8 @@ pub fn parse_body(body: &str, rule: &str) -> Result<Expr, VoiceError> {
 pub struct Network {
     pub states: usize,
     pub arcs: Vec<(usize, usize, Option<String>)>,
+    /// Word arcs with a probability other than 1 (the garbage loop).
+    pub weighted: Vec<(usize, usize, String, f64)>,
     pub start: usize,
     pub end: usize,
 }
@@ -188,6 +190,9 @@ impl Network {
                 Some(w) => writeln!(s, "TRANSITION {a} {b} 1.0 {w}"),
                 None => writeln!(s, "TRANSITION {a} {b} 1.0"),
             };
+        }
+        for (a, b, w, p) in &self.weighted {
+            let _ = writeln!(s, "TRANSITION {a} {b} {p:e} {w}");
         }
         s.push_str("FSG_END\n");
         s

@@ -7,6 +7,7 @@
 //!   product names ([`pron`]) and a calibrated rejection score.
 //! - [`wav`]: WAV parsing and resampling to the model's 16 kHz.
 
+pub mod fsg;
 pub mod grammar;
 pub mod pron;
 pub mod recognizer;

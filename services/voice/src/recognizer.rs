@@ -1,49 +1,78 @@
 //! The recognizer: one long-lived decoder, the NLU's grammar (whole, or narrowed to an awaited
-//! parameter) and the rejection score.
+//! parameter) and the rejection of off-command speech.
 //!
-//! Rejection: a grammar decoder always finds *some* sentence of the grammar, so its own score
-//! says little. We decode the same audio a second time with a free phone loop (no grammar) and
-//! compare: speech the grammar covers scores nearly as well under the grammar as under the free
-//! loop; off-command speech ("what time is it") scores much worse, because the grammar forces
-//! wrong phones on it. The per-frame log-likelihood gap is mapped to a confidence in 0..1 by a
-//! logistic curve whose midpoint is the calibrated threshold (`Calibration`).
+//! Rejection: a grammar decoder always finds *some* sentence of the grammar. So each grammar
+//! network gets a rival branch, a free loop of one-phone "words" with a penalty per phone
+//! (the garbage model). Speech the grammar covers is explained better by a grammar sentence;
+//! off-command speech ("what time is it") is explained better by the phone loop, and is
+//! rejected. The penalty is the calibrated knob ([`Calibration`]); `skillmesh bench voice`
+//! measures acceptance of commands and rejection of off-command clips for it. The confidence
+//! is the posterior of the winning grammar sentence in the decoder's word lattice (where the
+//! garbage branch competes), so near-misses get low values.
 
 use std::collections::{BTreeMap, HashMap};
 use std::path::PathBuf;
 use std::time::Instant;
 
+use crate::fsg::Network;
 use crate::grammar::Jsgf;
 use crate::pron::{self, Entry, Lexicon};
-use crate::sphinx::{Decoder, ModelPaths, PHONE_SEARCH};
+use crate::sphinx::{Decoder, ModelPaths};
 use crate::wav::Audio;
 use crate::VoiceError;
 
 /// Search name of the whole command grammar.
 pub const COMMAND_SEARCH: &str = "command";
 
-/// Where the gap between grammar and free phone loop (natural log per 10 ms frame) is judged.
+/// The acoustic model's context-independent phones; each becomes a one-phone word `ph_xx` of
+/// the phone loop.
+pub const PHONES: [&str; 39] = [
+    "AA", "AE", "AH", "AO", "AW", "AY", "B", "CH", "D", "DH", "EH", "ER", "EY", "F", "G", "HH",
+    "IH", "IY", "JH", "K", "L", "M", "N", "NG", "OW", "OY", "P", "R", "S", "SH", "T", "TH", "UH",
+    "UW", "V", "W", "Y", "Z", "ZH",
+];
+
+fn phone_word(p: &str) -> String {
+    format!("ph_{}", p.to_lowercase())
+}
+
+/// Adds the garbage branch to a network: from its start, one or more phone words, each with
+/// probability `exp(penalty)`, to its end.
+pub fn with_garbage(mut net: Network, penalty: f64) -> Network {
+    let a = net.states;
+    let b = a + 1;
+    net.states += 2;
+    net.arcs.push((net.start, a, None));
+    for p in PHONES {
+        net.weighted.push((a, b, phone_word(p), penalty.exp()));
+    }
+    net.arcs.push((b, a, None));
+    net.arcs.push((b, net.end, None));
+    net
+}
+
+/// Is this hypothesis word from the garbage branch?
+pub fn is_garbage(word: &str) -> bool {
+    word.starts_with("ph_")
+}
+
+/// The rejection knobs.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Calibration {
-    /// Gap at which confidence is 0.5; below it the utterance is rejected.
-    pub threshold: f64,
-    /// Width of the logistic curve (gap units for confidence 0.27 → 0.73).
-    pub scale: f64,
+    /// Natural-log penalty per phone of the garbage loop (more negative: fewer rejections).
+    pub garbage_phone_log_penalty: f64,
+    /// Least posterior of an accepted grammar sentence.
+    pub min_confidence: f64,
 }
 
 impl Default for Calibration {
-    /// Measured with `skillmesh bench voice` on espeak-ng and flite clips of the MRK4.0 grammar
-    /// against off-command sentences (see the README's voice figures).
+    /// Chosen with `skillmesh bench voice` on espeak-ng and flite clips of the MRK4.0 grammar
+    /// against off-command sentences (the README has the figures).
     fn default() -> Self {
         Calibration {
-            threshold: -0.9,
-            scale: 0.15,
+            garbage_phone_log_penalty: -8.0,
+            min_confidence: 0.5,
         }
-    }
-}
-
-impl Calibration {
-    pub fn confidence(&self, gap: f64) -> f64 {
-        1.0 / (1.0 + (-(gap - self.threshold) / self.scale).exp())
     }
 }
 
@@ -61,11 +90,12 @@ pub enum Listen {
 pub struct Recognition {
     /// Best grammar sentence (empty when nothing was found).
     pub text: String,
-    /// 0..1; `accepted` is `confidence >= 0.5`.
+    /// Posterior of `text` in the lattice, 0..1 (0 when rejected).
     pub confidence: f64,
+    /// A grammar sentence won against the garbage loop with enough confidence.
     pub accepted: bool,
-    /// Grammar minus free-phone-loop log-likelihood per frame.
-    pub gap: f64,
+    /// Phones the garbage loop took (> 0: off-command speech, `text` is empty).
+    pub garbage_phones: usize,
     /// Which grammar: `command` or `parameter:NAME`.
     pub search: String,
     pub frames: i32,
@@ -124,13 +154,22 @@ impl Recognizer {
     pub fn set_grammar(&mut self, jsgf: &str) -> Result<(), VoiceError> {
         let g = Jsgf::parse(jsgf)?;
         let entries = pron::dictionary(&g.vocabulary(), &self.lexicon)?;
-        write_dict(&self.dict_path, &pron::dictionary_text(&entries))?;
+        let mut dict = pron::dictionary_text(&entries);
+        for p in PHONES {
+            dict.push_str(&format!("{} {p}\n", phone_word(p)));
+        }
+        write_dict(&self.dict_path, &dict)?;
         self.decoder.load_dict(&self.dict_path)?;
-        self.decoder.set_jsgf(COMMAND_SEARCH, &g.to_text())?;
+        let net = with_garbage(crate::fsg::compile(&g)?, self.calibration.garbage_phone_log_penalty);
+        self.decoder.set_fsg(COMMAND_SEARCH, &net.to_fsg(COMMAND_SEARCH), &self.fsg_path())?;
         self.entries = entries;
         self.narrowed.clear();
         self.grammar = Some(g);
         Ok(())
+    }
+
+    fn fsg_path(&self) -> PathBuf {
+        self.dict_path.with_extension("fsg")
     }
 
     /// The generated pronunciations of the current grammar (for `--explain` and tests).
@@ -166,7 +205,12 @@ impl Recognizer {
                 }
                 match g.narrowed(p) {
                     Some(text) => {
-                        self.decoder.set_jsgf(&name, &text)?;
+                        let net = with_garbage(
+                            crate::fsg::compile(&Jsgf::parse(&text)?)?,
+                            self.calibration.garbage_phone_log_penalty,
+                        );
+                        let scratch = self.fsg_path();
+                        self.decoder.set_fsg(&name, &net.to_fsg("answer"), &scratch)?;
                         self.narrowed.insert(p.clone(), true);
                         Ok(name)
                     }
@@ -190,26 +234,22 @@ impl Recognizer {
         }
         let search = self.search_for(listen)?;
         let t0 = Instant::now();
-        let g = self.decoder.decode(&search, &audio.samples)?;
-        let free = self.decoder.decode(PHONE_SEARCH, &audio.samples)?;
+        let h = self.decoder.decode(&search, &audio.samples)?;
         let decode_ms = t0.elapsed().as_secs_f64() * 1000.0;
-        let frames = g.frames.max(1);
-        let text = g.text.trim().to_string();
-        let gap = if text.is_empty() {
-            f64::NEG_INFINITY
-        } else {
-            (self.decoder.ln(g.score) - self.decoder.ln(free.score)) / frames as f64
-        };
-        let confidence = if gap.is_finite() {
-            self.calibration.confidence(gap)
-        } else {
-            0.0
-        };
+        if std::env::var_os("SKILLMESH_VOICE_DEBUG").is_some() {
+            eprintln!("{h:?}");
+        }
+        let words: Vec<&str> = h.text.split_whitespace().collect();
+        let garbage = words.iter().filter(|w| is_garbage(w)).count();
+        let text = if garbage > 0 { String::new() } else { words.join(" ") };
+        let confidence = if text.is_empty() { 0.0 } else { h.log_posterior.exp() };
+        let frames = h.frames;
+        let accepted = !text.is_empty() && confidence >= self.calibration.min_confidence;
         Ok(Recognition {
             text,
             confidence,
-            accepted: confidence >= 0.5,
-            gap,
+            accepted,
+            garbage_phones: garbage,
             search,
             frames,
             decode_ms,
@@ -220,5 +260,6 @@ impl Recognizer {
 impl Drop for Recognizer {
     fn drop(&mut self) {
         let _ = std::fs::remove_file(&self.dict_path);
+        let _ = std::fs::remove_file(self.fsg_path());
     }
 }

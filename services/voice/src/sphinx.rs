@@ -26,15 +26,17 @@ type CmdLnFreeR = unsafe extern "C" fn(*mut c_void) -> c_int;
 type PsLoadDict =
     unsafe extern "C" fn(*mut c_void, *const c_char, *const c_char, *const c_char) -> c_int;
 type PsSetJsgfString = unsafe extern "C" fn(*mut c_void, *const c_char, *const c_char) -> c_int;
-type PsSetAllphoneFile = unsafe extern "C" fn(*mut c_void, *const c_char, *const c_char) -> c_int;
+type FsgModelReadfile = unsafe extern "C" fn(*const c_char, *mut c_void, f32) -> *mut c_void;
+type FsgModelFree = unsafe extern "C" fn(*mut c_void) -> c_int;
+type PsSetFsg = unsafe extern "C" fn(*mut c_void, *const c_char, *mut c_void) -> c_int;
 type PsSetSearch = unsafe extern "C" fn(*mut c_void, *const c_char) -> c_int;
 type PsStartUtt = unsafe extern "C" fn(*mut c_void) -> c_int;
 type PsEndUtt = unsafe extern "C" fn(*mut c_void) -> c_int;
 type PsProcessRaw = unsafe extern "C" fn(*mut c_void, *const i16, usize, c_int, c_int) -> c_int;
 type PsGetHyp = unsafe extern "C" fn(*mut c_void, *mut i32) -> *const c_char;
+type PsGetProb = unsafe extern "C" fn(*mut c_void) -> i32;
 type PsGetNFrames = unsafe extern "C" fn(*mut c_void) -> c_int;
 type PsGetLogmath = unsafe extern "C" fn(*mut c_void) -> *mut c_void;
-type LogmathLog = unsafe extern "C" fn(*mut c_void, f64) -> i32;
 
 /// The library's entry points, resolved once.
 struct Api {
@@ -45,15 +47,17 @@ struct Api {
     ps_free: PsFree,
     ps_load_dict: PsLoadDict,
     ps_set_jsgf_string: PsSetJsgfString,
-    ps_set_allphone_file: PsSetAllphoneFile,
     ps_set_search: PsSetSearch,
+    ps_set_fsg: PsSetFsg,
+    fsg_model_readfile: FsgModelReadfile,
+    fsg_model_free: FsgModelFree,
     ps_start_utt: PsStartUtt,
     ps_end_utt: PsEndUtt,
     ps_process_raw: PsProcessRaw,
     ps_get_hyp: PsGetHyp,
     ps_get_n_frames: PsGetNFrames,
+    ps_get_prob: PsGetProb,
     ps_get_logmath: PsGetLogmath,
-    logmath_log: LogmathLog,
     // Keep the libraries loaded for as long as the pointers above are used.
     _ps: Library,
     _sb: Library,
@@ -98,19 +102,21 @@ impl Api {
         Ok(Api {
             cmd_ln_parse_r: sym!(sb, "cmd_ln_parse_r"),
             cmd_ln_free_r: sym!(sb, "cmd_ln_free_r"),
-            logmath_log: sym!(sb, "logmath_log"),
             ps_args: sym!(ps, "ps_args"),
             ps_init: sym!(ps, "ps_init"),
             ps_free: sym!(ps, "ps_free"),
             ps_load_dict: sym!(ps, "ps_load_dict"),
             ps_set_jsgf_string: sym!(ps, "ps_set_jsgf_string"),
-            ps_set_allphone_file: sym!(ps, "ps_set_allphone_file"),
             ps_set_search: sym!(ps, "ps_set_search"),
+            ps_set_fsg: sym!(ps, "ps_set_fsg"),
+            fsg_model_readfile: sym!(sb, "fsg_model_readfile"),
+            fsg_model_free: sym!(sb, "fsg_model_free"),
             ps_start_utt: sym!(ps, "ps_start_utt"),
             ps_end_utt: sym!(ps, "ps_end_utt"),
             ps_process_raw: sym!(ps, "ps_process_raw"),
             ps_get_hyp: sym!(ps, "ps_get_hyp"),
             ps_get_n_frames: sym!(ps, "ps_get_n_frames"),
+            ps_get_prob: sym!(ps, "ps_get_prob"),
             ps_get_logmath: sym!(ps, "ps_get_logmath"),
             _ps: ps,
             _sb: sb,
@@ -125,8 +131,6 @@ pub struct ModelPaths {
     pub hmm: PathBuf,
     /// The full pronunciation dictionary (read to generate the small grammar dictionary).
     pub dict: PathBuf,
-    /// Phone n-gram for the free phone loop the rejection score compares against.
-    pub phone_lm: PathBuf,
 }
 
 impl ModelPaths {
@@ -139,13 +143,12 @@ impl ModelPaths {
         ModelPaths {
             hmm: root.join("en-us"),
             dict: root.join("cmudict-en-us.dict"),
-            phone_lm: root.join("en-us-phone.lm.bin"),
         }
     }
 
     /// Every path exists, or an error naming the first that does not.
     pub fn check(&self) -> Result<(), VoiceError> {
-        for p in [&self.hmm, &self.dict, &self.phone_lm] {
+        for p in [&self.hmm, &self.dict] {
             if !p.exists() {
                 return Err(VoiceError::Engine(format!(
                     "speech model file {} is missing ({INSTALL_HINT})",
@@ -163,6 +166,8 @@ pub struct RawHyp {
     pub text: String,
     /// Path score (log base 1.0001 as pocketsphinx keeps it; more negative is worse).
     pub score: i32,
+    /// Log posterior of the hypothesis in the search's lattice (natural log, ≤ 0).
+    pub log_posterior: f64,
     pub frames: i32,
 }
 
@@ -185,8 +190,6 @@ fn path_str(p: &Path) -> Result<CString, VoiceError> {
     cstr(&p.display().to_string(), "a model path")
 }
 
-/// Name of the phone-loop search used for the rejection score.
-pub const PHONE_SEARCH: &str = "_phones";
 
 impl Decoder {
     /// Loads the acoustic model once, with `dict` as the (small, generated) dictionary.
@@ -200,6 +203,14 @@ impl Decoder {
             dict.display().to_string(),
             "-logfn".to_string(),
             "/dev/null".to_string(),
+            // Beams: from the environment while calibrating, else the library defaults.
+            "-beam".to_string(),
+            std::env::var("SKILLMESH_VOICE_BEAM").unwrap_or_else(|_| "1e-48".into()),
+            "-pbeam".to_string(),
+            std::env::var("SKILLMESH_VOICE_BEAM").unwrap_or_else(|_| "1e-48".into()),
+            "-wbeam".to_string(),
+            std::env::var("SKILLMESH_VOICE_WBEAM").unwrap_or_else(|_| "7e-29".into()),
+
         ]
         .iter()
         .map(|s| cstr(s, "a decoder argument"))
@@ -232,15 +243,6 @@ impl Decoder {
             )));
         }
         let mut d = Decoder { api, ps, config };
-        let lm = path_str(&model.phone_lm)?;
-        let name = cstr(PHONE_SEARCH, "search name")?;
-        // SAFETY: ps is valid, the strings outlive the call.
-        if unsafe { (d.api.ps_set_allphone_file)(d.ps, name.as_ptr(), lm.as_ptr()) } < 0 {
-            return Err(VoiceError::Engine(format!(
-                "pocketsphinx could not load the phone model {}",
-                model.phone_lm.display()
-            )));
-        }
         d.ps_ok()?;
         Ok(d)
     }
@@ -283,6 +285,34 @@ impl Decoder {
         Ok(())
     }
 
+    /// Adds (or replaces) a named grammar search from a word network in FSG text form
+    /// (written to `scratch`, which the caller owns).
+    pub fn set_fsg(&mut self, name: &str, fsg: &str, scratch: &Path) -> Result<(), VoiceError> {
+        std::fs::write(scratch, fsg).map_err(|e| {
+            VoiceError::Engine(format!("cannot write grammar network {}: {e}", scratch.display()))
+        })?;
+        let n = cstr(name, "search name")?;
+        let p = path_str(scratch)?;
+        // SAFETY: ps valid; the fsg model is retained by the search and our reference freed.
+        unsafe {
+            let lm = (self.api.ps_get_logmath)(self.ps);
+            let model = (self.api.fsg_model_readfile)(p.as_ptr(), lm, 1.0);
+            if model.is_null() {
+                return Err(VoiceError::Grammar(format!(
+                    "pocketsphinx could not read the word network for `{name}`"
+                )));
+            }
+            let rc = (self.api.ps_set_fsg)(self.ps, n.as_ptr(), model);
+            (self.api.fsg_model_free)(model);
+            if rc < 0 {
+                return Err(VoiceError::Grammar(format!(
+                    "pocketsphinx rejected the network for `{name}` (a word without pronunciation?)"
+                )));
+            }
+        }
+        Ok(())
+    }
+
     /// Decodes one whole utterance (16 kHz mono samples) with the named search.
     pub fn decode(&mut self, search: &str, samples: &[i16]) -> Result<RawHyp, VoiceError> {
         let n = cstr(search, "search name")?;
@@ -307,22 +337,23 @@ impl Decoder {
                 CStr::from_ptr(hyp).to_string_lossy().into_owned()
             };
             let frames = (self.api.ps_get_n_frames)(self.ps);
+            let log_posterior = if text.is_empty() {
+                f64::NEG_INFINITY
+            } else {
+                self.ln((self.api.ps_get_prob)(self.ps)).min(0.0)
+            };
             Ok(RawHyp {
                 text,
                 score,
+                log_posterior,
                 frames,
             })
         }
     }
 
-    /// Converts a pocketsphinx log score to natural log (the library's log base is 1.0001).
+    /// Converts a pocketsphinx log score to natural log (the decoder's log base is 1.0001).
     pub fn ln(&self, score: i32) -> f64 {
-        // SAFETY: the logmath object belongs to the live decoder.
-        unsafe {
-            let lm = (self.api.ps_get_logmath)(self.ps);
-            let one = (self.api.logmath_log)(lm, std::f64::consts::E);
-            score as f64 / one as f64
-        }
+        score as f64 * 1.0001f64.ln()
     }
 }
 
