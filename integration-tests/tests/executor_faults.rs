@@ -550,7 +550,7 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
     )
     .await;
     let script = repo().join("services/adapter-python/adapter.py");
-    let _py = Proc::spawn(
+    let mut py = Proc::spawn(
         Path::new("python3"),
         "adapter-python",
         &mesh.state_dir,
@@ -567,7 +567,7 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
             "--locations",
             "yumi_cell",
             "--skill",
-            "inspect=4",
+            "inspect=60",
             "--sim-speed",
             "50",
         ],
@@ -600,6 +600,40 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
         .all(|n| n.command.is_none_or(|c| log.contains(&c))));
     assert_eq!(state, JobState::Succeeded, "{reason:?}");
     eprintln!("[6] python adapter ran {py_nodes:?}");
+
+    // 4'. Killing the only robot able to inspect while it inspects: the job fails, with a
+    // reason naming the robot, within 2 s.
+    let p = plan(&bus, "inspect_object(object=edelgold_a_plus)").await;
+    let job = submit(&bus, p).await;
+    events
+        .wait(job, "the inspection running", |e| {
+            matches!(&e.kind, JobEventKind::Node { state: NodeState::Running, robot: Some(r), .. } if r == "inspector_py")
+        })
+        .await;
+    py.kill9();
+    let killed = Instant::now();
+    let (at, reaction) = events
+        .wait(job, "re-planning or failing", |e| {
+            matches!(
+                e.kind,
+                JobEventKind::Job {
+                    state: JobState::Replanning | JobState::Failed,
+                    ..
+                }
+            )
+        })
+        .await;
+    let took = at.duration_since(killed);
+    eprintln!(
+        "[4'] inspector_py killed; reaction after {took:?}: {:?}",
+        reaction.kind
+    );
+    assert!(took < Duration::from_secs(2), "took {took:?}");
+    let (state, reason) = events.end(job).await;
+    assert_eq!(state, JobState::Failed, "{reason:?}");
+    let reason = reason.unwrap_or_default();
+    assert!(reason.contains("inspector_py"), "{reason}");
+    eprintln!("[4'] failed with: {reason}");
     eprintln!("mesh A done in {:?}", t0.elapsed());
 }
 
@@ -635,7 +669,10 @@ async fn a_killed_executor_resumes_and_a_killed_adapter_is_replanned_around() {
     );
     assert_ne!(mesh_pid(&mesh, &["service", "executor"]), Some(pid));
     let log = mesh.log("executor");
-    assert!(log.contains("resuming job"), "the restarted executor resumed the job");
+    assert!(
+        log.contains("resuming job"),
+        "the restarted executor resumed the job"
+    );
     eprintln!(
         "[5] in-flight commands asked about by id after the restart: {}",
         log.matches("asking about a command in flight").count()

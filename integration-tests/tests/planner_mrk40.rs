@@ -71,17 +71,32 @@ fn section_7_4_inspect_edelgold_over_the_bus() {
     assert_eq!(reqs.len(), 25, "{:#}", p["explanation"]);
     for r in reqs {
         let c = r["choices"].as_object().unwrap();
-        assert!(c.contains_key("bring/how") && c.contains_key("back/how"), "{r:#}");
-        assert!(c.keys().any(|k| k.starts_with("turnover ")), "turnovers are labelled: {r:#}");
+        assert!(
+            c.contains_key("bring/how") && c.contains_key("back/how"),
+            "{r:#}"
+        );
+        assert!(
+            c.keys().any(|k| k.starts_with("turnover ")),
+            "turnovers are labelled: {r:#}"
+        );
     }
     let explanation = strings(&p["explanation"]).join("\n");
-    assert!(explanation.contains("25 task-requirement combination(s) = 5 × 5"), "{explanation}");
-    assert!(explanation.contains("location_B ∈ {kuka_cell, yumi_cell}"), "{explanation}");
+    assert!(
+        explanation.contains("25 task-requirement combination(s) = 5 × 5"),
+        "{explanation}"
+    );
+    assert!(
+        explanation.contains("location_B ∈ {kuka_cell, yumi_cell}"),
+        "{explanation}"
+    );
 
     // The combination with one robot per transport leg: exactly the six collections.
     let single = reqs
         .iter()
-        .find(|r| r["choices"]["bring/how"] == "single_robot" && r["choices"]["back/how"] == "single_robot")
+        .find(|r| {
+            r["choices"]["bring/how"] == "single_robot"
+                && r["choices"]["back/how"] == "single_robot"
+        })
         .expect("single-robot legs");
     let label = single["label"].as_str().unwrap();
     let set = p["candidates"]
@@ -127,7 +142,10 @@ fn section_7_4_inspect_edelgold_over_the_bus() {
     for r in &drone {
         assert!(strings(&r["candidate"]).contains(&"mavic_1".to_string()));
         let reason = r["reason"].as_str().unwrap();
-        assert!(reason.contains("mavic_1") && reason.contains("180 g"), "{reason}");
+        assert!(
+            reason.contains("mavic_1") && reason.contains("180 g"),
+            "{reason}"
+        );
     }
 
     // The chosen plan: robots on every robot node, location_B bound, cost = Σ runtime × value.
@@ -135,9 +153,19 @@ fn section_7_4_inspect_edelgold_over_the_bus() {
     assert!(!robots(&p).contains(&"mavic_1".to_string()));
     let inspector = chosen["assignment"]["inspect"].as_str().unwrap();
     let place = chosen["bindings"]["location_B"].as_str().unwrap();
-    assert_eq!(place, if inspector == "yumi_1" { "yumi_cell" } else { "kuka_cell" });
+    assert_eq!(
+        place,
+        if inspector == "yumi_1" {
+            "yumi_cell"
+        } else {
+            "kuka_cell"
+        }
+    );
     for a in p["actions"].as_array().unwrap() {
-        assert_eq!(chosen["assignment"][a["node_id"].as_str().unwrap()], a["robot"]);
+        assert_eq!(
+            chosen["assignment"][a["node_id"].as_str().unwrap()],
+            a["robot"]
+        );
     }
     let parts: f64 = chosen["cost"]["robots"]
         .as_array()
@@ -157,7 +185,15 @@ fn section_7_4_inspect_edelgold_over_the_bus() {
     let out = mesh.cli(&["plan", INSPECT, "--explain"]);
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success());
-    for stage in ["initialize:", "simulate:", "requirements:", "match:", "check:", "assign:", "rejected"] {
+    for stage in [
+        "initialize:",
+        "simulate:",
+        "requirements:",
+        "match:",
+        "check:",
+        "assign:",
+        "rejected",
+    ] {
         assert!(text.contains(stage), "{stage} in {text}");
     }
 
@@ -174,18 +210,38 @@ fn section_7_4_inspect_edelgold_over_the_bus() {
             slow["chosen"]["cost"]["total"].as_f64().unwrap(),
         );
         assert!((a - b).abs() <= 1e-9 * b.max(1.0), "{call}: {a} vs {b}");
-        assert!(fast["combinations_considered"].as_u64() <= slow["combinations_considered"].as_u64());
+        assert!(
+            fast["combinations_considered"].as_u64() <= slow["combinations_considered"].as_u64()
+        );
     }
 
     // Without MobiPick: the cooperative variant, never cheaper.
     kb_set(&mesh, "mobipick_1", "in_service", "false");
-    let (coop, ok) = plan_until(&mesh, INSPECT, |v, ok| ok && !robots(v).contains(&"mobipick_1".to_string()));
-    assert!(ok && !robots(&coop).contains(&"mobipick_1".to_string()), "{coop:#}");
+    let (coop, ok) = plan_until(&mesh, INSPECT, |v, ok| {
+        ok && !robots(v).contains(&"mobipick_1".to_string())
+    });
+    assert!(
+        ok && !robots(&coop).contains(&"mobipick_1".to_string()),
+        "{coop:#}"
+    );
     let choices = coop["selector_choices"].as_object().unwrap();
     assert!(choices.values().any(|v| v == "cooperative"), "{choices:?}");
-    let grab = coop["actions"].as_array().unwrap().iter().find(|a| a["skill"] == "grab").unwrap();
-    let store = coop["actions"].as_array().unwrap().iter().find(|a| a["skill"] == "store").unwrap();
-    assert_ne!(grab["robot"], store["robot"], "one robot grabs, another transports");
+    let grab = coop["actions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|a| a["skill"] == "grab")
+        .unwrap();
+    let store = coop["actions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|a| a["skill"] == "store")
+        .unwrap();
+    assert_ne!(
+        grab["robot"], store["robot"],
+        "one robot grabs, another transports"
+    );
     assert!(coop["chosen"]["cost"]["total"].as_f64().unwrap() + 1e-9 >= total);
     kb_set(&mesh, "mobipick_1", "in_service", "true");
 }
@@ -198,19 +254,34 @@ fn refusals_name_the_cause_in_both_languages_with_data_to_act_on() {
     // A wrong parameter type: the storage is no graspable object.
     let (r, ok) = plan(&mesh, "bring_object(object=storage)", &[]);
     assert!(!ok);
-    assert_eq!((r["stage"].as_str(), r["cause"].as_str()), (Some("initialize"), Some("wrong_type")), "{r:#}");
+    assert_eq!(
+        (r["stage"].as_str(), r["cause"].as_str()),
+        (Some("initialize"), Some("wrong_type")),
+        "{r:#}"
+    );
     assert_eq!(r["parameter"], "object");
     assert_eq!(r["data"]["expected"], "GraspableEntity");
-    assert!(r["messages"]["de"].as_str().unwrap().contains("Lager"), "{r:#}");
+    assert!(
+        r["messages"]["de"].as_str().unwrap().contains("Lager"),
+        "{r:#}"
+    );
 
     // The object is not where the worker says.
     kb_set(&mesh, "edelgold_b_minus", "location", "workbench");
-    let (r, ok) = plan_until(&mesh, "bring_from(object=edelgold_b_minus, from=storage)", |v, _| {
-        v["cause"] == "not_at_location"
-    });
+    let (r, ok) = plan_until(
+        &mesh,
+        "bring_from(object=edelgold_b_minus, from=storage)",
+        |v, _| v["cause"] == "not_at_location",
+    );
     assert!(!ok, "{r:#}");
-    assert_eq!(r["message"], "The EdelGold B- is not in the storage, it is at the workbench.");
-    assert!(r["messages"]["de"].as_str().unwrap().contains("Werkbank"), "{r:#}");
+    assert_eq!(
+        r["message"],
+        "The EdelGold B- is not in the storage, it is at the workbench."
+    );
+    assert!(
+        r["messages"]["de"].as_str().unwrap().contains("Werkbank"),
+        "{r:#}"
+    );
     assert_eq!(r["parameter"], "from");
     assert_eq!(r["data"]["object"], "edelgold_b_minus");
     assert_eq!(r["data"]["expected"], "storage");
@@ -224,8 +295,17 @@ fn refusals_name_the_cause_in_both_languages_with_data_to_act_on() {
     assert!(!ok, "{r:#}");
     assert_eq!(r["cause"], "no_robot", "{r:#}");
     let msg = r["message"].as_str().unwrap();
-    assert!(msg.contains("inspect") && msg.contains("yumi_1") && msg.contains("kuka_1"), "{msg}");
-    assert!(r["messages"]["de"].as_str().unwrap().starts_with("Kein Roboter"), "{r:#}");
+    assert!(
+        msg.contains("inspect") && msg.contains("yumi_1") && msg.contains("kuka_1"),
+        "{msg}"
+    );
+    assert!(
+        r["messages"]["de"]
+            .as_str()
+            .unwrap()
+            .starts_with("Kein Roboter"),
+        "{r:#}"
+    );
     kb_set(&mesh, "yumi_1", "in_service", "true");
     kb_set(&mesh, "kuka_1", "in_service", "true");
     let (p, ok) = plan_until(&mesh, INSPECT, |_, ok| ok);

@@ -25,7 +25,8 @@ fn a_typed_request_moves_the_housing_to_the_worker_and_the_worker_hears_back() {
         "storage"
     );
 
-    let (events, ok) = mesh.chat("worker-1", None, &["Please bring me the EdelGold B-"]);
+    // A worker answers "yes" if the system is unsure and asks; otherwise it is told there is nothing to confirm.
+    let (events, ok) = mesh.chat("worker-1", None, &["Please bring me the EdelGold B-", "yes"]);
     assert!(ok, "chat failed: {events:#?}");
     let system: Vec<&serde_json::Value> = events.iter().filter(|e| e["type"] == "system").collect();
     assert!(

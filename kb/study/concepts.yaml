@@ -40,7 +40,7 @@ Ball:
 Cube:
   parents: [StudyPiece]
   override: {shape: cube}
-  labels: {en: [cube, block, rectangle], de: [Würfel, Quader, Rechteck]}
+  labels: {en: [cube, block, rectangle], de: [Würfel, Quader, Rechteck, Klotz, Block]}
 
 StartPiece:
   parents: [StudyPiece]

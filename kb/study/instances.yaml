@@ -1,7 +1,7 @@
 # Places of the virtual hall (Fig. 91), metres.
 warehouse:
   concepts: [Location]
-  labels: {en: [warehouse, storage, stock], de: [Lager, Warenlager]}
+  labels: {en: [warehouse, storage, stock, shelf], de: [Lager, Warenlager, Regal]}
   properties: {x: 0.0, y: 0.0}
 paint_station:
   concepts: [Location]
@@ -29,7 +29,7 @@ yellow: {concepts: [Colour], labels: {en: [yellow], de: [gelb]}, properties: {rg
 left:   {concepts: [Direction], labels: {en: [left, to the left], de: [links, nach links]}, properties: {dx: -1, dy: 0}}
 right:  {concepts: [Direction], labels: {en: [right, to the right], de: [rechts, nach rechts]}, properties: {dx: 1, dy: 0}}
 top:    {concepts: [Direction], labels: {en: [top, above, up], de: [oben, nach oben]}, properties: {dx: 0, dy: 1}}
-bottom: {concepts: [Direction], labels: {en: [bottom, below, down], de: [unten, nach unten]}, properties: {dx: 0, dy: -1}}
+bottom: {concepts: [Direction], labels: {en: [bottom, below, down, underneath, beneath], de: [unten, nach unten, darunter]}, properties: {dx: 0, dy: -1}}
 
 # The workpiece with its grey start piece in the middle.
 workpiece_1:

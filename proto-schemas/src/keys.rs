@@ -88,6 +88,8 @@ pub fn dialogue_system(session: &str) -> String {
     format!("skillmesh/dialogue/{session}/system")
 }
 pub const DIALOGUE_USER_ANY: &str = "skillmesh/dialogue/*/user";
+/// Speech recognition: `RecognizeRequest` → `RecognizeReply`.
+pub const VOICE_RECOGNIZE: &str = "skillmesh/voice/recognize";
 pub const PLANNER_PLAN: &str = "skillmesh/planner/plan";
 pub const EXECUTOR_SUBMIT: &str = "skillmesh/executor/submit";
 pub const EXECUTOR_JOBS: &str = "skillmesh/executor/jobs";

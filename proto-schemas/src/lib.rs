@@ -18,6 +18,7 @@ pub mod schemas;
 pub mod service;
 pub mod skill;
 pub mod task;
+pub mod voice;
 
 pub use call::TaskCall;
 pub use envelope::{Empty, Envelope, ErrorCode, ErrorReply, SCHEMA_VERSION};

@@ -29,6 +29,9 @@ pub struct ParsedEntity {
     pub start: usize,
     pub end: usize,
     pub score: f64,
+    /// Other values the same words may name ("the EdelGold": A+, B-, B+), best first.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub alternatives: Vec<String>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]

@@ -4,7 +4,7 @@
 //! the `committed_schemas_match_the_types` test fails when they drift apart.
 
 use crate::envelope::{Empty, Envelope, ErrorReply};
-use crate::{dialogue, executor, kb, nlu, planner, robot, service};
+use crate::{dialogue, executor, kb, nlu, planner, robot, service, voice};
 use schemars::schema::RootSchema;
 use schemars::JsonSchema;
 
@@ -64,6 +64,9 @@ pub fn all() -> Vec<(String, RootSchema)> {
         enveloped::<executor::JobList>("JobList"),
         enveloped::<executor::JobControl>("JobControl"),
         enveloped::<executor::QueueReply>("QueueReply"),
+        // voice
+        enveloped::<voice::RecognizeRequest>("RecognizeRequest"),
+        enveloped::<voice::RecognizeReply>("RecognizeReply"),
         // services
         enveloped::<service::ServiceInfo>("ServiceInfo"),
     ]

@@ -33,6 +33,8 @@ nodes:
         - "I could use [the|a|an|some] {object}"
         - "[please] provide me with [the|a|an|some] {object}"
         - "do you have [the|a|an] {object} for me"
+        - "I need the {object} [please|now|here]"
+        - "I (still|also|really) need [the|a|an|some] {object}"
       de:
         - "bring mir {object}"
         - "[bitte] bring mir [das|den|die|ein|eine|einen] {object} [bitte]"
@@ -54,6 +56,7 @@ nodes:
         - "gib mir [mal] [das|den|die|ein|eine|einen] {object} her"
         - "ich möchte [das|den|die|ein|eine|einen] {object} haben"
         - "besorg mir [bitte] [das|den|die|ein|eine|einen] {object}"
+        - "ich brauche (noch|jetzt|auch) [das|den|die|ein|eine|einen] {object}"
     next: locate
   - id: locate
     type: compute

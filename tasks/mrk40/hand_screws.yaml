@@ -16,7 +16,7 @@ nodes:
     templates:
       en:
         - "hand me the appropriate screws"
-        - "[please] (hand|give|bring) me the (right|matching|appropriate|fitting) screws [for [the|my] {target}] [please]"
+        - "[please] (hand|give) me the (right|matching|appropriate|fitting) screws [for [the|my] {target}] [please]"
         - "I need [the] screws for [the|my] {target}"
         - "(can|could) you (bring|get|hand) me [the] (matching|fitting) screws"
         - "which screws fit [the|my] {target}"
@@ -29,7 +29,7 @@ nodes:
         - "which screws do I need for [the|my] {target}"
         - "what screws go with [the|my] {target}"
         - "(pass|give|get) me [the] (matching|fitting|right) screws for [the|my] {target}"
-        - "[please] bring me screws for [the|my] {target}"
+        - "[please] hand me screws for [the|my] {target}"
         - "I'm out of screws"
       de:
         - "gib mir die passenden Schrauben"

@@ -12,6 +12,8 @@ pub enum BenchCommand {
     Exec(crate::bench_exec::Args),
     /// NLU training time, parse latency in-process and over the bus.
     Nlu(crate::bench_nlu::Args),
+    /// Speech recognition: WER, command accuracy, rejection, latency.
+    Voice(crate::bench_voice::Args),
     /// Utterance on the bus → first robot command at an adapter, all services as processes.
     E2e(crate::bench_e2e::Args),
 }
@@ -22,6 +24,7 @@ pub async fn run(cmd: BenchCommand) -> anyhow::Result<ExitCode> {
         BenchCommand::Exec(a) => crate::bench_exec::run(a).await?,
         BenchCommand::Nlu(a) => crate::bench_nlu::run(a).await?,
         BenchCommand::E2e(a) => crate::bench_e2e::run(a).await?,
+        BenchCommand::Voice(a) => crate::bench_voice::run(a).await?,
     };
     println!("{}", serde_json::to_string_pretty(&report)?);
     Ok(ExitCode::SUCCESS)

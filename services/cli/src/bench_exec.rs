@@ -39,6 +39,10 @@ pub struct Args {
     /// Jobs submitted one after the other (on an idle executor) for the latency figures.
     #[arg(long, default_value_t = 300)]
     pub latency_jobs: usize,
+    /// Where the executor's journal is fsynced (default: a fresh folder under the system
+    /// temp dir, i.e. the disk; e.g. `/dev/shm/x` to see the cost without the disk).
+    #[arg(long)]
+    pub journal_dir: Option<std::path::PathBuf>,
 }
 
 const SKILLS: &str = r#"
@@ -72,7 +76,10 @@ fn task_yaml(n: usize) -> String {
 
 fn graph(n: usize) -> anyhow::Result<serde_json::Value> {
     let yaml = task_yaml(n);
-    let lib = TaskLibrary::from_sources(Some(("bench_skills.yaml", SKILLS)), &[("bench.yaml", &yaml)]);
+    let lib = TaskLibrary::from_sources(
+        Some(("bench_skills.yaml", SKILLS)),
+        &[("bench.yaml", &yaml)],
+    );
     if !lib.load_problems.is_empty() {
         anyhow::bail!("benchmark task: {:?}", lib.load_problems);
     }
@@ -189,7 +196,10 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
         cfg.site = site.clone();
         cfg.robots = (0..a.robots)
             .filter(|i| i % a.adapters == k)
-            .map(|i| RobotInfo::new(format!("bench_{i}"), "BenchBot", LOCATION).with_skill("ping", &[LOCATION]))
+            .map(|i| {
+                RobotInfo::new(format!("bench_{i}"), "BenchBot", LOCATION)
+                    .with_skill("ping", &[LOCATION])
+            })
             .collect();
         if cfg.robots.is_empty() {
             continue;
@@ -204,8 +214,13 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
     }
 
     // The executor.
+    let journal_dir = a
+        .journal_dir
+        .clone()
+        .map(|d| d.join(format!("bench-exec-{}", std::process::id())))
+        .unwrap_or_else(|| scratch.join("executor"));
     let exec_cfg = skillmesh_executor::ExecutorConfig {
-        state_dir: scratch.join("executor"),
+        state_dir: journal_dir.clone(),
         ..Default::default()
     };
     let exec_bus = open().await?;
@@ -220,23 +235,35 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
 
     // The benchmark's own client session.
     let bus = open().await?;
-    bus.wait_alive(&keys::service_alive("executor", "*"), Duration::from_secs(60))
-        .await
-        .map_err(|e| anyhow::anyhow!("the executor did not come up: {e}"))?;
+    bus.wait_alive(
+        &keys::service_alive("executor", "*"),
+        Duration::from_secs(60),
+    )
+    .await
+    .map_err(|e| anyhow::anyhow!("the executor did not come up: {e}"))?;
     let deadline = Instant::now() + Duration::from_secs(60);
     loop {
-        let alive = bus.alive(keys::ROBOT_ALIVE_ANY, Duration::from_secs(2)).await?;
+        let alive = bus
+            .alive(keys::ROBOT_ALIVE_ANY, Duration::from_secs(2))
+            .await?;
         if alive.len() >= a.robots {
             break;
         }
-        anyhow::ensure!(Instant::now() < deadline, "only {} of {} robots came up", alive.len(), a.robots);
+        anyhow::ensure!(
+            Instant::now() < deadline,
+            "only {} of {} robots came up",
+            alive.len(),
+            a.robots
+        );
         tokio::time::sleep(Duration::from_millis(100)).await;
     }
     // Let the executor's liveliness view settle.
     tokio::time::sleep(Duration::from_millis(500)).await;
 
     let seen = Arc::new(Mutex::new(Seen::default()));
-    let commands = bus.subscribe::<CommandEvent>(keys::ROBOT_OUTCOME_ANY).await?;
+    let commands = bus
+        .subscribe::<CommandEvent>(keys::ROBOT_OUTCOME_ANY)
+        .await?;
     let s = seen.clone();
     tasks.push(tokio::spawn(async move {
         while let Some(i) = commands.recv().await {
@@ -286,23 +313,46 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
         }
     };
 
+    // Phase 0: the bus alone, a query to an adapter and back (the floor of every hop).
+    let mut rtt = Vec::new();
+    for i in 0..a.latency_jobs {
+        let t = Instant::now();
+        let _: skillmesh_proto::robot::RobotState = bus
+            .query(
+                &keys::robot_state(&format!("bench_{}", i % a.robots)),
+                &Empty {},
+                Duration::from_secs(10),
+            )
+            .await?;
+        rtt.push(t.elapsed().as_secs_f64() * 1000.0);
+    }
+    rtt.sort_by(|x, y| x.partial_cmp(y).unwrap());
+
     // Phase 1: dispatch latency, one single-command job at a time on an idle executor.
     let one = graph(1)?;
     let mut latencies = Vec::new();
+    let mut acks = Vec::new();
     let (fsync0, rec0) = skillmesh_executor::journal_stats();
     for i in 0..a.latency_jobs {
         let robot = format!("bench_{}", i % a.robots);
         let plan = plan_for(&one, 1, &robot);
         let submitted = Instant::now();
         let r: SubmitReply = bus
-            .query(keys::EXECUTOR_SUBMIT, &SubmitRequest { plan }, Duration::from_secs(10))
+            .query(
+                keys::EXECUTOR_SUBMIT,
+                &SubmitRequest { plan },
+                Duration::from_secs(10),
+            )
             .await?;
+        acks.push(submitted.elapsed().as_secs_f64() * 1000.0);
         wait_end(vec![r.job_id], Duration::from_secs(30)).await?;
         let first = seen.lock().unwrap().first_command.get(&r.job_id).copied();
-        let first = first.ok_or_else(|| anyhow::anyhow!("job {} ended without a command", r.job_id))?;
+        let first =
+            first.ok_or_else(|| anyhow::anyhow!("job {} ended without a command", r.job_id))?;
         latencies.push(first.duration_since(submitted).as_secs_f64() * 1000.0);
     }
     latencies.sort_by(|x, y| x.partial_cmp(y).unwrap());
+    acks.sort_by(|x, y| x.partial_cmp(y).unwrap());
     let (fsync1, rec1) = skillmesh_executor::journal_stats();
 
     // Phase 2: throughput, one job of `commands` commands per robot, all at once.
@@ -315,8 +365,12 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
             let bus = bus.clone();
             let plan = plan_for(&many, a.commands, &format!("bench_{i}"));
             tokio::spawn(async move {
-                bus.query::<_, SubmitReply>(keys::EXECUTOR_SUBMIT, &SubmitRequest { plan }, Duration::from_secs(30))
-                    .await
+                bus.query::<_, SubmitReply>(
+                    keys::EXECUTOR_SUBMIT,
+                    &SubmitRequest { plan },
+                    Duration::from_secs(30),
+                )
+                .await
             })
         })
         .collect();
@@ -330,7 +384,12 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
     let failed: Vec<String> = {
         let g = seen.lock().unwrap();
         ids.iter()
-            .filter_map(|id| g.ended.get(id).filter(|(_, s)| s != "Succeeded").map(|(_, s)| s.clone()))
+            .filter_map(|id| {
+                g.ended
+                    .get(id)
+                    .filter(|(_, s)| s != "Succeeded")
+                    .map(|(_, s)| s.clone())
+            })
             .collect()
     };
     // What the adapters executed, from their own command logs.
@@ -338,7 +397,11 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
     let mut duplicates = 0usize;
     for i in 0..a.robots {
         let log: CommandLog = bus
-            .query(&keys::robot_log(&format!("bench_{i}")), &Empty {}, Duration::from_secs(10))
+            .query(
+                &keys::robot_log(&format!("bench_{i}")),
+                &Empty {},
+                Duration::from_secs(10),
+            )
             .await?;
         let unique: std::collections::HashSet<_> = log.executed.iter().collect();
         duplicates += log.executed.len() - unique.len();
@@ -353,6 +416,7 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
     bus.close().await;
     router.close().await;
     let _ = std::fs::remove_dir_all(&scratch);
+    let _ = std::fs::remove_dir_all(&journal_dir);
 
     let latency_records = rec1 - rec0;
     let latency_fsyncs = fsync1 - fsync0;
@@ -360,6 +424,7 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
         "benchmark": "exec",
         "build": if cfg!(debug_assertions) { "debug" } else { "release" },
         "transport": "zenoh tcp loopback, every component its own session, one process",
+        "journal_dir": journal_dir.display().to_string(),
         "robots": a.robots,
         "adapter_sessions": a.adapters,
         "sim_speed": 0,
@@ -370,6 +435,10 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
             "p90_ms": round3(percentile(&latencies, 0.90)),
             "p99_ms": round3(percentile(&latencies, 0.99)),
             "max_ms": round3(latencies.last().copied().unwrap_or(f64::NAN)),
+            "submit_acknowledged_p50_ms": round3(percentile(&acks, 0.50)),
+            "submit_acknowledged_p99_ms": round3(percentile(&acks, 0.99)),
+            "bus_query_round_trip_p50_ms": round3(percentile(&rtt, 0.50)),
+            "bus_query_round_trip_p99_ms": round3(percentile(&rtt, 0.99)),
             "journal_fsyncs": latency_fsyncs,
             "journal_records": latency_records,
         },

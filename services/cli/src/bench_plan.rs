@@ -44,7 +44,10 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
     let kb = skillmesh_ontology::load_dir(root.join("kb/mrk40")).map_err(|errs| {
         anyhow::anyhow!(
             "kb/mrk40 does not load:\n{}",
-            errs.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n")
+            errs.iter()
+                .map(|e| e.to_string())
+                .collect::<Vec<_>>()
+                .join("\n")
         )
     })?;
     let lib = skillmesh_taskmodel::TaskLibrary::load_dir(&root.join("tasks/mrk40"))
@@ -61,6 +64,10 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
     .await?
     .map_err(|e| anyhow::anyhow!("bench plan: {e}"))?;
     let mut v = serde_json::to_value(&report)?;
-    v["build"] = serde_json::json!(if cfg!(debug_assertions) { "debug" } else { "release" });
+    v["build"] = serde_json::json!(if cfg!(debug_assertions) {
+        "debug"
+    } else {
+        "release"
+    });
     Ok(v)
 }

@@ -30,9 +30,19 @@ pub struct ChatArgs {
     /// Give up on a job that has not ended after this many seconds (--json).
     #[arg(long, default_value_t = 600)]
     pub job_timeout: u64,
+    /// Recorded audio instead of typing: each WAV file is one utterance, used in turn
+    /// (recognized by the voice service, `skillmesh service voice`).
+    #[arg(long, num_args = 1..)]
+    pub wav: Vec<std::path::PathBuf>,
+    /// Speak the system's lines with espeak-ng.
+    #[arg(long)]
+    pub speak: bool,
     #[command(flatten)]
     pub client: ClientArgs,
 }
+
+/// Marks a queued turn that is a WAV file rather than typed text.
+const WAV_PREFIX: &str = "\u{1}wav:";
 
 enum Seen {
     System(SystemUtterance),
@@ -230,6 +240,23 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
     if !a.json {
         println!("skillmesh chat — session {session}; say what you need, Ctrl-D to leave.");
     }
+    let speaker = a.speak.then(|| {
+        let (tx, mut rx) = mpsc::unbounded_channel::<SystemUtterance>();
+        // One speaker, so lines never overlap.
+        tokio::task::spawn_blocking(move || {
+            while let Some(u) = rx.blocking_recv() {
+                if let Err(e) = skillmesh_voice::client::speak_system(&u) {
+                    eprintln!("cannot speak: {e}");
+                }
+            }
+        });
+        tx
+    });
+    let speak = |s: &Seen| {
+        if let (Some(tx), Seen::System(u)) = (&speaker, s) {
+            let _ = tx.send(u.clone());
+        }
+    };
     let mut lines = BufReader::new(tokio::io::stdin()).lines();
     let mut track = Tracker {
         awaiting: true,
@@ -247,7 +274,7 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
         let key = keys::dialogue_user(&session);
         async move { bus.publish(&key, &u).await }
     };
-    if !a.json {
+    if !a.json && a.wav.is_empty() {
         // Interactive: type whenever you like; the system answers as it goes.
         let mut input_open = true;
         loop {
@@ -257,7 +284,7 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
                     Some(_) => {}
                     None => input_open = false,
                 },
-                Some(s) = rx.recv() => { track.see(&s); print_human(&s); }
+                Some(s) = rx.recv() => { track.see(&s); speak(&s); print_human(&s); }
                 _ = tokio::time::sleep(Duration::from_millis(200)), if !input_open => {
                     if track.running() == 0 { break; }
                 }
@@ -270,13 +297,22 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
     // the answer); each line is sent when the system awaits input: after a question, or when
     // idle with no job of this session running.
     let (line_tx, mut line_rx) = mpsc::unbounded_channel::<String>();
-    tokio::spawn(async move {
-        while let Ok(Some(l)) = lines.next_line().await {
-            if line_tx.send(l).is_err() {
-                break;
+    if a.wav.is_empty() {
+        tokio::spawn(async move {
+            while let Ok(Some(l)) = lines.next_line().await {
+                if line_tx.send(l).is_err() {
+                    break;
+                }
             }
+        });
+    } else {
+        // Recorded utterances: each file is a turn (recognized when its turn comes, so the
+        // recognizer is narrowed to whatever the dialogue asks by then).
+        for f in &a.wav {
+            let _ = line_tx.send(format!("{WAV_PREFIX}{}", f.display()));
         }
-    });
+        drop(line_tx);
+    }
     let mut queue: std::collections::VecDeque<String> = Default::default();
     let mut input_open = true;
     let mut sent_any = false;
@@ -291,7 +327,8 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
             ev = rx.recv() => match ev {
                 Some(s) => {
                     track.see(&s);
-                    print_json(&s);
+                    speak(&s);
+                    if a.json { print_json(&s) } else { print_human(&s) }
                     since = tokio::time::Instant::now();
                 }
                 None => break,
@@ -300,8 +337,23 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
         }
         let idle = track.running() == 0 && track.quiet_for(Duration::from_millis(300));
         if track.awaiting || idle {
-            if let Some(text) = queue.pop_front() {
-                if !text.trim().is_empty() {
+            if let Some(mut text) = queue.pop_front() {
+                if let Some(path) = text.strip_prefix(WAV_PREFIX).map(std::path::PathBuf::from) {
+                    let r = skillmesh_voice::client::recognize_file(&bus, &path, Some(&session), Duration::from_secs(30)).await?;
+                    match skillmesh_voice::client::to_utterance(&r, a.lang.clone(), Some(a.at.clone())) {
+                        Some(u) => {
+                            println!("{}", serde_json::json!({"type": "user", "session": session, "wav": path.display().to_string(), "text": u.text, "asr_confidence": u.asr_confidence}));
+                            bus.publish(&keys::dialogue_user(&session), &u).await?;
+                            track.sent();
+                            sent_any = true;
+                            since = tokio::time::Instant::now();
+                        }
+                        None => println!("{}", serde_json::json!({"type": "rejected", "session": session, "wav": path.display().to_string()})),
+                    }
+                    continue;
+                }
+                text = text.trim().to_string();
+                if !text.is_empty() {
                     println!(
                         "{}",
                         serde_json::json!({"type": "user", "session": session, "text": text})

@@ -8,6 +8,7 @@ mod bench_e2e;
 mod bench_exec;
 mod bench_nlu;
 mod bench_plan;
+mod bench_voice;
 mod chat_cmd;
 mod exec_cmd;
 mod kb_cmd;
@@ -18,6 +19,7 @@ mod service_cmd;
 mod status_cmd;
 mod tasks_cmd;
 mod up;
+mod voice_cmd;
 
 use clap::{Parser, Subcommand};
 
@@ -66,6 +68,8 @@ enum Command {
     /// Benchmarks printing JSON (use a release build).
     #[command(subcommand)]
     Bench(bench_cmd::BenchCommand),
+    /// Recognize a WAV file: transcript and confidence.
+    Listen(voice_cmd::ListenArgs),
     /// The worker's console: talk to the dialogue manager.
     Chat(chat_cmd::ChatArgs),
     /// A Zenoh router for one factory host (zenohd without plugins).
@@ -99,6 +103,7 @@ fn main() -> std::process::ExitCode {
             Command::Robots(a) => exec_cmd::robots(a).await,
             Command::Router(a) => router_cmd::run(a).await,
             Command::Chat(a) => chat_cmd::run(a).await,
+            Command::Listen(a) => voice_cmd::listen(a).await,
             Command::Bench(c) => bench_cmd::run(c).await,
             Command::Nlu(c) => nlu_cmd::run(c).await,
         }

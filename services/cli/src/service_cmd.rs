@@ -39,6 +39,8 @@ enum Service {
         #[command(flatten)]
         bus: ServiceBusArgs,
     },
+    /// Speech input against the NLU's grammar.
+    Voice(crate::voice_cmd::VoiceServiceArgs),
     /// The dialogue manager.
     Dialogue {
         #[arg(long, default_value = "tasks/mrk40")]
@@ -114,6 +116,7 @@ pub async fn run(args: ServiceArgs) -> anyhow::Result<ExitCode> {
             bus.close().await;
             result?;
         }
+        Service::Voice(a) => crate::voice_cmd::service(a).await?,
         Service::Dialogue {
             tasks,
             worker_location,

@@ -113,6 +113,10 @@ fn plan_services(
             ],
         ),
     ];
+    // Speech input where the offline recognizer is installed (Debian pocketsphinx-en-us).
+    if skillmesh_voice::ModelPaths::en_us().check().is_ok() {
+        out.push(s("voice", &["service", "voice"]));
+    }
     for t in robot_types {
         out.push(ServiceSpec {
             name: format!("sim-{t}"),
@@ -318,6 +322,8 @@ pub async fn up(a: UpArgs) -> anyhow::Result<ExitCode> {
             at: "workbench".into(),
             json: false,
             job_timeout: 600,
+            wav: vec![],
+            speak: false,
             client: crate::args::ClientArgs { connect: a.listen.clone(), zenoh_config: None },
         };
         tokio::select! {

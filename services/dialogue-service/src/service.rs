@@ -106,11 +106,13 @@ impl Shared {
                         exclude_robots: vec![],
                         exhaustive: false,
                     };
-                    let reply = match self
+                    let t = std::time::Instant::now();
+                    let reply = self
                         .bus
                         .query::<_, PlanReply>(keys::PLANNER_PLAN, &req, Duration::from_secs(30))
-                        .await
-                    {
+                        .await;
+                    tracing::debug!(us = t.elapsed().as_micros() as u64, "timing: planner query");
+                    let reply = match reply {
                         Ok(r) => r,
                         Err(e) => PlanReply::Refused {
                             refusal: skillmesh_proto::planner::Refusal {
@@ -126,15 +128,17 @@ impl Shared {
                     Some(Event::PlanResult(reply))
                 }
                 Action::Submit(plan) => {
-                    match self
+                    let t = std::time::Instant::now();
+                    let reply = self
                         .bus
                         .query::<_, SubmitReply>(
                             keys::EXECUTOR_SUBMIT,
                             &SubmitRequest { plan: *plan },
                             Duration::from_secs(10),
                         )
-                        .await
-                    {
+                        .await;
+                    tracing::debug!(us = t.elapsed().as_micros() as u64, "timing: executor submit");
+                    match reply {
                         Ok(r) => Some(Event::Submitted { job_id: r.job_id }),
                         Err(e) => Some(Event::SubmitFailed {
                             reason: e.to_string(),
@@ -163,8 +167,10 @@ impl Shared {
                 }
             };
             if let Some(event) = follow_up {
+                let t = std::time::Instant::now();
                 let ctx = self.ctx();
                 queue.extend(session.handle(event, &ctx));
+                tracing::debug!(us = t.elapsed().as_micros() as u64, "timing: session handles an answer");
             }
         }
     }
@@ -195,8 +201,11 @@ async fn session_actor(shared: Arc<Shared>, id: String, mut rx: mpsc::UnboundedR
                     tracing::info!(session = %id, worker_location = %at, "new session");
                     Session::new(id.clone(), lang, at)
                 });
+                let t = std::time::Instant::now();
                 let parse = shared.parse(s, &u).await;
+                tracing::debug!(us = t.elapsed().as_micros() as u64, "timing: nlu parse");
                 tracing::info!(intent = %parse.intent, confidence = parse.confidence, "worker said: {}", u.text);
+                let t = std::time::Instant::now();
                 let ctx = shared.ctx();
                 let actions = s.handle(
                     Event::UserSaid {
@@ -206,6 +215,7 @@ async fn session_actor(shared: Arc<Shared>, id: String, mut rx: mpsc::UnboundedR
                     },
                     &ctx,
                 );
+                tracing::debug!(us = t.elapsed().as_micros() as u64, "timing: session handles the utterance");
                 shared.perform(s, actions, u.utterance_id, &lines).await;
             }
             Input::Job(ev) => {

@@ -45,6 +45,7 @@ fn parse(text: &str, intent: &str, confidence: f64, entities: &[(&str, &str)]) -
                     start: 0,
                     end: 0,
                     score: 1.0,
+                    alternatives: vec![],
                 })
                 .collect(),
             alternatives: vec![],
@@ -306,4 +307,49 @@ fn parts_elsewhere_are_explained_in_german() {
     let t = texts(&a).join(" ");
     assert!(t.contains("ist Teil von EdelGold B-"), "{t}");
     assert!(t.contains("Was soll ich dir bringen?"), "{t}");
+}
+
+fn act(robot: &str, skill: &str, location: &str, object: Option<&str>) -> skillmesh_proto::planner::PlannedAction {
+    skillmesh_proto::planner::PlannedAction {
+        node_id: format!("{skill}@{location}"),
+        robot: robot.into(),
+        skill: skill.into(),
+        location: location.into(),
+        inputs: object
+            .map(|o| [("object".to_string(), json!(o))].into_iter().collect())
+            .unwrap_or_default(),
+        estimate_s: 5.0,
+    }
+}
+
+/// A cooperative plan as the real planner makes it is announced per object, naming every
+/// robot that handles it, not per drive.
+#[test]
+fn a_cooperative_transport_is_announced_briefly() {
+    let ctx = world("mrk40");
+    let Event::PlanResult(PlanReply::Planned { mut plan }) = plan(&[Action::RequestPlan(skillmesh_proto::TaskCall {
+        task: "bring_object".into(),
+        args: BTreeMap::new(),
+        session: None,
+        worker_location: None,
+        lang: None,
+    })]) else {
+        unreachable!()
+    };
+    plan.actions = vec![
+        act("baxter_1", "move", "storage", None),
+        act("baxter_1", "grab", "storage", Some("edelgold_b_minus")),
+        act("mir_toolbox_1", "store", "storage", Some("edelgold_b_minus")),
+        act("mir_toolbox_1", "move", "workbench", Some("edelgold_b_minus")),
+        act("mobipick_1", "move", "workbench", None),
+        act("mobipick_1", "grab", "workbench", Some("edelgold_b_minus")),
+        act("yumi_1", "inspect", "yumi_cell", Some("edelgold_b_minus")),
+    ];
+    let parts = skillmesh_dialogue::announce::segments(&ctx, &plan, skillmesh_dialogue::Lang::En);
+    assert_eq!(parts.len(), 2, "{parts:?}");
+    assert!(parts[0].starts_with("Baxter, MiR"), "{parts:?}");
+    assert!(parts[0].ends_with("and MobiPick bring the EdelGold B- to the workbench"), "{parts:?}");
+    assert!(parts[1].contains("inspects the EdelGold B-"), "{parts:?}");
+    let de = skillmesh_dialogue::announce::segments(&ctx, &plan, skillmesh_dialogue::Lang::De);
+    assert!(de[0].contains("bringen EdelGold B- zum Ort"), "{de:?}");
 }

@@ -33,37 +33,61 @@ fn object_of(ctx: &dyn DialogueContext, a: &PlannedAction) -> Option<String> {
         .map(str::to_string)
 }
 
-/// One sentence part per robot segment and piece of work.
+/// One sentence part per piece of work, briefly (§5.2.6: the worker can plan their time):
+/// between two skills that are not transport, each object carried is one part naming every
+/// robot that handled it and where it ends up ("Baxter, MiR with toolbox and MobiPick bring
+/// the EdelGold B- to the workbench"); other skills are one part each ("YuMi glues the
+/// Crystalclear 45mm at the YuMi cell"). Drives without a load are not mentioned unless a
+/// stretch has nothing else.
 pub fn segments(ctx: &dyn DialogueContext, plan: &Plan, lang: Lang) -> Vec<String> {
     let mut out = vec![];
     let mut run: Vec<&PlannedAction> = vec![];
     let flush = |run: &mut Vec<&PlannedAction>, out: &mut Vec<String>| {
-        let (Some(first), Some(last)) = (run.first(), run.last()) else {
-            return;
-        };
-        let robot = label(ctx, &first.robot, lang);
-        let object = run
-            .iter()
-            .find_map(|a| object_of(ctx, a))
-            .map(|o| label(ctx, &o, lang));
-        let place = label(ctx, &last.location, lang);
-        let s = match object {
-            Some(o) if first.location != last.location || run.len() > 1 => {
-                phrases::segment_bring(lang, &robot, &o, &place)
+        // Objects in the order they are first handled, with their robots and last place.
+        let mut objects: Vec<(String, Vec<String>, String)> = vec![];
+        for a in run.iter() {
+            let Some(o) = object_of(ctx, a) else { continue };
+            let i = match objects.iter().position(|(x, ..)| *x == o) {
+                Some(i) => i,
+                None => {
+                    objects.push((o, vec![], String::new()));
+                    objects.len() - 1
+                }
+            };
+            let robot = label(ctx, &a.robot, lang);
+            if !objects[i].1.contains(&robot) {
+                objects[i].1.push(robot);
             }
-            o => phrases::segment_skill(lang, &robot, &last.skill, o.as_deref(), &place),
-        };
-        if out.last() != Some(&s) {
-            out.push(s);
+            objects[i].2 = a.location.clone();
+        }
+        if objects.is_empty() {
+            for a in run.iter() {
+                let s = phrases::segment_skill(
+                    lang,
+                    &label(ctx, &a.robot, lang),
+                    &a.skill,
+                    None,
+                    &label(ctx, &a.location, lang),
+                );
+                if out.last() != Some(&s) {
+                    out.push(s);
+                }
+            }
+        }
+        for (o, robots, place) in objects {
+            let s = phrases::segment_bring_by(
+                lang,
+                &robots,
+                &label(ctx, &o, lang),
+                &label(ctx, &place, lang),
+            );
+            if out.last() != Some(&s) {
+                out.push(s);
+            }
         }
         run.clear();
     };
     for a in &plan.actions {
-        // A new robot, or a new pick-up after the robot carried something: a new sentence.
-        let new_pickup = a.skill == "grab" && run.iter().any(|r| r.skill != "grab");
-        if run.first().is_some_and(|f| f.robot != a.robot) || new_pickup {
-            flush(&mut run, &mut out);
-        }
         if TRANSPORT.contains(&a.skill.as_str()) {
             run.push(a);
         } else {

@@ -326,6 +326,16 @@ pub fn segment_bring(lang: Lang, robot: &str, object: &str, place: &str) -> Stri
         Lang::De => format!("{robot} bringt {object} zum Ort „{place}“"),
     }
 }
+/// "Baxter and MobiPick bring the EdelGold B- to the workbench" (one robot: "brings").
+pub fn segment_bring_by(lang: Lang, robots: &[String], object: &str, place: &str) -> String {
+    let who = and_list(lang, robots);
+    match (lang, robots.len()) {
+        (_, 0 | 1) => segment_bring(lang, &who, object, place),
+        (Lang::En, _) => format!("{who} bring the {object} to the {place}"),
+        (Lang::De, _) => format!("{who} bringen {object} zum Ort „{place}“"),
+    }
+}
+
 pub fn segment_skill(
     lang: Lang,
     robot: &str,

@@ -32,6 +32,8 @@ pub struct ExecutorConfig {
     /// A command may take this many times its estimate (plus `deadline_slack`) before it fails.
     pub deadline_factor: f64,
     pub deadline_slack: Duration,
+    /// How long a re-plan may take before the job fails.
+    pub planner_deadline: Duration,
 }
 
 impl Default for ExecutorConfig {
@@ -41,6 +43,7 @@ impl Default for ExecutorConfig {
             max_replans: 3,
             deadline_factor: 3.0,
             deadline_slack: Duration::from_secs(15),
+            planner_deadline: Duration::from_secs(20),
         }
     }
 }
@@ -247,36 +250,8 @@ impl Exec {
     /// The job loop: step the interpreter, send commands, feed back outcomes.
     async fn drive(self: Arc<Self>, job: Arc<Mutex<Job>>, wake: Arc<Notify>) {
         let (tx, mut rx) = mpsc::unbounded_channel::<Msg>();
-        // Commands in flight when we (re)started: ask about them by id (never a new id).
-        let recovering: Vec<InFlight> = job.lock().unwrap().in_flight.values().cloned().collect();
-        for f in recovering {
-            tracing::info!(command = %f.command_id, robot = %f.robot, "asking about a command in flight before the restart");
-            self.dispatch(&job, f, tx.clone());
-        }
-        // Actions the interpreter issued whose commands were never journaled (a crash
-        // between the two): they were never sent, so they get their command now.
-        let unsent: Vec<skillmesh_taskmodel::RobotAction> = {
-            let j = job.lock().unwrap();
-            j.run
-                .pending()
-                .into_iter()
-                .filter(|a| !j.in_flight.contains_key(&a.action_id))
-                .collect()
-        };
-        if !unsent.is_empty() {
-            if let Err(reason) = self.issue_all(&job, &unsent, &tx).await {
-                self.replan(&job, reason, None, &mut rx).await;
-            }
-        }
-        let interrupted = {
-            let j = job.lock().unwrap();
-            (j.state == JobState::Replanning).then(|| j.reason.clone().unwrap_or_default())
-        };
-        if let Some(reason) = interrupted {
-            // The executor stopped while re-planning: finish that first.
-            self.replan(&job, reason, None, &mut rx).await;
-        }
-        if job.lock().unwrap().state == JobState::Queued {
+        let fresh = job.lock().unwrap().state == JobState::Queued;
+        if fresh {
             // Not journaled: a restarted executor resumes a queued job the same way.
             job.lock().unwrap().state = JobState::Running;
             self.publish(
@@ -287,6 +262,40 @@ impl Exec {
                 },
             )
             .await;
+        }
+        let journaled: Vec<InFlight> = job.lock().unwrap().in_flight.values().cloned().collect();
+        if fresh {
+            // Commands journaled with the job (see `prime`): send them.
+            self.send_all(&job, journaled, &tx).await;
+        } else {
+            // Commands in flight when we restarted: ask about them by id (never a new id).
+            for f in journaled {
+                tracing::info!(command = %f.command_id, robot = %f.robot, "asking about a command in flight before the restart");
+                self.dispatch(&job, f, tx.clone());
+            }
+        }
+        // Actions the interpreter issued whose commands were never journaled (a crash
+        // between the two, or a problem found while priming): they were never sent, so
+        // they get their command now.
+        let unsent: Vec<skillmesh_taskmodel::RobotAction> = {
+            let j = job.lock().unwrap();
+            j.run
+                .pending()
+                .into_iter()
+                .filter(|a| !j.in_flight.contains_key(&a.action_id))
+                .collect()
+        };
+        let interrupted = {
+            let j = job.lock().unwrap();
+            (j.state == JobState::Replanning).then(|| j.reason.clone().unwrap_or_default())
+        };
+        if let Some(reason) = interrupted {
+            // The executor stopped while re-planning: finish that first.
+            self.replan(&job, reason, None, &mut rx).await;
+        } else if !unsent.is_empty() {
+            if let Err(reason) = self.issue_all(&job, &unsent, &tx).await {
+                self.replan(&job, reason, None, &mut rx).await;
+            }
         }
         loop {
             let (state, paused) = {
@@ -438,47 +447,10 @@ impl Exec {
         tx: &mpsc::UnboundedSender<Msg>,
     ) -> Result<(), String> {
         let kb = self.kb.current();
-        let mut prepared = Vec::new();
-        for a in actions {
-            let (robot, deviation, estimate) = {
-                let j = job.lock().unwrap();
-                let est = j
-                    .plan
-                    .actions
-                    .iter()
-                    .find(|p| p.node_id == a.node_id)
-                    .map(|p| p.estimate_s)
-                    .unwrap_or(30.0);
-                (j.robot_for(a), j.deviation(a, &kb), est)
-            };
-            let robot =
-                robot.ok_or_else(|| format!("the plan puts no robot on node {}", a.node_id))?;
-            if let Some(d) = deviation {
-                return Err(format!("the world changed since planning: {d}"));
-            }
-            if !self.robots.is_alive(&robot) {
-                let mut j = job.lock().unwrap();
-                if !j.excluded.contains(&robot) {
-                    j.excluded.push(robot.clone());
-                }
-                return Err(format!("{robot} is not available"));
-            }
-            let location = a.location.value.as_str().unwrap_or_default().to_string();
-            let action = WireAction {
-                skill: a.skill.clone(),
-                location,
-                inputs: a.inputs.clone(),
-                objects: action_objects(&kb, &a.inputs),
-            };
-            prepared.push(InFlight {
-                action_id: a.action_id,
-                command_id: Uuid::new_v4(),
-                robot,
-                node_id: a.node_id.clone(),
-                action,
-                estimate_s: estimate,
-            });
-        }
+        let prepared = {
+            let mut j = job.lock().unwrap();
+            self.prepare(&mut j, actions, &kb)?
+        };
         let saved = {
             let mut j = job.lock().unwrap();
             for f in &prepared {
@@ -489,7 +461,22 @@ impl Exec {
             self.persist(&mut j)
         };
         saved.await;
-        for f in prepared {
+        self.send_all(job, prepared, tx).await;
+        Ok(())
+    }
+
+    /// Sends journaled commands, then tells their nodes are waiting for the robot (the
+    /// `running` event follows from the drive loop once the adapter took a command).
+    async fn send_all(
+        self: &Arc<Self>,
+        job: &Arc<Mutex<Job>>,
+        commands: Vec<InFlight>,
+        tx: &mpsc::UnboundedSender<Msg>,
+    ) {
+        for f in &commands {
+            self.dispatch(job, f.clone(), tx.clone());
+        }
+        for f in commands {
             self.set_node(
                 job,
                 &f.node_id,
@@ -502,9 +489,86 @@ impl Exec {
                 },
             )
             .await;
-            self.dispatch(job, f, tx.clone());
         }
-        Ok(())
+    }
+
+    /// The commands for robot actions, after checking them against the world and the
+    /// robots (`Err`: re-plan, with a robot found gone already excluded).
+    fn prepare(
+        &self,
+        j: &mut Job,
+        actions: &[skillmesh_taskmodel::RobotAction],
+        kb: &skillmesh_ontology::KnowledgeBase,
+    ) -> Result<Vec<InFlight>, String> {
+        let mut prepared = Vec::new();
+        for a in actions {
+            let estimate = j
+                .plan
+                .actions
+                .iter()
+                .find(|p| p.node_id == a.node_id)
+                .map(|p| p.estimate_s)
+                .unwrap_or(30.0);
+            let robot = j
+                .robot_for(a)
+                .ok_or_else(|| format!("the plan puts no robot on node {}", a.node_id))?;
+            if let Some(d) = j.deviation(a, kb) {
+                return Err(format!("the world changed since planning: {d}"));
+            }
+            if !self.robots.is_alive(&robot) {
+                if !j.excluded.contains(&robot) {
+                    j.excluded.push(robot.clone());
+                }
+                return Err(format!("{robot} is not available"));
+            }
+            let location = a.location.value.as_str().unwrap_or_default().to_string();
+            let action = WireAction {
+                skill: a.skill.clone(),
+                location,
+                inputs: a.inputs.clone(),
+                objects: action_objects(kb, &a.inputs),
+            };
+            prepared.push(InFlight {
+                action_id: a.action_id,
+                command_id: Uuid::new_v4(),
+                robot,
+                node_id: a.node_id.clone(),
+                action,
+                estimate_s: estimate,
+            });
+        }
+        Ok(prepared)
+    }
+
+    /// Before a new job is first journaled: runs it up to its first robot commands when
+    /// only selector choices lie before them, so the job's first journal line carries
+    /// those commands too and one fsync (instead of two) precedes the first command.
+    /// Anything else (speech, a deviation, a lost robot) is left to the job loop.
+    fn prime(&self, job: &mut Job) {
+        let kb = self.kb.current();
+        for _ in 0..64 {
+            match job.run.step(&OntologyView(&kb)) {
+                Step::Choose { selector, .. } => {
+                    let Some(choice) = job.plan.selector_choices.get(&selector).cloned() else {
+                        return;
+                    };
+                    if job.run.choose(&selector, &choice).is_err() {
+                        return;
+                    }
+                }
+                Step::Robot { actions } => {
+                    // On `Err` the actions stay pending without commands; the job loop
+                    // issues them (and finds the same problem, and re-plans).
+                    if let Ok(prepared) = self.prepare(job, &actions, &kb) {
+                        for f in prepared {
+                            job.in_flight.insert(f.action_id, f);
+                        }
+                    }
+                    return;
+                }
+                _ => return,
+            }
+        }
     }
 
     /// The in-flight command of `action_id` if it is `command_id` (else a stale report).
@@ -761,7 +825,7 @@ impl Exec {
         };
         let reply = self
             .bus
-            .query::<_, PlanReply>(keys::PLANNER_PLAN, &req, Duration::from_secs(20))
+            .query::<_, PlanReply>(keys::PLANNER_PLAN, &req, self.cfg.planner_deadline)
             .await;
         if job.lock().unwrap().state.is_final() {
             return; // cancelled while the planner thought
@@ -927,6 +991,7 @@ pub async fn run(
                 let mut job = Job::new(req.plan).map_err(|m| {
                     ErrorReply::invalid(format!("plan refused: {m}")).with_field("plan")
                 })?;
+                e.prime(&mut job);
                 // Answer only once the job is on disk.
                 e.persist(&mut job).await;
                 let id = e.start(job);

@@ -44,6 +44,15 @@ pub fn features_grouped(tokens: &[String], stems: &[String]) -> Vec<(String, u16
         prev.clone_from(t);
     }
     f.push((format!("b:{prev}_$"), NO_WORD));
+    // How a sentence opens together with how it ends: "i need … <object>" asks for the
+    // object, "i need … shipped" for shipping it. Word and bigram features alone cannot
+    // tell these apart when every other word is shared.
+    if tokens.len() >= 3 {
+        f.push((
+            format!("fl:{}_{}|{}", tokens[0], tokens[1], tokens[tokens.len() - 1]),
+            NO_WORD,
+        ));
+    }
     if tokens.len() <= 2 {
         f.push((format!("len:{}", tokens.len()), NO_WORD));
     }

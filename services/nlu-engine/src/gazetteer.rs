@@ -65,6 +65,10 @@ pub struct Candidate {
     pub score: f64,
 }
 
+/// Most values a name word may be shared by and still name them partially ("EdelGold": the
+/// product line of three housings); a word more values share is a kind, not a name.
+const MAX_SHARED_NAME: u32 = 4;
+
 /// Cache-key prefix of compound lookups (kept apart from plain key lookups).
 const COMPOUND_MARK: char = '\u{1}';
 /// Shortest German word split as a compound, shortest head recognised in one.
@@ -244,7 +248,7 @@ impl Gazetteer {
     }
 
     /// Whether a matched word may carry a partial name: a word of one value's names ("SilverLine"),
-    /// or a long word two values share ("EdelGold" → B- or B+, an ambiguous mention); never a
+    /// or a long word a few values share ("EdelGold" → A+, B- or B+, an ambiguous mention); never a
     /// word of the templates' own phrasing ("my", "the"); "housing" alone names no value.
     fn is_distinctive(&self, key: &str, norm: &str) -> bool {
         if self.known_words.contains(norm) {
@@ -252,7 +256,7 @@ impl Gazetteer {
         }
         match self.df.get(key).copied().unwrap_or(0) {
             1 => key.chars().count() >= 2,
-            2 => key.chars().count() >= 5,
+            2..=MAX_SHARED_NAME => key.chars().count() >= 5,
             _ => false,
         }
     }

@@ -86,10 +86,11 @@ fn concept_labels(
     out
 }
 
-/// What people call an instance, per language: its labels and synonyms, also followed by
-/// (or, in German, preceded by) the name of its kind ("SilverLine C2 housing", "das Deckglas
-/// Crystalclear 40mm"); an instance without labels is called by its id with spaces.
-fn synonyms(kb: &KnowledgeBase, id: &str) -> BTreeMap<Lang, Vec<String>> {
+/// What people call an instance, per language: its labels and synonyms — for things
+/// (`with_kind`), also followed by (or, in German, preceded by) the name of their kind
+/// ("SilverLine C2 housing", "das Deckglas Crystalclear 40mm"), which colours and places do
+/// not need; an instance without labels is called by its id with spaces.
+fn synonyms(kb: &KnowledgeBase, id: &str, with_kind: bool) -> BTreeMap<Lang, Vec<String>> {
     let mut out = BTreeMap::new();
     let labels = kb.labels(id).cloned().unwrap_or_default();
     let kinds: Vec<&str> = kb
@@ -127,7 +128,11 @@ fn synonyms(kb: &KnowledgeBase, id: &str) -> BTreeMap<Lang, Vec<String>> {
             names.push(id.replace('_', " "));
         }
         let own = names.clone();
-        let kinds = kind_names.get(&lang).cloned().unwrap_or_default();
+        let kinds = if with_kind {
+            kind_names.get(&lang).cloned().unwrap_or_default()
+        } else {
+            vec![]
+        };
         for name in &own {
             let lower = name.to_lowercase();
             for k in &kinds {
@@ -207,7 +212,7 @@ fn values(kb: &KnowledgeBase, p: &ParameterDef, words: &BTreeSet<String>) -> Vec
     let mut out: Vec<EntityValue> = ids
         .into_iter()
         .map(|id| EntityValue {
-            synonyms: synonyms(kb, &id),
+            synonyms: synonyms(kb, &id, p.kind == ParamKind::Instance),
             id,
         })
         .collect();

@@ -46,6 +46,7 @@ pub fn to_reply(p: Parse, version: u64) -> ParseReply {
                 start: e.start,
                 end: e.end,
                 score: e.score,
+                alternatives: e.alternatives,
             })
             .collect(),
         alternatives: p

@@ -13,9 +13,9 @@
 //! check of the segments sharing its content. That keeps the search's memo exact.
 
 use crate::paths::Combination;
+use serde_json::Value;
 use skillmesh_proto::robot::RobotAction as WireAction;
 use skillmesh_skills::{ActionCheck, Query, Robot, RobotRequirement, RuntimeEstimator};
-use serde_json::Value;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 /// Interned actions and segments of all combinations.
@@ -161,7 +161,13 @@ impl<'a> Oracle<'a> {
             .copied()
     }
 
-    fn check_at(&self, robot_id: &str, robot: usize, trace: usize, index: usize) -> Result<(), String> {
+    fn check_at(
+        &self,
+        robot_id: &str,
+        robot: usize,
+        trace: usize,
+        index: usize,
+    ) -> Result<(), String> {
         for &j in &self.same[index] {
             let seg = self.segments[trace][j];
             if !self.answers.estimates.contains_key(&(robot, seg)) {

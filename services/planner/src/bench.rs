@@ -7,7 +7,7 @@
 
 use crate::decide::{decide, DecideOptions};
 use crate::local::local_answers;
-use crate::pipeline::{fleet_from_kb, prepare};
+use crate::pipeline::{fleet_from_kb, prepare, prepare_cached, PathCache};
 use serde::Serialize;
 use skillmesh_ontology::KnowledgeBase;
 use skillmesh_proto::TaskCall;
@@ -41,8 +41,13 @@ pub struct CallReport {
     pub combinations: usize,
     pub simulated_paths: usize,
     pub questions: usize,
-    /// Initialize, unfold, simulate, requirements.
+    /// Initialize, unfold, simulate, requirements (nothing cached).
     pub prepare: Timing,
+    /// The same with the simulation reused from the planner's cache (same call, same KB
+    /// revision, same robots in service): what a re-plan costs.
+    pub prepare_cached: Timing,
+    /// prepare (cached) + decide.
+    pub plan_cached: Timing,
     /// Match, check, cost, assign without listing every combination's candidates.
     pub decide: Timing,
     /// prepare + decide: the plan.
@@ -103,6 +108,21 @@ pub fn run_plan_bench(
         dec.push(decided_ms);
         total.push(prepared_ms + decided_ms);
     }
+    let mut cache = PathCache::default();
+    let (mut warm, mut warm_total) = (vec![], vec![]);
+    for i in 0..=runs {
+        let f = fleet();
+        let t = Instant::now();
+        let p = prepare_cached(&tc, kb, lib, f, Some(&mut cache)).map_err(|r| r.message)?;
+        let prepared_ms = ms(t);
+        let t = Instant::now();
+        decide(&p, &answers, &model, &quiet).map_err(|r| r.message)?;
+        let decided_ms = ms(t);
+        if i > 0 {
+            warm.push(prepared_ms);
+            warm_total.push(prepared_ms + decided_ms);
+        }
+    }
     for _ in 0..runs.clamp(1, 20) {
         let t = Instant::now();
         decide(&first, &answers, &model, &DecideOptions::default()).map_err(|r| r.message)?;
@@ -131,6 +151,8 @@ pub fn run_plan_bench(
         simulated_paths: first.traces_total,
         questions: q.checks.len() + q.estimates.len(),
         prepare: timing(prep),
+        prepare_cached: timing(warm),
+        plan_cached: timing(warm_total),
         decide: timing(dec),
         plan: timing(total),
         decide_explained: timing(explained),
@@ -163,7 +185,8 @@ mod tests {
             exhaustive_time_limit_ms: 60_000,
             ..Default::default()
         };
-        let r = run_plan_bench(&kb, &lib, "bring_object(object=edelgold_b_minus)", 2, &cfg).unwrap();
+        let r =
+            run_plan_bench(&kb, &lib, "bring_object(object=edelgold_b_minus)", 2, &cfg).unwrap();
         assert_eq!(r.mrk40.runs, 2);
         assert!(r.mrk40.plan.median_ms >= r.mrk40.decide.min_ms);
         assert_eq!(r.mrk40.same_cost, Some(true));

@@ -29,6 +29,7 @@ pub struct DecideOptions {
     pub exhaustive: bool,
     /// Combination budget of the exhaustive mode per combination.
     pub exhaustive_cap: u64,
+    /// Time budget of the exhaustive mode for all combinations together.
     pub exhaustive_time_limit: Duration,
     /// Compute the candidate collections and rejections of every combination.
     pub explain: bool,
@@ -66,9 +67,11 @@ fn explain_combination(
         let ids: Vec<String> = col.collection.0.iter().cloned().collect();
         let mut first_reason = None;
         let passes = col.assignments.iter().any(|a| {
-            let Some(t) = c.traces.iter().position(|(b, _)| {
-                a.binding.iter().all(|(k, v)| b.get(k) == Some(v))
-            }) else {
+            let Some(t) = c
+                .traces
+                .iter()
+                .position(|(b, _)| a.binding.iter().all(|(k, v)| b.get(k) == Some(v)))
+            else {
                 return false;
             };
             let verdict = a
@@ -139,6 +142,33 @@ fn cost_of(cand: &Candidate) -> CostBreakdown {
     }
 }
 
+/// An admissible bound of a combination's cost: Σ over its robot requirements of the
+/// cheapest (static value × smallest estimate) among the robots that answered for it.
+fn combination_bound(fleet: &Fleet<'_>, oracle: &Oracle<'_>) -> f64 {
+    let n = oracle.combination.requirement.len();
+    (0..n)
+        .map(|j| {
+            fleet
+                .robots()
+                .iter()
+                .enumerate()
+                .filter(|(_, r)| r.in_service)
+                .map(|(i, r)| {
+                    let lb = skillmesh_skills::RuntimeEstimator::lower_bound(
+                        oracle,
+                        r,
+                        j,
+                        &oracle.combination.requirement.requirements()[j],
+                    );
+                    fleet.value(i).static_total() * lb
+                })
+                .filter(|c| c.is_finite())
+                .fold(f64::INFINITY, f64::min)
+        })
+        .sum::<f64>()
+        .max(0.0)
+}
+
 /// The refusal when no combination has a feasible candidate.
 fn no_plan(unsatisfiable: &[String], check_reasons: &[String]) -> Refusal {
     if let Some(reason) = check_reasons.first() {
@@ -190,8 +220,38 @@ pub fn decide(
     let mut check_reasons = Vec::new();
     let mut truncated = 0usize;
     let mut capped = false;
-    for (ci, c) in p.combinations.iter().enumerate() {
+    // The default search visits the combinations cheapest bound first, so the shared bound
+    // is tight early, and skips those whose bound cannot beat the best found (the bound:
+    // every robot requirement at its cheapest robot's static value × smallest estimate,
+    // never above a real cost). The exhaustive reference keeps the model's order.
+    let mut order: Vec<(f64, usize)> = p
+        .combinations
+        .iter()
+        .enumerate()
+        .map(|(ci, c)| {
+            let lb = if opts.exhaustive {
+                0.0
+            } else {
+                let oracle = Oracle::new(c, &p.segments[ci], &p.table, answers, &p.robot_ix);
+                combination_bound(&fleet, &oracle)
+            };
+            (lb, ci)
+        })
+        .collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    let mut sets: Vec<Option<CandidateSet>> = vec![None; p.combinations.len()];
+    for &(lb, ci) in &order {
+        let c = &p.combinations[ci];
         let oracle = Oracle::new(c, &p.segments[ci], &p.table, answers, &p.robot_ix);
+        if opts.explain {
+            let (set, cut) =
+                explain_combination(&fleet, p, ci, &oracle, opts.explain_limit, &mut rejected);
+            truncated += usize::from(cut);
+            sets[ci] = Some(set);
+        }
+        if best.as_ref().is_some_and(|(_, b)| lb >= b.cost.total) {
+            continue;
+        }
         let m = Matcher {
             fleet: &fleet,
             estimator: &oracle,
@@ -200,12 +260,17 @@ pub fn decide(
         };
         let bound = best.as_ref().map_or(f64::INFINITY, |(_, b)| b.cost.total);
         let outcome = if opts.exhaustive {
+            let left = opts.exhaustive_time_limit.saturating_sub(started.elapsed());
+            if left.is_zero() {
+                capped = true;
+                continue;
+            }
             let mut o = exhaustive(
                 &m,
                 &c.requirement,
                 &ExhaustiveOptions {
                     max_combinations: Some(opts.exhaustive_cap),
-                    time_limit: Some(opts.exhaustive_time_limit),
+                    time_limit: Some(left),
                     max_rejections: 100,
                 },
             );
@@ -229,15 +294,17 @@ pub fn decide(
         unsatisfiable.extend(outcome.unsatisfiable.iter().cloned());
         check_reasons.extend(outcome.rejected.iter().map(|r| r.reason.clone()));
         if let Some(b) = outcome.best {
-            best = Some((ci, b));
-        }
-        if opts.explain {
-            let (set, cut) =
-                explain_combination(&fleet, p, ci, &oracle, opts.explain_limit, &mut rejected);
-            truncated += usize::from(cut);
-            candidates.push(set);
+            // The search only returns something cheaper than the bound; the check keeps the
+            // rule explicit (on equal cost the combination earlier in the model wins).
+            let better = best.as_ref().is_none_or(|(bi, bb)| {
+                b.cost.total < bb.cost.total || (b.cost.total == bb.cost.total && ci < *bi)
+            });
+            if better {
+                best = Some((ci, b));
+            }
         }
     }
+    candidates.extend(sets.into_iter().flatten());
     let Some((ci, cand)) = best else {
         // The checks' own words first (the search reports a missing estimate as a number).
         let mut reasons: Vec<String> = rejected
@@ -344,7 +411,10 @@ pub fn decide(
         })
         .collect();
     let robots: Vec<String> = cand.collection.0.iter().cloned().collect();
-    let n_candidates: usize = candidates.iter().map(|c: &CandidateSet| c.collections.len()).sum();
+    let n_candidates: usize = candidates
+        .iter()
+        .map(|c: &CandidateSet| c.collections.len())
+        .sum();
     let mut explanation = vec![
         format!(
             "initialize: {} with {}",
@@ -419,7 +489,7 @@ pub fn decide(
         plan_id: uuid::Uuid::new_v4(),
         call: p.call.clone(),
         args: p.args.clone(),
-        graph: serde_json::to_value(&p.task).unwrap_or(Value::Null),
+        graph: p.graph.clone(),
         kb_revision: p.kb_revision,
         itax: p.itax.clone(),
         chosen: Chosen {

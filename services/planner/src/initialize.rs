@@ -27,32 +27,64 @@ pub fn initialize<'l>(
         return Err(refusal(
             Stage::Initialize,
             "unknown_task",
-            format!("I do not know the task `{}` (I know {}).", call.task, join_words(&known, "and")),
-            format!("Die Aufgabe `{}` kenne ich nicht (ich kenne {}).", call.task, join_words(&known, "und")),
+            format!(
+                "I do not know the task `{}` (I know {}).",
+                call.task,
+                join_words(&known, "and")
+            ),
+            format!(
+                "Die Aufgabe `{}` kenne ich nicht (ich kenne {}).",
+                call.task,
+                join_words(&known, "und")
+            ),
         )
         .with_data("task", call.task.clone()));
     };
-    if let Some(k) = call.args.keys().find(|k| !def.parameters.iter().any(|p| &p.name == *k)) {
+    if let Some(k) = call
+        .args
+        .keys()
+        .find(|k| !def.parameters.iter().any(|p| &p.name == *k))
+    {
         let names: Vec<String> = def.parameters.iter().map(|p| p.name.clone()).collect();
         return Err(refusal(
             Stage::Initialize,
             "unknown_parameter",
-            format!("The task {} has no parameter `{k}` (it has {}).", def.id, join_words(&names, "and")),
-            format!("Die Aufgabe {} hat keinen Parameter `{k}` (sie hat {}).", def.id, join_words(&names, "und")),
+            format!(
+                "The task {} has no parameter `{k}` (it has {}).",
+                def.id,
+                join_words(&names, "and")
+            ),
+            format!(
+                "Die Aufgabe {} hat keinen Parameter `{k}` (sie hat {}).",
+                def.id,
+                join_words(&names, "und")
+            ),
         )
         .with_parameter(k.clone()));
     }
     for p in &def.parameters {
         let given = call.args.get(&p.name).is_some_and(|v| !v.is_null());
         if p.required && p.default.is_none() && !given {
-            let en = p.ask.get("en").cloned().unwrap_or_else(|| format!("Please tell me the {}.", p.name));
-            let de = p.ask.get("de").cloned().unwrap_or_else(|| format!("Bitte nenne mir den Wert für {}.", p.name));
-            return Err(refusal(Stage::Initialize, "missing_parameter", en, de).with_parameter(p.name.clone()));
+            let en = p
+                .ask
+                .get("en")
+                .cloned()
+                .unwrap_or_else(|| format!("Please tell me the {}.", p.name));
+            let de = p
+                .ask
+                .get("de")
+                .cloned()
+                .unwrap_or_else(|| format!("Bitte nenne mir den Wert für {}.", p.name));
+            return Err(refusal(Stage::Initialize, "missing_parameter", en, de)
+                .with_parameter(p.name.clone()));
         }
     }
     let args = skillmesh_taskmodel::run::bind_parameters(&def.parameters, &call.args, &def.id)
         .map_err(|e| {
-            let p = def.parameters.iter().find(|p| e.contains(&format!("`{}`", p.name)));
+            let p = def
+                .parameters
+                .iter()
+                .find(|p| e.contains(&format!("`{}`", p.name)));
             let mut r = refusal(
                 Stage::Initialize,
                 "wrong_type",
@@ -81,8 +113,14 @@ pub fn initialize<'l>(
             return Err(refusal(
                 Stage::Initialize,
                 "not_found",
-                format!("I do not know `{id}`, so it cannot be the {} of {}.", p.name, def.id),
-                format!("`{id}` kenne ich nicht, daher kann es nicht {} von {} sein.", p.name, def.id),
+                format!(
+                    "I do not know `{id}`, so it cannot be the {} of {}.",
+                    p.name, def.id
+                ),
+                format!(
+                    "`{id}` kenne ich nicht, daher kann es nicht {} von {} sein.",
+                    p.name, def.id
+                ),
             )
             .with_parameter(p.name.clone())
             .with_data("value", id.clone()));
@@ -102,13 +140,18 @@ pub fn initialize<'l>(
                 Stage::Initialize,
                 "wrong_type",
                 format!(
-                    "The {en_label} cannot be the {} of {}: it is a {}, not a {c}.",
+                    "The {en_label} cannot be the {} of {}: it is not {} {c} (it is {}).",
                     p.name,
                     def.id,
+                    if c.starts_with(['A', 'E', 'I', 'O', 'U']) {
+                        "an"
+                    } else {
+                        "a"
+                    },
                     join_words(&actual, "and")
                 ),
                 format!(
-                    "{de_label} kann nicht {} von {} sein: es ist vom Typ {}, nicht {c}.",
+                    "{de_label} kann nicht {} von {} sein: es ist nicht vom Typ {c} (sondern {}).",
                     p.name,
                     def.id,
                     join_words(&actual, "und")

@@ -7,6 +7,10 @@
 //! adapters over the bus in between and serves `skillmesh/planner/plan`; [`local`] answers
 //! in-process from the KB for the benchmark ([`bench`]) and tests.
 
+// A refusal is an ordinary answer of the planner (once per call, to be said and acted on);
+// boxing it in every signature would only obscure the API.
+#![allow(clippy::result_large_err)]
+
 pub mod answers;
 pub mod bench;
 pub mod decide;
@@ -19,7 +23,9 @@ pub mod service;
 
 pub use answers::{Answers, Questions};
 pub use decide::{decide, DecideOptions};
-pub use pipeline::{fleet_from_kb, prepare, FleetState, Prepared};
+pub use pipeline::{
+    fleet_from_kb, prepare, prepare_cached, FleetState, PathCache, Prepared, Simulated,
+};
 pub use service::{run, PlannerConfig};
 
 /// Text of a robot requirement: `{(grab, {storage, $location_B}), (move, {...})}`.
@@ -29,7 +35,10 @@ pub fn describe_requirement(rr: &skillmesh_skills::RobotRequirement) -> String {
         .map(|(c, ls)| {
             format!(
                 "({c}, {{{}}})",
-                ls.iter().map(|l| l.to_string()).collect::<Vec<_>>().join(", ")
+                ls.iter()
+                    .map(|l| l.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
             )
         })
         .collect();

@@ -80,7 +80,12 @@ fn work_s(kb: &KnowledgeBase, robot: &str, a: &RobotAction) -> f64 {
 }
 
 /// Seconds for `actions` done in order by `robot` starting where it is now.
-pub fn estimate(kb: &KnowledgeBase, robot: &str, mobile: bool, actions: &[&RobotAction]) -> Option<f64> {
+pub fn estimate(
+    kb: &KnowledgeBase,
+    robot: &str,
+    mobile: bool,
+    actions: &[&RobotAction],
+) -> Option<f64> {
     let mut at = kb.location_of(robot).unwrap_or_default();
     let v = speed(kb, robot, mobile);
     let mut total = 0.0;
@@ -119,9 +124,14 @@ pub fn check(kb: &KnowledgeBase, robot: &str, a: &RobotAction) -> Result<(), Str
                 .and_then(Value::as_str)
                 .map(str::to_string)
                 .or_else(|| (finish == "gold").then(|| "textile".to_string()));
-            let has = kb.value(robot, "gripper").ok().and_then(Value::as_str).map(str::to_string);
+            let has = kb
+                .value(robot, "gripper")
+                .ok()
+                .and_then(Value::as_str)
+                .map(str::to_string);
             if let (Some(needs), Some(has)) = (needs, has) {
-                let fits = has == needs || (GENTLE.contains(&has.as_str()) && GENTLE.contains(&needs.as_str()));
+                let fits = has == needs
+                    || (GENTLE.contains(&has.as_str()) && GENTLE.contains(&needs.as_str()));
                 if !fits {
                     return Err(format!(
                         "the {object} needs a {needs} gripper; {robot} has a {has} gripper"

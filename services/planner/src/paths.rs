@@ -92,7 +92,11 @@ fn shape(t: &Trace) -> Shape {
         t.choices.clone(),
         t.requirements()
             .iter()
-            .map(|(_, acts)| acts.iter().map(|a| (a.node_id.clone(), a.skill.clone())).collect())
+            .map(|(_, acts)| {
+                acts.iter()
+                    .map(|a| (a.node_id.clone(), a.skill.clone()))
+                    .collect()
+            })
             .collect(),
     )
 }
@@ -101,10 +105,18 @@ type Segments<'t> = Vec<Vec<&'t skillmesh_taskmodel::RobotAction>>;
 
 /// The location term of action `k` of segment `j` over a group of traces (`segs[i]` are
 /// trace i's segments), or `None` when its value varies in a way no variable explains.
-fn term(group: &[(Binding, Trace)], segs: &[Segments<'_>], j: usize, k: usize) -> Option<LocationTerm> {
+fn term(
+    group: &[(Binding, Trace)],
+    segs: &[Segments<'_>],
+    j: usize,
+    k: usize,
+) -> Option<LocationTerm> {
     let acts: Vec<&skillmesh_taskmodel::RobotAction> = segs.iter().map(|s| s[j][k]).collect();
     if let Some(v) = &acts[0].location.free_variable {
-        if acts.iter().all(|a| a.location.free_variable.as_ref() == Some(v)) {
+        if acts
+            .iter()
+            .all(|a| a.location.free_variable.as_ref() == Some(v))
+        {
             return Some(LocationTerm::var(v.clone()));
         }
     }
@@ -133,7 +145,10 @@ fn symbolic(group: &[(Binding, Trace)]) -> Option<TaskRequirement> {
     for (j, acts) in segs[0].iter().enumerate() {
         let mut seg = Vec::with_capacity(acts.len());
         for (k, a) in acts.iter().enumerate() {
-            seg.push(SimpleRequirement::at(a.skill.clone(), term(group, &segs, j, k)?));
+            seg.push(SimpleRequirement::at(
+                a.skill.clone(),
+                term(group, &segs, j, k)?,
+            ));
         }
         segments.push(seg);
     }
@@ -143,7 +158,10 @@ fn symbolic(group: &[(Binding, Trace)]) -> Option<TaskRequirement> {
 fn combination(group: Vec<(Binding, Trace)>, requirement: TaskRequirement) -> Combination {
     let mut domains = Domains::new();
     for v in requirement.variables() {
-        let vals: BTreeSet<String> = group.iter().filter_map(|(b, _)| b.get(v).cloned()).collect();
+        let vals: BTreeSet<String> = group
+            .iter()
+            .filter_map(|(b, _)| b.get(v).cloned())
+            .collect();
         domains.insert(v.to_string(), vals);
     }
     let starts = group[0]
@@ -165,7 +183,7 @@ fn combination(group: Vec<(Binding, Trace)>, requirement: TaskRequirement) -> Co
 
 /// Where a free variable may point: where in-service robots offer every skill of the robot
 /// nodes that use it, among the instances of its concepts.
-fn domains_of(
+pub fn domains_of(
     task: &TaskGraph,
     kb: &KnowledgeBase,
     robots: &[Robot],
@@ -215,7 +233,11 @@ fn domains_of(
                     format!(
                         " ({} could, but {} out of service or not on the bus)",
                         join_words(&could, "and"),
-                        if could.len() == 1 { "it is" } else { "they are" }
+                        if could.len() == 1 {
+                            "it is"
+                        } else {
+                            "they are"
+                        }
                     ),
                     format!(
                         " ({} könnte es, ist aber außer Betrieb oder nicht erreichbar)",
@@ -244,14 +266,14 @@ fn domains_of(
 }
 
 /// Simulates the unfolded task once per binding and builds the combinations.
+/// `variables`: the free variables with the locations to simulate (see [`domains_of`]).
 pub fn paths(
     call: &TaskCall,
     task: &TaskGraph,
     args: &BTreeMap<String, Value>,
     kb: &KnowledgeBase,
-    robots: &[Robot],
+    variables: Vec<(String, Vec<String>)>,
 ) -> Result<Paths, Refusal> {
-    let variables = domains_of(task, kb, robots)?;
     let mut bindings: Vec<Binding> = vec![Binding::new()];
     for (name, dom) in &variables {
         bindings = bindings
@@ -335,11 +357,20 @@ pub fn paths(
         let choices: Vec<String> = c.choices.iter().map(|(k, v)| format!("{k}={v}")).collect();
         c.id = format!("#{}", i + 1);
         c.label = format!("{} {}", c.id, choices.join(" "));
-        // A turnover or parallel branch splits the path: the robot may change there or not
+        // A turnover splits the path: the robot may change there or not
         // (Definition 9 lets one robot serve both sides), so that alternative stays "open"
         // until the assignment; the plan's explanation says how each was resolved.
-        for s in c.starts.iter().skip(1) {
-            c.choices.insert(s.clone(), "open".into());
+        let turnovers: Vec<String> = c.traces[0]
+            .1
+            .segments
+            .iter()
+            .filter_map(|s| match &s.start {
+                SegmentStart::Turnover { node } => Some(format!("turnover {node}")),
+                _ => None,
+            })
+            .collect();
+        for t in turnovers {
+            c.choices.insert(t, "open".into());
         }
     }
     let why = explain_counts(&combinations, &variables, bindings.len(), traces);
@@ -381,7 +412,12 @@ fn explain_counts(
         factors.push(alts.len().to_string());
         let list: Vec<String> = alts
             .iter()
-            .map(|t| t.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(" "))
+            .map(|t| {
+                t.iter()
+                    .map(|(k, v)| format!("{k}={v}"))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            })
             .collect();
         out.push(format!(
             "call site `{scope}`: {} alternative(s) through its skill selectors: {}",
@@ -431,7 +467,12 @@ fn replay(
                     let outputs = task
                         .skills
                         .get(&a.skill)
-                        .map(|s| s.outputs.iter().map(|(k, o)| (k.clone(), o.simulated.clone())).collect())
+                        .map(|s| {
+                            s.outputs
+                                .iter()
+                                .map(|(k, o)| (k.clone(), o.simulated.clone()))
+                                .collect()
+                        })
                         .unwrap_or_default();
                     let c = Completion {
                         outcome: "success".into(),
@@ -461,7 +502,10 @@ fn named(text: &str) -> Vec<String> {
         let after = &rest[open + 1..];
         let Some(close) = after.find('}') else { break };
         let name = after[..close].trim();
-        if !name.is_empty() && name.chars().all(|c| c.is_alphanumeric() || c == '_') && !out.iter().any(|n| n == name) {
+        if !name.is_empty()
+            && name.chars().all(|c| c.is_alphanumeric() || c == '_')
+            && !out.iter().any(|n| n == name)
+        {
             out.push(name.to_string());
         }
         rest = &after[close + 1..];
@@ -484,7 +528,9 @@ fn parameter_of(task: &TaskGraph, scoped: &str) -> Option<String> {
                         }
                     }
                 }
-                Kind::Enter { callee_scope, args, .. } => {
+                Kind::Enter {
+                    callee_scope, args, ..
+                } => {
                     for (k, v) in args {
                         if aliases.contains(&format!("{}{}", n.scope, v.trim())) {
                             aliases.insert(format!("{callee_scope}{k}"));
@@ -543,8 +589,14 @@ fn simulation_refusal(
     };
     let en = replay(task, args, binding, &trace.choices, options("en"), kb);
     let de = replay(task, args, binding, &trace.choices, options("de"), kb);
-    let en_text = en.as_ref().map(|(c, _)| c.message.clone()).unwrap_or_else(|| message.clone());
-    let de_text = de.as_ref().map(|(c, _)| c.message.clone()).unwrap_or_else(|| message.clone());
+    let en_text = en
+        .as_ref()
+        .map(|(c, _)| c.message.clone())
+        .unwrap_or_else(|| message.clone());
+    let de_text = de
+        .as_ref()
+        .map(|(c, _)| c.message.clone())
+        .unwrap_or_else(|| message.clone());
     let mut r = refusal(Stage::Simulate, &cause, en_text, de_text)
         .with_data("node", node.clone())
         .with_data("path", label.clone());
@@ -566,7 +618,9 @@ fn simulation_refusal(
             let fault = if names.iter().any(|n| n == "expected") {
                 parameter_of(task, &format!("{}expected", n.scope))
             } else {
-                names.iter().find_map(|name| parameter_of(task, &format!("{}{name}", n.scope)))
+                names
+                    .iter()
+                    .find_map(|name| parameter_of(task, &format!("{}{name}", n.scope)))
             };
             r.parameter = fault;
         }

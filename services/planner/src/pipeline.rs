@@ -14,6 +14,7 @@ use skillmesh_proto::TaskCall;
 use skillmesh_skills::Robot;
 use skillmesh_taskmodel::{TaskGraph, TaskLibrary};
 use std::collections::{BTreeMap, HashMap};
+use std::sync::Arc;
 
 /// The robots as the matcher sees them, and why some cannot be planned.
 #[derive(Clone, Debug, Default)]
@@ -58,16 +59,13 @@ pub fn fleet_from_kb(
     out
 }
 
-/// Everything known before asking the robots.
-pub struct Prepared {
-    pub call: TaskCall,
-    pub args: BTreeMap<String, Value>,
+/// What the simulation made of a call (stages 2–4): the same for equal inputs, so it is
+/// shared ([`PathCache`]) between plans of one call on one KB state.
+pub struct Simulated {
     pub task: TaskGraph,
+    /// The unfolded graph as JSON, for the plan.
+    pub graph: Value,
     pub itax: String,
-    pub kb_revision: u64,
-    pub robots: Vec<Robot>,
-    pub robot_ix: HashMap<String, usize>,
-    pub unavailable: BTreeMap<String, String>,
     pub combinations: Vec<Combination>,
     /// Per combination, per trace, per robot requirement: the segment id in `table`.
     pub segments: Vec<Vec<Vec<u32>>>,
@@ -81,6 +79,38 @@ pub struct Prepared {
     /// Why there are as many combinations as there are.
     pub why: Vec<String>,
 }
+
+/// Everything known before asking the robots.
+pub struct Prepared {
+    pub call: TaskCall,
+    pub args: BTreeMap<String, Value>,
+    pub kb_revision: u64,
+    pub robots: Vec<Robot>,
+    pub robot_ix: HashMap<String, usize>,
+    pub unavailable: BTreeMap<String, String>,
+    pub sim: Arc<Simulated>,
+}
+
+impl std::ops::Deref for Prepared {
+    type Target = Simulated;
+    fn deref(&self) -> &Simulated {
+        &self.sim
+    }
+}
+
+/// Simulation results by everything they depend on: the task, the arguments, the call's
+/// context, the KB revision and where the free variables may point (which follows from the
+/// robots in service). Bounded: it forgets everything when full.
+#[derive(Default)]
+pub struct PathCache {
+    entries: HashMap<String, Arc<Simulated>>,
+    /// Unfolded tasks by id (the library does not change while the planner runs).
+    tasks: HashMap<String, Arc<TaskGraph>>,
+    pub hits: u64,
+    pub misses: u64,
+}
+
+const CACHE_ENTRIES: usize = 64;
 
 fn location_of(a: &skillmesh_taskmodel::RobotAction) -> String {
     match &a.location.value {
@@ -97,17 +127,96 @@ pub fn prepare(
     lib: &TaskLibrary,
     fleet: FleetState,
 ) -> Result<Prepared, Refusal> {
+    prepare_cached(call, kb, lib, fleet, None)
+}
+
+/// [`prepare`], reusing the simulation from `cache` when nothing it depends on changed.
+pub fn prepare_cached(
+    call: &TaskCall,
+    kb: &KnowledgeBase,
+    lib: &TaskLibrary,
+    fleet: FleetState,
+    cache: Option<&mut PathCache>,
+) -> Result<Prepared, Refusal> {
     let (def, args) = initialize(call, kb, lib)?;
-    let task = skillmesh_taskmodel::unfold(lib, &def.id).map_err(|p| {
+    let task = match cache.as_deref() {
+        Some(c) if c.tasks.contains_key(&def.id) => c.tasks[&def.id].clone(),
+        _ => Arc::new(unfolded(lib, &def.id)?),
+    };
+    let mut cache = cache;
+    if let Some(c) = cache.as_deref_mut() {
+        c.tasks
+            .entry(def.id.clone())
+            .or_insert_with(|| task.clone());
+    }
+    let domains = if task.free_variables.is_empty() {
+        vec![]
+    } else {
+        crate::paths::domains_of(&task, kb, &fleet.robots)?
+    };
+    let key = format!(
+        "{}|{}|{}|{}|{}",
+        def.id,
+        serde_json::to_string(&args).unwrap_or_default(),
+        serde_json::to_string(&skillmesh_kb_client::run_options(call)).unwrap_or_default(),
+        kb.revision(),
+        serde_json::to_string(&domains).unwrap_or_default()
+    );
+    let sim = match cache {
+        Some(cache) => match cache.entries.get(&key) {
+            Some(s) => {
+                cache.hits += 1;
+                s.clone()
+            }
+            None => {
+                cache.misses += 1;
+                let s = Arc::new(simulate_call(call, (*task).clone(), &args, kb, domains)?);
+                if cache.entries.len() >= CACHE_ENTRIES {
+                    cache.entries.clear();
+                }
+                cache.entries.insert(key, s.clone());
+                s
+            }
+        },
+        None => Arc::new(simulate_call(call, (*task).clone(), &args, kb, domains)?),
+    };
+    let robot_ix = fleet
+        .robots
+        .iter()
+        .enumerate()
+        .map(|(i, r)| (r.id.clone(), i))
+        .collect();
+    Ok(Prepared {
+        call: call.clone(),
+        args,
+        kb_revision: kb.revision(),
+        robots: fleet.robots,
+        robot_ix,
+        unavailable: fleet.unavailable,
+        sim,
+    })
+}
+
+fn unfolded(lib: &TaskLibrary, id: &str) -> Result<TaskGraph, Refusal> {
+    skillmesh_taskmodel::unfold(lib, id).map_err(|p| {
         refusal(
             Stage::Generate,
             "unfold",
-            format!("The task {} cannot be put together: {p}", def.id),
-            format!("Die Aufgabe {} lässt sich nicht zusammensetzen: {p}", def.id),
+            format!("The task {id} cannot be put together: {p}"),
+            format!("Die Aufgabe {id} lässt sich nicht zusammensetzen: {p}"),
         )
-    })?;
+    })
+}
+
+fn simulate_call(
+    call: &TaskCall,
+    task: TaskGraph,
+    args: &BTreeMap<String, Value>,
+    kb: &KnowledgeBase,
+    variables: Vec<(String, Vec<String>)>,
+) -> Result<Simulated, Refusal> {
     let itax = format!("{:?}", skillmesh_taskmodel::classify(&task));
-    let found = paths(call, &task, &args, kb, &fleet.robots)?;
+    let found = paths(call, &task, args, kb, variables)?;
     let mut table = ActionTable::default();
     let mut segments = Vec::with_capacity(found.combinations.len());
     for c in &found.combinations {
@@ -133,21 +242,10 @@ pub fn prepare(
             .collect();
         segments.push(per_trace);
     }
-    let robot_ix = fleet
-        .robots
-        .iter()
-        .enumerate()
-        .map(|(i, r)| (r.id.clone(), i))
-        .collect();
-    Ok(Prepared {
-        call: call.clone(),
-        args,
+    Ok(Simulated {
+        graph: serde_json::to_value(&task).unwrap_or(Value::Null),
         task,
         itax,
-        kb_revision: kb.revision(),
-        robots: fleet.robots,
-        robot_ix,
-        unavailable: fleet.unavailable,
         combinations: found.combinations,
         segments,
         table,

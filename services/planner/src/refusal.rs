@@ -62,7 +62,10 @@ mod tests {
         assert_eq!(r.messages["en"], r.message);
         assert_eq!(r.parameter.as_deref(), Some("object"));
         assert_eq!(r.data["object"], "x");
-        assert_eq!(join_words(&["a".into(), "b".into(), "c".into()], "and"), "a, b and c");
+        assert_eq!(
+            join_words(&["a".into(), "b".into(), "c".into()], "and"),
+            "a, b and c"
+        );
         assert_eq!(join_words(&["a".into()], "und"), "a");
     }
 }

@@ -8,7 +8,7 @@
 
 use crate::answers::Answers;
 use crate::decide::{decide, DecideOptions};
-use crate::pipeline::{fleet_from_kb, prepare, Prepared};
+use crate::pipeline::{fleet_from_kb, prepare_cached, PathCache, Prepared};
 use skillmesh_bus::{announce, Bus};
 use skillmesh_kb_client::KbMirror;
 use skillmesh_proto::executor::{JobEvent, JobEventKind, NodeState, QueueReply};
@@ -38,6 +38,8 @@ struct Planner {
     kb: KbMirror,
     lib: TaskLibrary,
     cost: Mutex<CostModel>,
+    /// Simulations by their inputs (a re-plan of the same call on the same KB reuses it).
+    paths: Mutex<PathCache>,
     cfg: PlannerConfig,
     plans: Mutex<u64>,
 }
@@ -151,7 +153,13 @@ impl Planner {
             }
         }
         let fleet = fleet_from_kb(&kb, &exclude, &queued);
-        let prepared = match prepare(&req.call, &kb, &self.lib, fleet) {
+        let prepared = match prepare_cached(
+            &req.call,
+            &kb,
+            &self.lib,
+            fleet,
+            Some(&mut self.paths.lock().unwrap_or_else(|e| e.into_inner())),
+        ) {
             Ok(p) => p,
             Err(refusal) => {
                 tracing::info!(task = %req.call.task, stage = ?refusal.stage, "refused: {}", refusal.message);
@@ -214,6 +222,7 @@ pub async fn run(
         kb,
         lib,
         cost: Mutex::new(cfg.cost.clone()),
+        paths: Mutex::new(PathCache::default()),
         cfg,
         plans: Mutex::new(0),
     });

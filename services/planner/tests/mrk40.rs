@@ -1,6 +1,8 @@
 //! The planner on the MRK4.0 scenario (kb/mrk40, tasks/mrk40) with in-process answers
 //! computed from the KB the way the simulated adapters compute them.
 
+#![allow(clippy::result_large_err)]
+
 use serde_json::Value;
 use skillmesh_ontology::KnowledgeBase;
 use skillmesh_planner::local::local_answers;
@@ -41,10 +43,23 @@ fn prepared(kb: &KnowledgeBase, lib: &TaskLibrary, text: &str) -> Result<Prepare
     prepare(&call(text), kb, lib, fleet)
 }
 
-fn plan_with(kb: &KnowledgeBase, lib: &TaskLibrary, text: &str, exhaustive: bool) -> Result<Plan, Refusal> {
+fn plan_with(
+    kb: &KnowledgeBase,
+    lib: &TaskLibrary,
+    text: &str,
+    exhaustive: bool,
+) -> Result<Plan, Refusal> {
     let p = prepared(kb, lib, text)?;
     let a = local_answers(&p, kb);
-    decide(&p, &a, &CostModel::default(), &DecideOptions { exhaustive, ..Default::default() })
+    decide(
+        &p,
+        &a,
+        &CostModel::default(),
+        &DecideOptions {
+            exhaustive,
+            ..Default::default()
+        },
+    )
 }
 
 fn ids(v: &[&str]) -> Vec<String> {
@@ -55,15 +70,31 @@ fn ids(v: &[&str]) -> Vec<String> {
 fn inspect_yields_move_variants_squared_combinations_with_location_b_symbolic() {
     let (kb, lib) = (kb(), lib());
     // The ways to move, from move_object on its own.
-    let mv = prepared(&kb, &lib, "move_object(object=edelgold_b_minus, destination=yumi_cell)").unwrap();
+    let mv = prepared(
+        &kb,
+        &lib,
+        "move_object(object=edelgold_b_minus, destination=yumi_cell)",
+    )
+    .unwrap();
     let ways = mv.combinations.len();
-    assert_eq!(ways, 5, "single robot, or cooperative × 2 loads × 2 unloads");
+    assert_eq!(
+        ways, 5,
+        "single robot, or cooperative × 2 loads × 2 unloads"
+    );
     let p = prepared(&kb, &lib, "inspect_object(object=edelgold_b_minus)").unwrap();
     assert_eq!(p.combinations.len(), ways * ways, "{:#?}", p.why);
-    assert_eq!(p.variables, vec![("location_B".to_string(), ids(&["kuka_cell", "yumi_cell"]))]);
+    assert_eq!(
+        p.variables,
+        vec![("location_B".to_string(), ids(&["kuka_cell", "yumi_cell"]))]
+    );
     assert_eq!(p.traces_total, ways * ways * 2);
     for c in &p.combinations {
-        assert_eq!(c.traces.len(), 2, "{} is one combination for both bindings", c.label);
+        assert_eq!(
+            c.traces.len(),
+            2,
+            "{} is one combination for both bindings",
+            c.label
+        );
         assert!(c.requirement.variables().contains("location_B"));
     }
     assert!(p.why.iter().any(|w| w.contains("5 × 5")), "{:#?}", p.why);
@@ -76,15 +107,27 @@ fn single_robot_legs_have_exactly_the_six_candidate_collections_and_the_drone_is
     let single = plan
         .requirements
         .iter()
-        .find(|r| r.choices.get("bring/how").map(String::as_str) == Some("single_robot")
-            && r.choices.get("back/how").map(String::as_str) == Some("single_robot"))
+        .find(|r| {
+            r.choices.get("bring/how").map(String::as_str) == Some("single_robot")
+                && r.choices.get("back/how").map(String::as_str) == Some("single_robot")
+        })
         .expect("the single-robot combination");
     assert_eq!(single.robot_requirements.len(), 3, "{single:?}");
-    assert!(single.robot_requirements[2].contains("$location_B"), "{single:?}");
+    assert!(
+        single.robot_requirements[2].contains("$location_B"),
+        "{single:?}"
+    );
     let id = single.label.split(' ').next().unwrap();
-    let cands = plan.candidates.iter().find(|c| c.combination == id).unwrap();
-    let got: BTreeSet<BTreeSet<String>> =
-        cands.collections.iter().map(|c| c.iter().cloned().collect()).collect();
+    let cands = plan
+        .candidates
+        .iter()
+        .find(|c| c.combination == id)
+        .unwrap();
+    let got: BTreeSet<BTreeSet<String>> = cands
+        .collections
+        .iter()
+        .map(|c| c.iter().cloned().collect())
+        .collect();
     let want: BTreeSet<BTreeSet<String>> = [
         vec!["mobipick_1", "yumi_1"],
         vec!["mobipick_1", "kuka_1"],
@@ -100,19 +143,36 @@ fn single_robot_legs_have_exactly_the_six_candidate_collections_and_the_drone_is
     let drone: Vec<_> = plan
         .rejected
         .iter()
-        .filter(|r| r.stage == Stage::Check && r.combination.split(' ').any(|id| single.label.starts_with(&format!("{id} "))))
+        .filter(|r| {
+            r.stage == Stage::Check
+                && r.combination
+                    .split(' ')
+                    .any(|id| single.label.starts_with(&format!("{id} ")))
+        })
         .collect();
-    assert_eq!(drone.len(), 4, "every collection with the drone: {drone:#?}");
+    assert_eq!(
+        drone.len(),
+        4,
+        "every collection with the drone: {drone:#?}"
+    );
     for r in &drone {
         assert!(r.candidate.contains(&"mavic_1".to_string()));
-        assert!(r.reason.contains("mavic_1") && r.reason.contains("weighs"), "{}", r.reason);
+        assert!(
+            r.reason.contains("mavic_1") && r.reason.contains("weighs"),
+            "{}",
+            r.reason
+        );
     }
     assert!(!plan.chosen.robots.contains(&"mavic_1".to_string()));
     assert!(plan.chosen.cost.total > 0.0);
     let inspector = &plan.chosen.assignment["inspect"];
     assert_eq!(
         plan.chosen.bindings["location_B"],
-        if inspector == "yumi_1" { "yumi_cell" } else { "kuka_cell" }
+        if inspector == "yumi_1" {
+            "yumi_cell"
+        } else {
+            "kuka_cell"
+        }
     );
 }
 
@@ -132,9 +192,17 @@ fn default_search_and_exhaustive_agree_on_the_mrk40_calls() {
     ] {
         let fast = plan_with(&kb, &lib, text, false).unwrap_or_else(|r| panic!("{text}: {r:?}"));
         let slow = plan_with(&kb, &lib, text, true).unwrap();
-        let close = (fast.chosen.cost.total - slow.chosen.cost.total).abs() <= 1e-9 * slow.chosen.cost.total.max(1.0);
-        assert!(close, "{text}: default {} vs exhaustive {}", fast.chosen.cost.total, slow.chosen.cost.total);
-        assert!(fast.combinations_considered <= slow.combinations_considered, "{text}");
+        let close = (fast.chosen.cost.total - slow.chosen.cost.total).abs()
+            <= 1e-9 * slow.chosen.cost.total.max(1.0);
+        assert!(
+            close,
+            "{text}: default {} vs exhaustive {}",
+            fast.chosen.cost.total, slow.chosen.cost.total
+        );
+        assert!(
+            fast.combinations_considered <= slow.combinations_considered,
+            "{text}"
+        );
     }
 }
 
@@ -145,21 +213,41 @@ fn without_mobipick_the_housing_is_moved_cooperatively_and_never_cheaper() {
     set(&mut kb, "mobipick_1", "in_service", Value::Bool(false));
     let without = plan_with(&kb, &lib, "inspect_object(object=edelgold_b_minus)", false).unwrap();
     assert!(!without.chosen.robots.contains(&"mobipick_1".to_string()));
-    assert!(!without.chosen.assignment.values().any(|r| r == "mobipick_1"));
-    assert!(without.selector_choices.values().any(|v| v == "cooperative"), "{:?}", without.selector_choices);
+    assert!(!without
+        .chosen
+        .assignment
+        .values()
+        .any(|r| r == "mobipick_1"));
+    assert!(
+        without
+            .selector_choices
+            .values()
+            .any(|v| v == "cooperative"),
+        "{:?}",
+        without.selector_choices
+    );
     // The robot that grabs at the storage is not the one that stores (transports) it.
     let by_node = |suffix: &str| {
-        without.actions.iter().find(|a| a.node_id.starts_with("bring/") && a.skill == suffix).map(|a| a.robot.clone())
+        without
+            .actions
+            .iter()
+            .find(|a| a.node_id.starts_with("bring/") && a.skill == suffix)
+            .map(|a| a.robot.clone())
     };
     assert_ne!(by_node("grab"), by_node("store"), "{:#?}", without.actions);
     assert!(without.chosen.cost.total + 1e-9 >= with.chosen.cost.total);
-    assert!(without.rejected.iter().any(|r| r.candidate == ["mobipick_1"] && r.reason.contains("out of service")));
+    assert!(without
+        .rejected
+        .iter()
+        .any(|r| r.candidate == ["mobipick_1"] && r.reason.contains("out of service")));
 }
 
 #[test]
 fn a_wrong_parameter_type_is_refused_with_the_parameter_in_both_languages() {
     let (kb, lib) = (kb(), lib());
-    let r = prepared(&kb, &lib, "bring_object(object=storage)").err().expect("refused");
+    let r = prepared(&kb, &lib, "bring_object(object=storage)")
+        .err()
+        .expect("refused");
     assert_eq!(r.stage, Stage::Initialize);
     assert_eq!(r.cause, "wrong_type");
     assert_eq!(r.parameter.as_deref(), Some("object"));
@@ -167,14 +255,35 @@ fn a_wrong_parameter_type_is_refused_with_the_parameter_in_both_languages() {
     assert_eq!(r.data["expected"], "GraspableEntity");
     assert!(r.message.contains("storage"), "{}", r.message);
     assert!(r.messages["de"].contains("Lager"), "{:?}", r.messages);
-    let r = prepared(&kb, &lib, "bring_object(object=no_such_thing)").err().unwrap();
-    assert_eq!((r.cause.as_str(), r.parameter.as_deref()), ("not_found", Some("object")));
-    let r = prepared(&kb, &lib, "bring_object(thing=edelgold_b_minus)").err().unwrap();
+    let r = prepared(&kb, &lib, "bring_object(object=no_such_thing)")
+        .err()
+        .unwrap();
+    assert_eq!(
+        (r.cause.as_str(), r.parameter.as_deref()),
+        ("not_found", Some("object"))
+    );
+    let r = prepared(&kb, &lib, "bring_object(thing=edelgold_b_minus)")
+        .err()
+        .unwrap();
     assert_eq!(r.cause, "unknown_parameter");
-    let r = prepared(&kb, &lib, "inspect_object(object=edelgold_b_minus, aspect=colour)").err().unwrap();
-    assert_eq!((r.cause.as_str(), r.parameter.as_deref()), ("wrong_type", Some("aspect")));
-    let r = prepared(&kb, &lib, "move_object(object=edelgold_b_minus)").err().unwrap();
-    assert_eq!((r.cause.as_str(), r.parameter.as_deref()), ("missing_parameter", Some("destination")));
+    let r = prepared(
+        &kb,
+        &lib,
+        "inspect_object(object=edelgold_b_minus, aspect=colour)",
+    )
+    .err()
+    .unwrap();
+    assert_eq!(
+        (r.cause.as_str(), r.parameter.as_deref()),
+        ("wrong_type", Some("aspect"))
+    );
+    let r = prepared(&kb, &lib, "move_object(object=edelgold_b_minus)")
+        .err()
+        .unwrap();
+    assert_eq!(
+        (r.cause.as_str(), r.parameter.as_deref()),
+        ("missing_parameter", Some("destination"))
+    );
     assert_eq!(r.messages["de"], "Wohin soll es gebracht werden?");
     let r = prepared(&kb, &lib, "no_such_task()").err().unwrap();
     assert_eq!(r.cause, "unknown_task");
@@ -183,21 +292,62 @@ fn a_wrong_parameter_type_is_refused_with_the_parameter_in_both_languages() {
 #[test]
 fn an_object_that_is_not_where_the_worker_says_is_refused_with_where_it_is() {
     let (mut kb, lib) = (kb(), lib());
-    set(&mut kb, "edelgold_b_minus", "location", Value::from("workbench"));
-    let r = prepared(&kb, &lib, "bring_from(object=edelgold_b_minus, from=storage)").err().expect("refused");
+    set(
+        &mut kb,
+        "edelgold_b_minus",
+        "location",
+        Value::from("workbench"),
+    );
+    let r = prepared(
+        &kb,
+        &lib,
+        "bring_from(object=edelgold_b_minus, from=storage)",
+    )
+    .err()
+    .expect("refused");
     assert_eq!(r.stage, Stage::Simulate);
     assert_eq!(r.cause, "not_at_location");
-    assert_eq!(r.message, "The EdelGold B- is not in the storage, it is at the workbench.");
-    assert!(r.messages["de"].contains("Lager") && r.messages["de"].contains("Werkbank"), "{:?}", r.messages);
+    assert_eq!(
+        r.message,
+        "The EdelGold B- is not in the storage, it is at the workbench."
+    );
+    assert!(
+        r.messages["de"].contains("Lager") && r.messages["de"].contains("Werkbank"),
+        "{:?}",
+        r.messages
+    );
     assert_eq!(r.parameter.as_deref(), Some("from"));
     assert_eq!(r.data["object"], "edelgold_b_minus");
     assert_eq!(r.data["expected"], "storage");
     assert_eq!(r.data["actual"], "workbench");
     // Where it really is, the same call plans.
-    let plan = plan_with(&kb, &lib, "bring_from(object=edelgold_b_minus, from=workbench)", false);
-    assert!(plan.is_ok() || plan.as_ref().err().is_some_and(|r| r.stage != Stage::Simulate), "{plan:?}");
-    set(&mut kb, "edelgold_b_minus", "location", Value::from("storage"));
-    assert!(plan_with(&kb, &lib, "bring_from(object=edelgold_b_minus, from=storage)", false).is_ok());
+    let plan = plan_with(
+        &kb,
+        &lib,
+        "bring_from(object=edelgold_b_minus, from=workbench)",
+        false,
+    );
+    assert!(
+        plan.is_ok()
+            || plan
+                .as_ref()
+                .err()
+                .is_some_and(|r| r.stage != Stage::Simulate),
+        "{plan:?}"
+    );
+    set(
+        &mut kb,
+        "edelgold_b_minus",
+        "location",
+        Value::from("storage"),
+    );
+    assert!(plan_with(
+        &kb,
+        &lib,
+        "bring_from(object=edelgold_b_minus, from=storage)",
+        false
+    )
+    .is_ok());
 }
 
 #[test]
@@ -205,12 +355,25 @@ fn a_task_no_robot_collection_can_do_is_refused_naming_the_skill_and_the_robots(
     let (mut kb, lib) = (kb(), lib());
     set(&mut kb, "yumi_1", "in_service", Value::Bool(false));
     set(&mut kb, "kuka_1", "in_service", Value::Bool(false));
-    let r = prepared(&kb, &lib, "inspect_object(object=edelgold_b_minus)").err().expect("refused");
+    let r = prepared(&kb, &lib, "inspect_object(object=edelgold_b_minus)")
+        .err()
+        .expect("refused");
     assert_eq!(r.cause, "no_robot");
     assert!(r.message.contains("inspect"), "{}", r.message);
-    assert!(r.message.contains("kuka_1") && r.message.contains("yumi_1"), "{}", r.message);
-    assert!(r.messages["de"].contains("Kein Roboter"), "{:?}", r.messages);
-    assert_eq!(r.data["unavailable"], serde_json::json!(["kuka_1", "yumi_1"]));
+    assert!(
+        r.message.contains("kuka_1") && r.message.contains("yumi_1"),
+        "{}",
+        r.message
+    );
+    assert!(
+        r.messages["de"].contains("Kein Roboter"),
+        "{:?}",
+        r.messages
+    );
+    assert_eq!(
+        r.data["unavailable"],
+        serde_json::json!(["kuka_1", "yumi_1"])
+    );
     // Every robot that could carry declines: refused at the check stage.
     let (kb, lib) = (self::kb(), self::lib());
     let p = prepared(&kb, &lib, "inspect_object(object=edelgold_b_minus)").unwrap();
@@ -218,7 +381,9 @@ fn a_task_no_robot_collection_can_do_is_refused_naming_the_skill_and_the_robots(
     for v in a.checks.values_mut() {
         *v = Err("too busy".into());
     }
-    let r = decide(&p, &a, &CostModel::default(), &DecideOptions::default()).err().unwrap();
+    let r = decide(&p, &a, &CostModel::default(), &DecideOptions::default())
+        .err()
+        .unwrap();
     assert_eq!((r.stage, r.cause.as_str()), (Stage::Check, "rejected"));
     assert!(r.message.contains("too busy"));
 }
@@ -235,12 +400,22 @@ fn a_robot_whose_adapter_does_not_answer_is_unavailable_and_nothing_crashes() {
         a.checks.retain(|k, _| k.0 != r);
         a.estimates.retain(|k, _| k.0 != r);
         match decide(&p, &a, &CostModel::default(), &DecideOptions::default()) {
-            Ok(plan) => assert!(!plan.chosen.robots.contains(silent), "{silent} did not answer"),
+            Ok(plan) => assert!(
+                !plan.chosen.robots.contains(silent),
+                "{silent} did not answer"
+            ),
             Err(refusal) => assert!(refusal.stage == Stage::Check || refusal.stage == Stage::Match),
         }
     }
     // Nobody answers: a refusal, not a panic.
-    let r = decide(&p, &Default::default(), &CostModel::default(), &DecideOptions::default()).err().unwrap();
+    let r = decide(
+        &p,
+        &Default::default(),
+        &CostModel::default(),
+        &DecideOptions::default(),
+    )
+    .err()
+    .unwrap();
     assert!(r.message.contains("did not answer"), "{}", r.message);
 }
 
@@ -257,9 +432,45 @@ fn queued_work_enters_the_cost() {
     let fleet = fleet_from_kb(&kb, &BTreeMap::new(), &queued);
     let p = prepare(&call(text), &kb, &lib, fleet).unwrap();
     let busy = decide(&p, &a, &CostModel::default(), &DecideOptions::default()).unwrap();
-    match busy.chosen.cost.robots.iter().find(|r| r.robot == busy_robot) {
+    match busy
+        .chosen
+        .cost
+        .robots
+        .iter()
+        .find(|r| r.robot == busy_robot)
+    {
         Some(r) => assert_eq!(r.queued_s, 3600.0),
         None => assert!(busy.chosen.cost.total >= idle.chosen.cost.total),
     }
     assert!(busy.chosen.cost.total > idle.chosen.cost.total);
+}
+
+#[test]
+fn the_simulation_is_reused_only_while_its_inputs_are_unchanged() {
+    use skillmesh_planner::{prepare_cached, PathCache};
+    let (mut kb, lib) = (kb(), lib());
+    let mut cache = PathCache::default();
+    let fleet = |kb: &KnowledgeBase| fleet_from_kb(kb, &BTreeMap::new(), &BTreeMap::new());
+    let c = call("inspect_object(object=edelgold_b_minus)");
+    let a = prepare_cached(&c, &kb, &lib, fleet(&kb), Some(&mut cache)).unwrap();
+    let b = prepare_cached(&c, &kb, &lib, fleet(&kb), Some(&mut cache)).unwrap();
+    assert!(std::sync::Arc::ptr_eq(&a.sim, &b.sim));
+    assert_eq!((cache.hits, cache.misses), (1, 1));
+    // Other arguments, another KB revision, fewer places to inspect: simulated again.
+    prepare_cached(
+        &call("inspect_object(object=edelgold_b_minus, aspect=dents)"),
+        &kb,
+        &lib,
+        fleet(&kb),
+        Some(&mut cache),
+    )
+    .unwrap();
+    set(&mut kb, "kuka_1", "in_service", Value::Bool(false));
+    let d = prepare_cached(&c, &kb, &lib, fleet(&kb), Some(&mut cache)).unwrap();
+    assert_eq!(cache.misses, 3);
+    assert_eq!(
+        d.variables,
+        vec![("location_B".to_string(), ids(&["yumi_cell"]))]
+    );
+    assert!(!std::sync::Arc::ptr_eq(&a.sim, &d.sim));
 }

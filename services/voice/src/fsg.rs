@@ -229,6 +229,9 @@ impl Network {
         for (a, b, w) in &self.arcs {
             from.entry(*a).or_default().push((*b, w.as_deref()));
         }
+        for (a, b, w, _) in &self.weighted {
+            from.entry(*a).or_default().push((*b, Some(w.as_str())));
+        }
         let closure = |set: Vec<usize>| {
             let mut seen: Vec<usize> = set.clone();
             let mut todo = set;

@@ -151,6 +151,16 @@ impl Jsgf {
         Some(self.with_public("answer", &alts.join(" | ")))
     }
 
+    /// The grammar of a yes/no question: only `yes`, `no`, `cancel` and their variants.
+    pub fn answers(&self) -> Option<String> {
+        let alts: Vec<String> = ANSWER_RULES
+            .iter()
+            .filter(|a| self.rule(a).is_some())
+            .map(|a| format!("<{a}>"))
+            .collect();
+        (!alts.is_empty()).then(|| self.with_public("answer", &alts.join(" | ")))
+    }
+
     /// JSGF text with a new public rule `<top>` and every old rule kept, made private.
     pub fn with_public(&self, top: &str, body: &str) -> String {
         let mut s = format!("#JSGF V1.0;\n\ngrammar {};\n\npublic <{top}> = {body};\n\n", self.name);
@@ -207,6 +217,15 @@ mod tests {
         assert_eq!(back.rules.iter().filter(|r| r.public).count(), 1);
         assert!(back.rule("bring_object__object").is_some());
         assert_eq!(g.narrowed("colour"), None);
+    }
+
+    #[test]
+    fn answers_keep_only_yes_no_cancel() {
+        let g = Jsgf::parse(G).unwrap();
+        let a = g.answers().unwrap();
+        assert!(a.contains("public <answer> = <affirm> | <cancel>;"), "{a}");
+        let none = Jsgf::parse("grammar x;\npublic <a> = b;").unwrap();
+        assert_eq!(none.answers(), None);
     }
 
     #[test]

@@ -87,7 +87,7 @@ pub fn number_words(n: u32) -> Vec<&'static str> {
     if n >= 1000 {
         out.extend(number_words(n / 1000));
         out.push("thousand");
-        if n % 1000 == 0 {
+        if n.is_multiple_of(1000) {
             return out;
         }
     }
@@ -95,7 +95,7 @@ pub fn number_words(n: u32) -> Vec<&'static str> {
     if r >= 100 {
         out.push(ONES[(r / 100) as usize]);
         out.push("hundred");
-        if r % 100 == 0 {
+        if r.is_multiple_of(100) {
             return out;
         }
     }
@@ -106,7 +106,7 @@ pub fn number_words(n: u32) -> Vec<&'static str> {
         }
     } else {
         out.push(TENS[(r / 10) as usize]);
-        if r % 10 > 0 {
+        if !r.is_multiple_of(10) {
             out.push(ONES[(r % 10) as usize]);
         }
     }

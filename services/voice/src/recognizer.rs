@@ -7,8 +7,8 @@
 //! off-command speech ("what time is it") is explained better by the phone loop, and is
 //! rejected. The penalty is the calibrated knob ([`Calibration`]); `skillmesh bench voice`
 //! measures acceptance of commands and rejection of off-command clips for it. The confidence
-//! is the posterior of the winning grammar sentence in the decoder's word lattice (where the
-//! garbage branch competes), so near-misses get low values.
+//! of an accepted sentence is a rough acoustic fit: its path score per 10 ms frame (relative to
+//! the best-scoring state of each frame) through a logistic curve; a garbage win gives 0.
 
 use std::collections::{BTreeMap, HashMap};
 use std::path::PathBuf;
@@ -20,6 +20,9 @@ use crate::pron::{self, Entry, Lexicon};
 use crate::sphinx::{Decoder, ModelPaths};
 use crate::wav::Audio;
 use crate::VoiceError;
+
+/// Search name (and cache key) of the yes/no grammar.
+const ANSWER_KEY: &str = "answer";
 
 /// Search name of the whole command grammar.
 pub const COMMAND_SEARCH: &str = "command";
@@ -61,8 +64,18 @@ pub fn is_garbage(word: &str) -> bool {
 pub struct Calibration {
     /// Natural-log penalty per phone of the garbage loop (more negative: fewer rejections).
     pub garbage_phone_log_penalty: f64,
-    /// Least posterior of an accepted grammar sentence.
+    /// Least confidence of an accepted grammar sentence.
     pub min_confidence: f64,
+    /// Path score per frame (pocketsphinx units) at which the fit is 0.5, and the curve width.
+    pub fit_midpoint: f64,
+    pub fit_width: f64,
+}
+
+impl Calibration {
+    /// Acoustic fit 0..1 of a path score per frame.
+    pub fn fit(&self, per_frame: f64) -> f64 {
+        1.0 / (1.0 + (-(per_frame - self.fit_midpoint) / self.fit_width).exp())
+    }
 }
 
 impl Default for Calibration {
@@ -70,8 +83,12 @@ impl Default for Calibration {
     /// against off-command sentences (the README has the figures).
     fn default() -> Self {
         Calibration {
-            garbage_phone_log_penalty: -8.0,
+            garbage_phone_log_penalty: -2.0,
             min_confidence: 0.5,
+            // Clean synthetic commands score -30..-61 per frame: fit 0.99 and more, so the
+            // NLU confidence (multiplied by this one in the dialogue) keeps its band.
+            fit_midpoint: -100.0,
+            fit_width: 8.0,
         }
     }
 }
@@ -83,6 +100,8 @@ pub enum Listen {
     Command,
     /// Only the values of one awaited parameter (plus yes/no/cancel).
     Parameter(String),
+    /// Only yes/no/cancel (the dialogue asked "Did you mean ...?").
+    Answer,
 }
 
 /// One recognized utterance.
@@ -90,7 +109,7 @@ pub enum Listen {
 pub struct Recognition {
     /// Best grammar sentence (empty when nothing was found).
     pub text: String,
-    /// Posterior of `text` in the lattice, 0..1 (0 when rejected).
+    /// Acoustic fit of `text`, 0..1 (0 when rejected).
     pub confidence: f64,
     /// A grammar sentence won against the garbage loop with enough confidence.
     pub accepted: bool,
@@ -153,7 +172,11 @@ impl Recognizer {
     /// compiles the command search. Narrowed searches are compiled on first use.
     pub fn set_grammar(&mut self, jsgf: &str) -> Result<(), VoiceError> {
         let g = Jsgf::parse(jsgf)?;
-        let entries = pron::dictionary(&g.vocabulary(), &self.lexicon)?;
+        let fresh = pron::dictionary(&g.vocabulary(), &self.lexicon)?;
+        // The dictionary only grows: pocketsphinx re-initialises every existing search on a
+        // dictionary change and crashes on a search whose words vanished.
+        let mut entries = std::mem::take(&mut self.entries);
+        entries.extend(fresh);
         let mut dict = pron::dictionary_text(&entries);
         for p in PHONES {
             dict.push_str(&format!("{} {p}\n", phone_word(p)));
@@ -172,7 +195,8 @@ impl Recognizer {
         self.dict_path.with_extension("fsg")
     }
 
-    /// The generated pronunciations of the current grammar (for `--explain` and tests).
+    /// The pronunciations of the current grammar's words, and of earlier grammars' words (the
+    /// dictionary only grows).
     pub fn entries(&self) -> &BTreeMap<String, Entry> {
         &self.entries
     }
@@ -196,6 +220,23 @@ impl Recognizer {
         };
         match listen {
             Listen::Command => Ok(COMMAND_SEARCH.to_string()),
+            Listen::Answer => {
+                if let Some(done) = self.narrowed.get(ANSWER_KEY) {
+                    return Ok(if *done { ANSWER_KEY.to_string() } else { COMMAND_SEARCH.to_string() });
+                }
+                let Some(text) = g.answers() else {
+                    self.narrowed.insert(ANSWER_KEY.to_string(), false);
+                    return Ok(COMMAND_SEARCH.to_string());
+                };
+                let net = with_garbage(
+                    crate::fsg::compile(&Jsgf::parse(&text)?)?,
+                    self.calibration.garbage_phone_log_penalty,
+                );
+                let scratch = self.fsg_path();
+                self.decoder.set_fsg(ANSWER_KEY, &net.to_fsg("answer"), &scratch)?;
+                self.narrowed.insert(ANSWER_KEY.to_string(), true);
+                Ok(ANSWER_KEY.to_string())
+            }
             Listen::Parameter(p) => {
                 let name = format!("parameter:{p}");
                 match self.narrowed.get(p) {
@@ -234,16 +275,21 @@ impl Recognizer {
         }
         let search = self.search_for(listen)?;
         let t0 = Instant::now();
-        let h = self.decoder.decode(&search, &audio.samples)?;
-        let decode_ms = t0.elapsed().as_secs_f64() * 1000.0;
-        if std::env::var_os("SKILLMESH_VOICE_DEBUG").is_some() {
-            eprintln!("{h:?}");
+        // Whole-utterance first: its cepstral mean depends on this utterance only, so a short
+        // "yes" after a long command is heard the same as on its own. When that search ends
+        // outside the network (it happens on long utterances), decode again block-wise.
+        let mut h = self.decoder.decode(&search, &audio.samples, true)?;
+        if h.text.trim().is_empty() {
+            h = self.decoder.decode(&search, &audio.samples, false)?;
         }
+        let decode_ms = t0.elapsed().as_secs_f64() * 1000.0;
+        tracing::debug!(search = %search, hyp = %h.text, score = h.score, frames = h.frames, "decoded");
         let words: Vec<&str> = h.text.split_whitespace().collect();
         let garbage = words.iter().filter(|w| is_garbage(w)).count();
         let text = if garbage > 0 { String::new() } else { words.join(" ") };
-        let confidence = if text.is_empty() { 0.0 } else { h.log_posterior.exp() };
-        let frames = h.frames;
+        let frames = h.frames.max(1);
+        let per_frame = h.score as f64 / frames as f64;
+        let confidence = if text.is_empty() { 0.0 } else { self.calibration.fit(per_frame) };
         let accepted = !text.is_empty() && confidence >= self.calibration.min_confidence;
         Ok(Recognition {
             text,
@@ -261,5 +307,44 @@ impl Drop for Recognizer {
     fn drop(&mut self) {
         let _ = std::fs::remove_file(&self.dict_path);
         let _ = std::fs::remove_file(self.fsg_path());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fsg;
+
+    fn net() -> Network {
+        let g = Jsgf::parse("grammar g;\npublic <a> = bring me <a__object>;\n<a__object> = gold | silver;\n").unwrap();
+        fsg::compile(&g).unwrap()
+    }
+
+    #[test]
+    fn the_garbage_branch_rivals_the_grammar_from_start_to_end() {
+        let n = with_garbage(net(), -2.0);
+        assert!(n.accepts("bring me gold"), "the grammar stays");
+        assert!(n.accepts("ph_w ph_ah ph_t"), "any phone sequence is garbage");
+        assert!(!n.accepts("bring me ph_g"), "garbage does not mix into a sentence");
+        assert!(!n.accepts(""), "at least one phone");
+        assert_eq!(n.weighted.len(), PHONES.len());
+        let p = (-2.0f64).exp();
+        assert!(n.weighted.iter().all(|(_, _, w, q)| is_garbage(w) && (q - p).abs() < 1e-12));
+        let text = n.to_fsg("c");
+        assert!(text.contains(" ph_zh\n") && text.contains(&format!("{p:e}")), "{text}");
+    }
+
+    #[test]
+    fn fit_is_monotone_and_centred_on_its_midpoint() {
+        let c = Calibration::default();
+        assert!((c.fit(c.fit_midpoint) - 0.5).abs() < 1e-12);
+        assert!(c.fit(-40.0) > c.fit(-60.0) && c.fit(-60.0) > c.fit(-120.0));
+        assert!(c.fit(-61.0) > 0.99, "clean commands keep the NLU's band");
+    }
+
+    #[test]
+    fn garbage_words_are_recognized_by_name() {
+        assert!(is_garbage("ph_aa") && !is_garbage("phone") && !is_garbage("gold"));
+        assert_eq!(phone_word("ZH"), "ph_zh");
     }
 }

@@ -20,6 +20,7 @@ use crate::VoiceError;
 type CmdLnParseR =
     unsafe extern "C" fn(*mut c_void, *const c_void, i32, *const *const c_char, i32) -> *mut c_void;
 type PsArgs = unsafe extern "C" fn() -> *const c_void;
+type ErrSetLogfp = unsafe extern "C" fn(*mut c_void);
 type PsInit = unsafe extern "C" fn(*mut c_void) -> *mut c_void;
 type PsFree = unsafe extern "C" fn(*mut c_void) -> c_int;
 type CmdLnFreeR = unsafe extern "C" fn(*mut c_void) -> c_int;
@@ -34,7 +35,6 @@ type PsStartUtt = unsafe extern "C" fn(*mut c_void) -> c_int;
 type PsEndUtt = unsafe extern "C" fn(*mut c_void) -> c_int;
 type PsProcessRaw = unsafe extern "C" fn(*mut c_void, *const i16, usize, c_int, c_int) -> c_int;
 type PsGetHyp = unsafe extern "C" fn(*mut c_void, *mut i32) -> *const c_char;
-type PsGetProb = unsafe extern "C" fn(*mut c_void) -> i32;
 type PsGetNFrames = unsafe extern "C" fn(*mut c_void) -> c_int;
 type PsGetLogmath = unsafe extern "C" fn(*mut c_void) -> *mut c_void;
 
@@ -42,6 +42,7 @@ type PsGetLogmath = unsafe extern "C" fn(*mut c_void) -> *mut c_void;
 struct Api {
     cmd_ln_parse_r: CmdLnParseR,
     cmd_ln_free_r: CmdLnFreeR,
+    err_set_logfp: ErrSetLogfp,
     ps_args: PsArgs,
     ps_init: PsInit,
     ps_free: PsFree,
@@ -56,7 +57,6 @@ struct Api {
     ps_process_raw: PsProcessRaw,
     ps_get_hyp: PsGetHyp,
     ps_get_n_frames: PsGetNFrames,
-    ps_get_prob: PsGetProb,
     ps_get_logmath: PsGetLogmath,
     // Keep the libraries loaded for as long as the pointers above are used.
     _ps: Library,
@@ -102,6 +102,7 @@ impl Api {
         Ok(Api {
             cmd_ln_parse_r: sym!(sb, "cmd_ln_parse_r"),
             cmd_ln_free_r: sym!(sb, "cmd_ln_free_r"),
+            err_set_logfp: sym!(sb, "err_set_logfp"),
             ps_args: sym!(ps, "ps_args"),
             ps_init: sym!(ps, "ps_init"),
             ps_free: sym!(ps, "ps_free"),
@@ -116,7 +117,7 @@ impl Api {
             ps_process_raw: sym!(ps, "ps_process_raw"),
             ps_get_hyp: sym!(ps, "ps_get_hyp"),
             ps_get_n_frames: sym!(ps, "ps_get_n_frames"),
-            ps_get_prob: sym!(ps, "ps_get_prob"),
+
             ps_get_logmath: sym!(ps, "ps_get_logmath"),
             _ps: ps,
             _sb: sb,
@@ -166,10 +167,14 @@ pub struct RawHyp {
     pub text: String,
     /// Path score (log base 1.0001 as pocketsphinx keeps it; more negative is worse).
     pub score: i32,
-    /// Log posterior of the hypothesis in the search's lattice (natural log, ≤ 0).
-    pub log_posterior: f64,
     pub frames: i32,
 }
+
+static GLOBAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// Weight of the network's log probabilities against acoustic scores (the library's `-lw`
+/// default, which `pocketsphinx_continuous -fsg` applies too).
+pub const FSG_LANGUAGE_WEIGHT: f32 = 6.5;
 
 /// A live pocketsphinx decoder. Not thread-safe: use from one thread at a time.
 pub struct Decoder {
@@ -196,24 +201,27 @@ impl Decoder {
     pub fn new(model: &ModelPaths, dict: &Path) -> Result<Decoder, VoiceError> {
         model.check()?;
         let api = Api::load()?;
+        // The library's log and configuration are process-global: silence it once, and create
+        // and free decoders one at a time (several tests, or services, share the process).
+        let _guard = GLOBAL.lock().unwrap_or_else(|e| e.into_inner());
+        // SAFETY: a NULL stream turns the library's logging off.
+        unsafe { (api.err_set_logfp)(std::ptr::null_mut()) };
         let args: Vec<CString> = [
             "-hmm".to_string(),
             model.hmm.display().to_string(),
             "-dict".to_string(),
             dict.display().to_string(),
-            "-logfn".to_string(),
-            "/dev/null".to_string(),
-            // Beams: from the environment while calibrating, else the library defaults.
-            "-beam".to_string(),
-            std::env::var("SKILLMESH_VOICE_BEAM").unwrap_or_else(|_| "1e-48".into()),
-            "-pbeam".to_string(),
-            std::env::var("SKILLMESH_VOICE_BEAM").unwrap_or_else(|_| "1e-48".into()),
-            "-wbeam".to_string(),
-            std::env::var("SKILLMESH_VOICE_WBEAM").unwrap_or_else(|_| "7e-29".into()),
-
         ]
         .iter()
-        .map(|s| cstr(s, "a decoder argument"))
+        .cloned()
+        // Operators may tune the decoder (beams, -topn) without a rebuild.
+        .chain(
+            std::env::var("SKILLMESH_SPHINX_ARGS")
+                .unwrap_or_default()
+                .split_whitespace()
+                .map(str::to_string),
+        )
+        .map(|s| cstr(&s, "a decoder argument"))
         .collect::<Result<_, _>>()?;
         let argv: Vec<*const c_char> = args.iter().map(|a| a.as_ptr()).collect();
         // SAFETY: argv holds argc valid C strings that outlive the call; defn comes from ps_args.
@@ -296,7 +304,7 @@ impl Decoder {
         // SAFETY: ps valid; the fsg model is retained by the search and our reference freed.
         unsafe {
             let lm = (self.api.ps_get_logmath)(self.ps);
-            let model = (self.api.fsg_model_readfile)(p.as_ptr(), lm, 1.0);
+            let model = (self.api.fsg_model_readfile)(p.as_ptr(), lm, FSG_LANGUAGE_WEIGHT);
             if model.is_null() {
                 return Err(VoiceError::Grammar(format!(
                     "pocketsphinx could not read the word network for `{name}`"
@@ -313,8 +321,10 @@ impl Decoder {
         Ok(())
     }
 
-    /// Decodes one whole utterance (16 kHz mono samples) with the named search.
-    pub fn decode(&mut self, search: &str, samples: &[i16]) -> Result<RawHyp, VoiceError> {
+    /// Decodes one whole utterance (16 kHz mono samples) with the named search: `whole` hands
+    /// it over in one call (cepstral mean from this utterance alone), else in 2048-sample
+    /// blocks as a live microphone would (the mean carried over from earlier utterances).
+    pub fn decode(&mut self, search: &str, samples: &[i16], whole: bool) -> Result<RawHyp, VoiceError> {
         let n = cstr(search, "search name")?;
         // SAFETY: all calls get the valid decoder and buffers that outlive them.
         unsafe {
@@ -324,7 +334,14 @@ impl Decoder {
             if (self.api.ps_start_utt)(self.ps) < 0 {
                 return Err(VoiceError::Engine("could not start an utterance".into()));
             }
-            let rc = (self.api.ps_process_raw)(self.ps, samples.as_ptr(), samples.len(), 0, 1);
+            let mut rc = 0;
+            let size = if whole { samples.len().max(1) } else { 2048 };
+            for block in samples.chunks(size) {
+                rc = (self.api.ps_process_raw)(self.ps, block.as_ptr(), block.len(), 0, c_int::from(whole));
+                if rc < 0 {
+                    break;
+                }
+            }
             let end = (self.api.ps_end_utt)(self.ps);
             if rc < 0 || end < 0 {
                 return Err(VoiceError::Engine("decoding the audio failed".into()));
@@ -337,15 +354,9 @@ impl Decoder {
                 CStr::from_ptr(hyp).to_string_lossy().into_owned()
             };
             let frames = (self.api.ps_get_n_frames)(self.ps);
-            let log_posterior = if text.is_empty() {
-                f64::NEG_INFINITY
-            } else {
-                self.ln((self.api.ps_get_prob)(self.ps)).min(0.0)
-            };
             Ok(RawHyp {
                 text,
                 score,
-                log_posterior,
                 frames,
             })
         }
@@ -359,6 +370,7 @@ impl Decoder {
 
 impl Drop for Decoder {
     fn drop(&mut self) {
+        let _guard = GLOBAL.lock().unwrap_or_else(|e| e.into_inner());
         // SAFETY: both were created by us and are freed once.
         unsafe {
             if !self.ps.is_null() {

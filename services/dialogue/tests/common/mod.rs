@@ -277,6 +277,7 @@ pub fn entity(slot: Option<&str>, value: &str, text: &str) -> ParsedEntity {
         start: 0,
         end: text.len(),
         score: 1.0,
+        alternatives: vec![],
     }
 }
 
