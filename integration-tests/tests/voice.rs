@@ -75,13 +75,8 @@ async fn the_watch_session_runs_from_speech_clean_and_with_noise() {
     if !tools_present() {
         return;
     }
+    // `skillmesh up` starts the voice service itself where the recognizer is installed.
     let mesh = Mesh::start(BIN.as_ref(), "voice", "mrk40", 100.0);
-    let _voice = Proc::spawn(
-        BIN.as_ref(),
-        "voice",
-        &mesh.state_dir,
-        &["service", "voice", "--connect", &mesh.endpoint],
-    );
     let bus = mesh.bus().await;
     wait_service(&bus, "voice", Duration::from_secs(90)).await;
     let dir = scratch("voice-clips");
