@@ -42,7 +42,15 @@ struct Planner {
     paths: Mutex<PathCache>,
     cfg: PlannerConfig,
     plans: Mutex<u64>,
+    /// One plan at a time, so that each plan sees the work the previous one took on.
+    turn: tokio::sync::Mutex<()>,
+    /// Work promised by recent plans that the executor's queue may not show yet (the
+    /// dialogue submits right after planning): robot → seconds, with when it was planned.
+    promised: Mutex<Vec<(std::time::Instant, BTreeMap<String, f64>)>>,
 }
+
+/// How long a plan's work counts as promised before the executor's queue must show it.
+const PROMISE_TTL: Duration = Duration::from_secs(5);
 
 enum Reply {
     Check((usize, u32), Result<(), String>),
@@ -128,13 +136,23 @@ pub async fn ask_robots(bus: &Bus, p: &Prepared, deadline: Duration) -> Answers 
 
 impl Planner {
     async fn plan(&self, req: PlanRequest) -> PlanReply {
+        let _turn = self.turn.lock().await;
         let kb = self.kb.current();
-        let queued: BTreeMap<String, f64> = self
+        let mut queued: BTreeMap<String, f64> = self
             .bus
             .query::<_, QueueReply>(keys::EXECUTOR_QUEUE, &Empty {}, Duration::from_millis(300))
             .await
             .map(|q| q.queued_s)
             .unwrap_or_default();
+        {
+            let mut promised = self.promised.lock().unwrap_or_else(|e| e.into_inner());
+            promised.retain(|(at, _)| at.elapsed() < PROMISE_TTL);
+            for (_, work) in promised.iter() {
+                for (robot, secs) in work {
+                    *queued.entry(robot.clone()).or_default() += secs;
+                }
+            }
+        }
         let alive = self
             .bus
             .alive(keys::ROBOT_ALIVE_ANY, Duration::from_millis(500))
@@ -175,6 +193,14 @@ impl Planner {
         match decide(&prepared, &answers, &model, &opts) {
             Ok(plan) => {
                 *self.plans.lock().unwrap_or_else(|e| e.into_inner()) += 1;
+                let mut work: BTreeMap<String, f64> = BTreeMap::new();
+                for a in &plan.actions {
+                    *work.entry(a.robot.clone()).or_default() += a.estimate_s;
+                }
+                self.promised
+                    .lock()
+                    .unwrap_or_else(|e| e.into_inner())
+                    .push((std::time::Instant::now(), work));
                 tracing::info!(task = %req.call.task, robots = ?plan.chosen.robots, cost = plan.chosen.cost.total, ms = plan.planning_ms, "planned");
                 PlanReply::Planned {
                     plan: Box::new(plan),
@@ -225,6 +251,8 @@ pub async fn run(
         paths: Mutex::new(PathCache::default()),
         cfg,
         plans: Mutex::new(0),
+        turn: tokio::sync::Mutex::new(()),
+        promised: Mutex::new(Vec::new()),
     });
     let events = bus.subscribe::<JobEvent>(keys::EXECUTOR_EVENTS_ANY).await?;
     let p = planner.clone();
