@@ -223,7 +223,12 @@ impl Mesh {
 
     /// `skillmesh chat --json --session S` fed with `lines`; returns every JSON line it printed
     /// and whether it exited successfully.
-    pub fn chat(&self, session: &str, lang: Option<&str>, lines: &[&str]) -> (Vec<serde_json::Value>, bool) {
+    pub fn chat(
+        &self,
+        session: &str,
+        lang: Option<&str>,
+        lines: &[&str],
+    ) -> (Vec<serde_json::Value>, bool) {
         chat(&self.bin, &self.endpoint, session, lang, lines)
     }
 
@@ -251,9 +256,22 @@ impl Drop for Mesh {
 
 /// `skillmesh chat --json --session S --connect ENDPOINT` fed with `lines`; returns every
 /// JSON line it printed and whether it exited successfully.
-pub fn chat(bin: &Path, endpoint: &str, session: &str, lang: Option<&str>, lines: &[&str]) -> (Vec<serde_json::Value>, bool) {
+pub fn chat(
+    bin: &Path,
+    endpoint: &str,
+    session: &str,
+    lang: Option<&str>,
+    lines: &[&str],
+) -> (Vec<serde_json::Value>, bool) {
     use std::io::Write;
-    let mut args = vec!["chat", "--json", "--session", session, "--connect", endpoint];
+    let mut args = vec![
+        "chat",
+        "--json",
+        "--session",
+        session,
+        "--connect",
+        endpoint,
+    ];
     if let Some(l) = lang {
         args.extend(["--lang", l]);
     }
@@ -272,6 +290,34 @@ pub fn chat(bin: &Path, endpoint: &str, session: &str, lang: Option<&str>, lines
         }
     }
     let out = child.wait_with_output().unwrap();
-    let events = String::from_utf8_lossy(&out.stdout).lines().filter_map(|l| serde_json::from_str(l).ok()).collect();
+    let events = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| serde_json::from_str(l).ok())
+        .collect();
     (events, out.status.success())
+}
+
+/// A property's value in an `InstanceView` as `skillmesh kb show --json` prints it, by its
+/// plain name (`location`); `Null` when the instance has no such property.
+pub fn property(view: &serde_json::Value, name: &str) -> serde_json::Value {
+    view["properties"]
+        .as_array()
+        .and_then(|ps| ps.iter().find(|p| p["name"] == name))
+        .map(|p| p["value"].clone())
+        .unwrap_or(serde_json::Value::Null)
+}
+
+/// The `location` of an instance view, as text.
+pub fn location_of(view: &serde_json::Value) -> String {
+    property(view, "location")
+        .as_str()
+        .unwrap_or_default()
+        .to_string()
+}
+
+impl Mesh {
+    /// Where the KB says instance `id` is.
+    pub fn kb_location(&self, id: &str) -> String {
+        location_of(&self.cli_json(&["kb", "show", id, "--json"]))
+    }
 }

@@ -29,7 +29,10 @@ impl Shown {
         self.props.get(name).and_then(|v| v.as_i64())
     }
     fn is(&self, concept: &str) -> bool {
-        self.concepts.iter().chain(&self.ancestors).any(|c| c == concept)
+        self.concepts
+            .iter()
+            .chain(&self.ancestors)
+            .any(|c| c == concept)
     }
 }
 
@@ -43,7 +46,11 @@ fn show(mesh: &Mesh, id: &str) -> Shown {
         .collect();
     let list = |k: &str| -> Vec<String> {
         v[k].as_array()
-            .map(|a| a.iter().filter_map(|c| c.as_str().map(str::to_string)).collect())
+            .map(|a| {
+                a.iter()
+                    .filter_map(|c| c.as_str().map(str::to_string))
+                    .collect()
+            })
             .unwrap_or_default()
     };
     Shown {
@@ -54,7 +61,10 @@ fn show(mesh: &Mesh, id: &str) -> Shown {
 }
 
 fn location(mesh: &Mesh, id: &str) -> String {
-    show(mesh, id).str("location").unwrap_or_default().to_string()
+    show(mesh, id)
+        .str("location")
+        .unwrap_or_default()
+        .to_string()
 }
 
 fn system(events: &[Value]) -> Vec<&Value> {
@@ -64,7 +74,13 @@ fn system(events: &[Value]) -> Vec<&Value> {
 fn kinds(events: &[Value]) -> Vec<String> {
     system(events)
         .iter()
-        .map(|e| format!("{}: {}", e["kind"].as_str().unwrap_or("?"), e["text"].as_str().unwrap_or("")))
+        .map(|e| {
+            format!(
+                "{}: {}",
+                e["kind"].as_str().unwrap_or("?"),
+                e["text"].as_str().unwrap_or("")
+            )
+        })
         .collect()
 }
 
@@ -95,7 +111,10 @@ fn yes(lang: &str) -> &'static str {
 fn say(mesh: &Mesh, session: &str, lang: &str, text: &str) -> Vec<Value> {
     let (mut events, ok) = mesh.chat(session, Some(lang), &[text]);
     assert!(ok, "`{text}`: chat failed: {:#?}", kinds(&events));
-    if system(&events).last().is_some_and(|e| e["kind"] == "confirm") {
+    if system(&events)
+        .last()
+        .is_some_and(|e| e["kind"] == "confirm")
+    {
         let (more, ok) = mesh.chat(session, Some(lang), &[yes(lang)]);
         assert!(ok, "`{text}` confirmed: chat failed: {:#?}", kinds(&more));
         events.extend(more);
@@ -113,7 +132,9 @@ fn job_done(mesh: &Mesh, session: &str, lang: &str, text: &str) -> Vec<Value> {
         kinds(&events)
     );
     assert!(
-        events.iter().any(|e| e["type"] == "job" && e["state"] == "succeeded"),
+        events
+            .iter()
+            .any(|e| e["type"] == "job" && e["state"] == "succeeded"),
         "`{text}`: the job succeeded: {:#?}",
         kinds(&events)
     );
@@ -127,7 +148,14 @@ fn job_done(mesh: &Mesh, session: &str, lang: &str, text: &str) -> Vec<Value> {
 
 /// The screws at the worker's place that were not there before.
 fn screws_at(mesh: &Mesh, place: &str) -> Vec<String> {
-    let found = mesh.cli_json(&["kb", "find", "WatchScrew", "--where", &format!("location={place}"), "--json"]);
+    let found = mesh.cli_json(&[
+        "kb",
+        "find",
+        "WatchScrew",
+        "--where",
+        &format!("location={place}"),
+        "--json",
+    ]);
     found
         .as_array()
         .unwrap()
@@ -195,19 +223,34 @@ fn worker_session(name: &str, sc: &Script) {
         .into_iter()
         .filter(|s| !screws_before.contains(s))
         .collect();
-    assert_eq!(new_screws.len(), 1, "one set of screws arrived: {new_screws:?}; {:#?}", kinds(&ev));
+    assert_eq!(
+        new_screws.len(),
+        1,
+        "one set of screws arrived: {new_screws:?}; {:#?}",
+        kinds(&ev)
+    );
 
     // 4. The worker screws the clockwork in and says so: the KB records the join.
     let ev = say(&mesh, w, lang, sc.screwed_in);
     let clockwork = show(&mesh, "precise_clock_a3");
-    assert_eq!(clockwork.str("joined_to"), Some(housing), "{:#?}", kinds(&ev));
+    assert_eq!(
+        clockwork.str("joined_to"),
+        Some(housing),
+        "{:#?}",
+        kinds(&ev)
+    );
     assert_eq!(clockwork.str("location"), Some(housing));
-    assert!(!show(&mesh, housing).is("FinishedWristwatch"), "not finished yet");
+    assert!(
+        !show(&mesh, housing).is("FinishedWristwatch"),
+        "not finished yet"
+    );
 
     // 5. YuMi glues the cover glass on; the housing comes back to the worker.
     let ev = job_done(&mesh, w, lang, sc.glue);
     assert!(
-        nodes_finished(&ev).iter().any(|(r, s)| r == "yumi_1" && s == "glue"),
+        nodes_finished(&ev)
+            .iter()
+            .any(|(r, s)| r == "yumi_1" && s == "glue"),
         "YuMi glued: {:?}",
         nodes_finished(&ev)
     );
@@ -215,7 +258,11 @@ fn worker_session(name: &str, sc: &Script) {
     assert_eq!(glass.str("joined_to"), Some(housing));
     assert_eq!(glass.str("location"), Some(housing));
     assert_eq!(location(&mesh, housing), "workbench");
-    assert_eq!(location(&mesh, "precise_clock_a3"), housing, "the clockwork stays in the housing");
+    assert_eq!(
+        location(&mesh, "precise_clock_a3"),
+        housing,
+        "the clockwork stays in the housing"
+    );
 
     // 6. The band.
     job_done(&mesh, w, lang, sc.band);
@@ -226,15 +273,30 @@ fn worker_session(name: &str, sc: &Script) {
     let band = show(&mesh, "brown_leather_band");
     assert_eq!(band.str("joined_to"), Some(housing), "{:#?}", kinds(&ev));
     assert_eq!(band.str("location"), Some(housing));
-    assert!(show(&mesh, housing).is("FinishedWristwatch"), "the watch is finished: {:#?}", kinds(&ev));
+    assert!(
+        show(&mesh, housing).is("FinishedWristwatch"),
+        "the watch is finished: {:#?}",
+        kinds(&ev)
+    );
 
     // 8. Shipping: the gold finish is inspected for scratches on the way.
     let ev = job_done(&mesh, w, lang, sc.ship);
     let ran = nodes_finished(&ev);
-    assert!(ran.iter().any(|(_, s)| s == "inspect"), "an inspection ran: {ran:?}");
+    assert!(
+        ran.iter().any(|(_, s)| s == "inspect"),
+        "an inspection ran: {ran:?}"
+    );
     assert_eq!(location(&mesh, housing), "shipping");
-    for part in ["precise_clock_a3", "crystalclear_45mm", "brown_leather_band"] {
-        assert_eq!(location(&mesh, part), housing, "{part} travels inside the watch");
+    for part in [
+        "precise_clock_a3",
+        "crystalclear_45mm",
+        "brown_leather_band",
+    ] {
+        assert_eq!(
+            location(&mesh, part),
+            housing,
+            "{part} travels inside the watch"
+        );
     }
 }
 
@@ -277,7 +339,13 @@ fn enquiry_confirmation_and_objects_elsewhere() {
     let q = system(&ev).last().cloned().cloned().unwrap_or_default();
     assert_eq!(q["kind"], "question", "{:#?}", kinds(&ev));
     assert_eq!(q["awaiting_parameter"], "object", "{q}");
-    assert!(q["text"].as_str().unwrap().contains("What should I bring you?"), "{q}");
+    assert!(
+        q["text"]
+            .as_str()
+            .unwrap()
+            .contains("What should I bring you?"),
+        "{q}"
+    );
     assert_eq!(location(&mesh, "brown_leather_band"), "storage");
     job_done(&mesh, w, "en", "the brown leather band");
     assert_eq!(location(&mesh, "brown_leather_band"), "workbench");
@@ -294,16 +362,36 @@ fn enquiry_confirmation_and_objects_elsewhere() {
             "the SilverLine C2 please",
         ],
     );
-    let before: Vec<(String, String)> = ["precise_clock_a3", "crystalclear_40mm", "edelgold_b_minus", "black_leather_band"]
-        .iter()
-        .map(|o| (o.to_string(), location(&mesh, o)))
-        .collect();
+    let before: Vec<(String, String)> = [
+        "precise_clock_a3",
+        "crystalclear_40mm",
+        "edelgold_b_minus",
+        "black_leather_band",
+    ]
+    .iter()
+    .map(|o| (o.to_string(), location(&mesh, o)))
+    .collect();
     let (ev, ok) = mesh.chat(w, Some("en"), &[&sentence, "no"]);
     assert!(ok, "{:#?}", kinds(&ev));
     let s = system(&ev);
-    assert!(s.iter().any(|e| e["kind"] == "confirm" && e["text"].as_str().unwrap().starts_with("You want me to")), "`{sentence}` is confirmed: {:#?}", kinds(&ev));
-    assert_eq!(s.last().unwrap()["kind"], "rephrase", "after no: {:#?}", kinds(&ev));
-    assert!(!ev.iter().any(|e| e["type"] == "job"), "nothing ran: {:#?}", kinds(&ev));
+    assert!(
+        s.iter()
+            .any(|e| e["kind"] == "confirm"
+                && e["text"].as_str().unwrap().starts_with("You want me to")),
+        "`{sentence}` is confirmed: {:#?}",
+        kinds(&ev)
+    );
+    assert_eq!(
+        s.last().unwrap()["kind"],
+        "rephrase",
+        "after no: {:#?}",
+        kinds(&ev)
+    );
+    assert!(
+        !ev.iter().any(|e| e["type"] == "job"),
+        "nothing ran: {:#?}",
+        kinds(&ev)
+    );
     for (o, at) in &before {
         assert_eq!(&location(&mesh, o), at, "{o} did not move");
     }
@@ -320,25 +408,42 @@ fn enquiry_confirmation_and_objects_elsewhere() {
     // Once delivered and screwed in, it is part of the housing and cannot be fetched alone.
     job_done(&mesh, w, "en", "I need a Precise Clock A3");
     say(&mesh, w, "en", "I have screwed the clockwork in");
-    assert_eq!(show(&mesh, "precise_clock_a3").str("joined_to"), Some("edelgold_b_minus"));
+    assert_eq!(
+        show(&mesh, "precise_clock_a3").str("joined_to"),
+        Some("edelgold_b_minus")
+    );
     let ev = say(&mesh, w, "en", "Bring me the Precise Clock A3");
     let t = kinds(&ev).join("\n");
     assert!(t.contains("part of the EdelGold B-"), "explained: {t}");
-    assert_eq!(system(&ev).last().unwrap()["kind"], "question", "asked again: {t}");
+    assert_eq!(
+        system(&ev).last().unwrap()["kind"],
+        "question",
+        "asked again: {t}"
+    );
     let (ev2, ok) = mesh.chat(w, Some("en"), &["cancel"]);
     assert!(ok, "{:#?}", kinds(&ev2));
-    assert!(!ev.iter().chain(&ev2).any(|e| e["type"] == "job"), "nothing ran: {t}");
+    assert!(
+        !ev.iter().chain(&ev2).any(|e| e["type"] == "job"),
+        "nothing ran: {t}"
+    );
     assert_eq!(location(&mesh, "precise_clock_a3"), "edelgold_b_minus");
 }
 
 /// The study pieces attached to a workpiece.
 fn attached(mesh: &Mesh, workpiece: &str) -> Vec<String> {
-    mesh.cli_json(&["kb", "find", "StudyPiece", "--where", &format!("attached_to={workpiece}"), "--json"])
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter_map(|f| f["id"].as_str().map(str::to_string))
-        .collect()
+    mesh.cli_json(&[
+        "kb",
+        "find",
+        "StudyPiece",
+        "--where",
+        &format!("attached_to={workpiece}"),
+        "--json",
+    ])
+    .as_array()
+    .unwrap()
+    .iter()
+    .filter_map(|f| f["id"].as_str().map(str::to_string))
+    .collect()
 }
 
 /// Appendix A.1's snake rule, independently: from the piece added last step in the direction
@@ -363,12 +468,26 @@ fn join_step(mesh: &Mesh, w: &str, text: &str, step: (i64, i64), painted: Option
             (s.int("grid_x").unwrap(), s.int("grid_y").unwrap())
         })
         .collect();
-    let last_id = show(mesh, wp).str("last_added").unwrap_or("start_piece").to_string();
+    let last_id = show(mesh, wp)
+        .str("last_added")
+        .unwrap_or("start_piece")
+        .to_string();
     let last = show(mesh, &last_id);
-    let from = (last.int("grid_x").unwrap_or(0), last.int("grid_y").unwrap_or(0));
+    let from = (
+        last.int("grid_x").unwrap_or(0),
+        last.int("grid_y").unwrap_or(0),
+    );
     let ev = job_done(mesh, w, "en", text);
-    let new: Vec<String> = attached(mesh, wp).into_iter().filter(|p| !before.contains(p)).collect();
-    assert_eq!(new.len(), 1, "`{text}` attached one piece: {new:?}; {:#?}", kinds(&ev));
+    let new: Vec<String> = attached(mesh, wp)
+        .into_iter()
+        .filter(|p| !before.contains(p))
+        .collect();
+    assert_eq!(
+        new.len(),
+        1,
+        "`{text}` attached one piece: {new:?}; {:#?}",
+        kinds(&ev)
+    );
     let piece = show(mesh, &new[0]);
     let expected = snake(&cells, from, step);
     assert_eq!(
@@ -380,7 +499,12 @@ fn join_step(mesh: &Mesh, w: &str, text: &str, step: (i64, i64), painted: Option
     assert_eq!(piece.str("location"), Some(wp));
     assert_eq!(show(mesh, wp).str("last_added"), Some(new[0].as_str()));
     if let Some(colour) = painted {
-        assert_eq!(piece.str("colour"), Some(colour), "{} keeps its paint", new[0]);
+        assert_eq!(
+            piece.str("colour"),
+            Some(colour),
+            "{} keeps its paint",
+            new[0]
+        );
     }
     new[0].clone()
 }
@@ -393,12 +517,19 @@ fn a_study_workpiece_grows_like_the_snake_and_is_shipped() {
     let mesh = Mesh::start(Path::new(BIN), "dlg-study", "study", SPEED);
     let w = "worker-study";
     let balls_here = || -> Vec<String> {
-        mesh.cli_json(&["kb", "find", "Ball", "--where", "location=workbench", "--json"])
-            .as_array()
-            .unwrap()
-            .iter()
-            .filter_map(|f| f["id"].as_str().map(str::to_string))
-            .collect()
+        mesh.cli_json(&[
+            "kb",
+            "find",
+            "Ball",
+            "--where",
+            "location=workbench",
+            "--json",
+        ])
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|f| f["id"].as_str().map(str::to_string))
+        .collect()
     };
     assert!(balls_here().is_empty());
     job_done(&mesh, w, "en", "Bring me a ball");
@@ -420,13 +551,25 @@ fn a_study_workpiece_grows_like_the_snake_and_is_shipped() {
     // From the cell above the start piece downwards: the start piece is skipped.
     let last = join_step(&mesh, w, "Glue a ball at the bottom", (0, -1), None);
     let s = show(&mesh, &last);
-    assert_eq!((s.int("grid_x"), s.int("grid_y")), (Some(0), Some(-1)), "skipped the start piece");
-    assert_eq!(attached(&mesh, "workpiece_1").len(), 5, "start piece and four pieces");
+    assert_eq!(
+        (s.int("grid_x"), s.int("grid_y")),
+        (Some(0), Some(-1)),
+        "skipped the start piece"
+    );
+    assert_eq!(
+        attached(&mesh, "workpiece_1").len(),
+        5,
+        "start piece and four pieces"
+    );
 
     job_done(&mesh, w, "en", "Send the workpiece to the customer");
     assert_eq!(location(&mesh, "workpiece_1"), "shipping");
     for p in attached(&mesh, "workpiece_1") {
-        assert_eq!(location(&mesh, &p), "workpiece_1", "{p} travels with the workpiece");
+        assert_eq!(
+            location(&mesh, &p),
+            "workpiece_1",
+            "{p} travels with the workpiece"
+        );
     }
 }
 
@@ -435,12 +578,19 @@ fn a_study_workpiece_grows_like_the_snake_and_is_shipped() {
 fn two_sessions_at_once_keep_their_own_memories() {
     let mesh = Mesh::start(Path::new(BIN), "dlg-two", "study", SPEED);
     let here = |concept: &str| -> Vec<String> {
-        mesh.cli_json(&["kb", "find", concept, "--where", "location=workbench", "--json"])
-            .as_array()
-            .unwrap()
-            .iter()
-            .filter_map(|f| f["id"].as_str().map(str::to_string))
-            .collect()
+        mesh.cli_json(&[
+            "kb",
+            "find",
+            concept,
+            "--where",
+            "location=workbench",
+            "--json",
+        ])
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|f| f["id"].as_str().map(str::to_string))
+        .collect()
     };
     std::thread::scope(|scope| {
         let a = scope.spawn(|| {
@@ -454,8 +604,14 @@ fn two_sessions_at_once_keep_their_own_memories() {
         let (ea, eb) = (a.join().unwrap(), b.join().unwrap());
         let ta = kinds(&ea).join("\n");
         let tb = kinds(&eb).join("\n");
-        assert!(ta.contains("ball") && !ta.contains("cube"), "worker a paints the ball: {ta}");
-        assert!(tb.contains("cube") && !tb.contains("ball"), "worker b paints the cube: {tb}");
+        assert!(
+            ta.contains("ball") && !ta.contains("cube"),
+            "worker a paints the ball: {ta}"
+        );
+        assert!(
+            tb.contains("cube") && !tb.contains("ball"),
+            "worker b paints the cube: {tb}"
+        );
     });
     let (balls, cubes) = (here("Ball"), here("Cube"));
     assert_eq!((balls.len(), cubes.len()), (1, 1), "{balls:?} {cubes:?}");

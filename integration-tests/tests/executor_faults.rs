@@ -23,7 +23,7 @@ use std::time::{Duration, Instant};
 use uuid::Uuid;
 
 const BIN: &str = env!("CARGO_BIN_EXE_skillmesh");
-static ONE_MESH_AT_A_TIME: Mutex<()> = Mutex::new(());
+static ONE_MESH_AT_A_TIME: tokio::sync::Mutex<()> = tokio::sync::Mutex::const_new(());
 const LONG: Duration = Duration::from_secs(60);
 
 fn location(view: &serde_json::Value) -> String {
@@ -287,7 +287,7 @@ fn overlapping_branches(nodes: &[NodeEv]) -> Option<(String, String)> {
 
 #[tokio::test(flavor = "multi_thread")]
 async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and_obey_control() {
-    let _one = ONE_MESH_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let _one = ONE_MESH_AT_A_TIME.lock().await;
     let t0 = Instant::now();
     let mesh = Mesh::start(Path::new(BIN), "exec-jobs", "mrk40", 50.0);
     let bus = mesh.bus().await;
@@ -639,7 +639,7 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
 
 #[tokio::test(flavor = "multi_thread")]
 async fn a_killed_executor_resumes_and_a_killed_adapter_is_replanned_around() {
-    let _one = ONE_MESH_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let _one = ONE_MESH_AT_A_TIME.lock().await;
     let t0 = Instant::now();
     let mesh = Mesh::start(Path::new(BIN), "exec-kills", "mrk40", 50.0);
     let bus = mesh.bus().await;

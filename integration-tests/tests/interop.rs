@@ -29,15 +29,39 @@ fn a_python_client_reads_the_kb_and_follows_a_job_on_the_bus() {
             break;
         }
     }
-    assert!(seen.iter().any(|v| v["kb_instance"] == "edelgold_b_minus" && v["v"] == 1), "python read the KB: {seen:?}");
+    assert!(
+        seen.iter()
+            .any(|v| v["kb_instance"] == "edelgold_b_minus" && v["v"] == 1),
+        "python read the KB: {seen:?}"
+    );
     let out = mesh.cli(&["run", "bring_object(object=edelgold_b_minus)", "--json"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stdout));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
     for line in lines {
         seen.push(serde_json::from_str(&line.unwrap()).unwrap());
     }
-    assert!(py.wait().unwrap().success(), "python client ended badly: {seen:?}");
+    assert!(
+        py.wait().unwrap().success(),
+        "python client ended badly: {seen:?}"
+    );
     let events: Vec<&serde_json::Value> = seen.iter().filter_map(|v| v.get("event")).collect();
-    assert!(events.iter().any(|e| e["event"] == "node" && e["state"] == "running"), "{events:?}");
-    assert!(events.iter().any(|e| e["event"] == "job" && e["state"] == "succeeded"), "{events:?}");
-    assert!(events.iter().all(|e| e["v"] == 1), "every event carries the schema version");
+    assert!(
+        events
+            .iter()
+            .any(|e| e["event"] == "node" && e["state"] == "running"),
+        "{events:?}"
+    );
+    assert!(
+        events
+            .iter()
+            .any(|e| e["event"] == "job" && e["state"] == "succeeded"),
+        "{events:?}"
+    );
+    assert!(
+        events.iter().all(|e| e["v"] == 1),
+        "every event carries the schema version"
+    );
 }

@@ -30,16 +30,6 @@ fn start_kb(dir: &Path, ep: &str) -> Proc {
     )
 }
 
-fn location_of(view: &serde_json::Value) -> String {
-    view["properties"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|p| p["name"] == "location")
-        .map(|p| p["value"].as_str().unwrap_or_default().to_string())
-        .unwrap_or_default()
-}
-
 #[tokio::test(flavor = "multi_thread")]
 async fn kb_service_serves_updates_and_keeps_acknowledged_changes_across_kill_9() {
     let dir = scratch("kb-service");

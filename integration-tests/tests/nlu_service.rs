@@ -4,9 +4,9 @@
 
 use skillmesh_integration_tests::*;
 use skillmesh_proto::kb::{Change, ChangeSet, InstanceDef};
+use skillmesh_proto::keys;
 use skillmesh_proto::nlu::{ModelEvent, ParseReply, ParseRequest};
 use skillmesh_proto::service::UpdateReply;
-use skillmesh_proto::keys;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
@@ -42,10 +42,12 @@ fn well_formed_xml(text: &str) -> Result<(), String> {
             return Err(format!("line {line}: text outside the root element"));
         }
         if let Some(t) = tail.strip_prefix('&') {
-            let end = t.find(';').ok_or(format!("line {line}: unterminated entity"))?;
+            let end = t
+                .find(';')
+                .ok_or(format!("line {line}: unterminated entity"))?;
             let name = &t[..end];
-            let known = ["amp", "lt", "gt", "quot", "apos"].contains(&name)
-                || name.starts_with('#');
+            let known =
+                ["amp", "lt", "gt", "quot", "apos"].contains(&name) || name.starts_with('#');
             if !known {
                 return Err(format!("line {line}: unknown entity &{name};"));
             }
@@ -174,9 +176,20 @@ async fn nlu_parses_exports_and_retrains_on_a_kb_change_over_the_bus() {
     );
     assert!(said.starts_with("EdelGold B-"), "span {said:?}: {de:#}");
     // The language can also be given.
-    let given = mesh.cli_json(&["nlu", "parse", "Hol mir das Stahlarmband", "--lang", "de", "--json"]);
+    let given = mesh.cli_json(&[
+        "nlu",
+        "parse",
+        "Hol mir das Stahlarmband",
+        "--lang",
+        "de",
+        "--json",
+    ]);
     assert_eq!(given["language"], "de");
-    assert_eq!(slot(&given, "object").unwrap()["value"], "steel_band", "{given:#}");
+    assert_eq!(
+        slot(&given, "object").unwrap()["value"],
+        "steel_band",
+        "{given:#}"
+    );
 
     // Before the KB knows it, the new housing's name fills no slot with its id.
     let bus = mesh.bus().await;
@@ -233,7 +246,10 @@ async fn nlu_parses_exports_and_retrains_on_a_kb_change_over_the_bus() {
         assert!(ev.kb_revision >= reply.revision, "{ev:?} after {reply:?}");
     }
     let after = mesh.cli_json(&["nlu", "parse", sentence, "--json"]);
-    assert!(after["model_version"].as_u64().unwrap() > first_version, "{after:#}");
+    assert!(
+        after["model_version"].as_u64().unwrap() > first_version,
+        "{after:#}"
+    );
     assert_eq!(after["intent"], "bring_object", "{after:#}");
     let object = slot(&after, "object").unwrap_or_else(|| panic!("no object: {after:#}"));
     assert_eq!(object["value"], "nordlicht_n7", "{after:#}");
@@ -253,12 +269,23 @@ async fn nlu_parses_exports_and_retrains_on_a_kb_change_over_the_bus() {
     let exports = scratch("nlu-export");
     let export = |format: &str, lang: Option<&str>| -> String {
         let file = exports.join(format!("{format}.out"));
-        let mut args = vec!["nlu", "export", "--format", format, "-o", file.to_str().unwrap()];
+        let mut args = vec![
+            "nlu",
+            "export",
+            "--format",
+            format,
+            "-o",
+            file.to_str().unwrap(),
+        ];
         if let Some(l) = lang {
             args.extend(["--lang", l]);
         }
         let out = mesh.cli(&args);
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         std::fs::read_to_string(&file).unwrap()
     };
     let rasa_text = export("rasa", None);
@@ -266,8 +293,17 @@ async fn nlu_parses_exports_and_retrains_on_a_kb_change_over_the_bus() {
     assert_eq!(rasa["version"].as_str(), Some("3.1"));
     let nlu = rasa["nlu"].as_sequence().expect("an nlu: list");
     let intents: Vec<&str> = nlu.iter().filter_map(|e| e["intent"].as_str()).collect();
-    for want in ["bring_object", "move_object", "inspect_object", "affirm", "deny"] {
-        assert!(intents.contains(&want), "rasa intents {intents:?} lack {want}");
+    for want in [
+        "bring_object",
+        "move_object",
+        "inspect_object",
+        "affirm",
+        "deny",
+    ] {
+        assert!(
+            intents.contains(&want),
+            "rasa intents {intents:?} lack {want}"
+        );
     }
     let bring = nlu
         .iter()
@@ -275,16 +311,27 @@ async fn nlu_parses_exports_and_retrains_on_a_kb_change_over_the_bus() {
         .unwrap();
     let examples = bring["examples"].as_str().unwrap();
     assert!(examples.contains("\"role\": \"object\"") || examples.contains("\"role\":\"object\""));
-    assert!(rasa_text.contains("Nordlicht N7"), "the retrained corpus names the new housing");
+    assert!(
+        rasa_text.contains("Nordlicht N7"),
+        "the retrained corpus names the new housing"
+    );
 
     // Mix (TRSX): well-formed XML with the intents.
     let trsx = export("mix", Some("de"));
     well_formed_xml(&trsx).unwrap_or_else(|e| panic!("TRSX is not well-formed: {e}"));
-    assert!(trsx.contains("<intent name=\"bring_object\""), "{}", &trsx[..trsx.len().min(400)]);
+    assert!(
+        trsx.contains("<intent name=\"bring_object\""),
+        "{}",
+        &trsx[..trsx.len().min(400)]
+    );
 
     // JSGF grammar, to a file.
     let jsgf = export("jsgf", None);
-    assert!(jsgf.starts_with("#JSGF"), "{}", &jsgf[..jsgf.len().min(200)]);
+    assert!(
+        jsgf.starts_with("#JSGF"),
+        "{}",
+        &jsgf[..jsgf.len().min(200)]
+    );
     assert!(jsgf.contains("public <"), "a public rule");
 
     // An unknown format is refused with a message naming it.
@@ -312,11 +359,18 @@ fn nlu_eval_reports_the_figures_of_a_held_out_file() {
             "--json",
         ],
     );
-    assert_eq!(report["total"].as_u64(), Some(cases.len() as u64), "{report:#}");
+    assert_eq!(
+        report["total"].as_u64(),
+        Some(cases.len() as u64),
+        "{report:#}"
+    );
     let intent = report["intent_accuracy"].as_f64().unwrap();
     let entities = report["entity_exact_rate"].as_f64().unwrap();
     assert!(intent >= 0.95, "intent accuracy {intent}: {report:#}");
-    assert!(entities >= 0.90, "entity exact match {entities}: {report:#}");
+    assert!(
+        entities >= 0.90,
+        "entity exact match {entities}: {report:#}"
+    );
     let bands = report["bands"].as_array().unwrap();
     assert_eq!(bands.len(), 3);
     let counted: u64 = bands.iter().map(|b| b["count"].as_u64().unwrap()).sum();
@@ -340,8 +394,14 @@ fn nlu_eval_reports_the_figures_of_a_held_out_file() {
             "--json",
         ],
     );
-    assert!(study["intent_accuracy"].as_f64().unwrap() >= 0.95, "{study:#}");
-    assert!(study["entity_exact_rate"].as_f64().unwrap() >= 0.90, "{study:#}");
+    assert!(
+        study["intent_accuracy"].as_f64().unwrap() >= 0.95,
+        "{study:#}"
+    );
+    assert!(
+        study["entity_exact_rate"].as_f64().unwrap() >= 0.90,
+        "{study:#}"
+    );
 
     // A file that is not an eval set is refused with its name.
     let bad = run_cli(

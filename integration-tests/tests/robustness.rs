@@ -225,16 +225,9 @@ fn killing_each_service_mid_job_is_survived_the_supervisor_restarts_it_and_the_j
             "job through a {service} crash: {text}{}",
             String::from_utf8_lossy(&out.stderr)
         );
-        let shown = mesh.cli_json(&["kb", "show", object, "--json"]);
-        let at = shown["properties"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .find(|p| p["name"] == "location")
-            .unwrap()["value"]
-            .clone();
         assert_eq!(
-            at, "workbench",
+            mesh.kb_location(object),
+            "workbench",
             "{object} arrived (KB kept the acknowledged effects through a {service} crash)"
         );
     }

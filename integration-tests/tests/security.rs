@@ -111,17 +111,6 @@ async fn open_as(config: &Path) -> Result<Bus, skillmesh_bus::BusError> {
     Bus::open(&cfg).await
 }
 
-fn location_of(view: &serde_json::Value) -> String {
-    view["properties"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|p| p["name"] == "location")
-        .and_then(|p| p["value"].as_str())
-        .unwrap_or_default()
-        .to_string()
-}
-
 fn inspect_command(id: uuid::Uuid) -> CommandRequest {
     CommandRequest {
         command_id: id,

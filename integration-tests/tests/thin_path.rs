@@ -6,27 +6,17 @@ use std::path::Path;
 
 const BIN: &str = env!("CARGO_BIN_EXE_skillmesh");
 
-fn location(view: &serde_json::Value) -> String {
-    view["properties"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|p| p["name"] == "location")
-        .and_then(|p| p["value"].as_str())
-        .unwrap_or_default()
-        .to_string()
-}
-
 #[test]
 fn a_typed_request_moves_the_housing_to_the_worker_and_the_worker_hears_back() {
     let mesh = Mesh::start(Path::new(BIN), "thin-path", "mrk40", 50.0);
-    assert_eq!(
-        location(&mesh.cli_json(&["kb", "show", "edelgold_b_minus", "--json"])),
-        "storage"
-    );
+    assert_eq!(mesh.kb_location("edelgold_b_minus"), "storage");
 
     // A worker answers "yes" if the system is unsure and asks; otherwise it is told there is nothing to confirm.
-    let (events, ok) = mesh.chat("worker-1", None, &["Please bring me the EdelGold B-", "yes"]);
+    let (events, ok) = mesh.chat(
+        "worker-1",
+        None,
+        &["Please bring me the EdelGold B-", "yes"],
+    );
     assert!(ok, "chat failed: {events:#?}");
     let system: Vec<&serde_json::Value> = events.iter().filter(|e| e["type"] == "system").collect();
     assert!(
@@ -44,10 +34,7 @@ fn a_typed_request_moves_the_housing_to_the_worker_and_the_worker_hears_back() {
         .collect();
     assert!(!robots_ran.is_empty(), "robot nodes ran: {events:#?}");
 
-    assert_eq!(
-        location(&mesh.cli_json(&["kb", "show", "edelgold_b_minus", "--json"])),
-        "workbench"
-    );
+    assert_eq!(mesh.kb_location("edelgold_b_minus"), "workbench");
     // Every command an adapter executed is in its log exactly once.
     for robot in robots_ran {
         let log = mesh.log("executor");
@@ -75,10 +62,7 @@ fn run_plans_submits_and_follows_a_job_to_its_end() {
             .any(|l| l["event"] == "job" && l["state"] == "succeeded"),
         "{lines:#?}"
     );
-    assert_eq!(
-        location(&mesh.cli_json(&["kb", "show", "crystalclear_45mm", "--json"])),
-        "workbench"
-    );
+    assert_eq!(mesh.kb_location("crystalclear_45mm"), "workbench");
     // A wrong parameter type is refused before any robot moves, with a non-zero exit.
     let refused = mesh.cli(&["run", "bring_object(object=storage)", "--json"]);
     assert!(!refused.status.success());

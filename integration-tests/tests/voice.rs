@@ -84,10 +84,25 @@ async fn the_watch_session_runs_from_speech_clean_and_with_noise() {
 
     // §7.5 steps 1 and 2 clean, steps 3 and 6 with noise; each must end in a finished job.
     let steps = [
-        ("clean", false, "please bring me the edelgold b minus", "EdelGold B-"),
-        ("clean", false, "i need a precise clock a3", "Precise Clock A3"),
+        (
+            "clean",
+            false,
+            "please bring me the edelgold b minus",
+            "EdelGold B-",
+        ),
+        (
+            "clean",
+            false,
+            "i need a precise clock a3",
+            "Precise Clock A3",
+        ),
         ("noisy", true, "hand me the appropriate screws", "screw"),
-        ("noisy", true, "supply me with a set of brown leather band", "leather"),
+        (
+            "noisy",
+            true,
+            "supply me with a set of brown leather band",
+            "leather",
+        ),
     ];
     for (i, (set, noisy, text, object)) in steps.iter().enumerate() {
         let session = format!("voice-{set}");
@@ -102,17 +117,25 @@ async fn the_watch_session_runs_from_speech_clean_and_with_noise() {
         if lines.last().map(|l| l.kind) == Some(SystemKind::Confirm) {
             // The dialogue asks "You want me to ...?": answered by voice, heard as yes/no only.
             let (ry, more) = turn(&bus, &sys, &session, &yes).await;
-            assert_eq!((ry.text.as_str(), ry.search.as_str()), ("yes", "answer"), "{ry:?}");
+            assert_eq!(
+                (ry.text.as_str(), ry.search.as_str()),
+                ("yes", "answer"),
+                "{ry:?}"
+            );
             lines.extend(more);
         }
-        let all: Vec<String> = lines.iter().map(|l| format!("{:?}: {}", l.kind, l.text)).collect();
+        let all: Vec<String> = lines
+            .iter()
+            .map(|l| format!("{:?}: {}", l.kind, l.text))
+            .collect();
         assert!(
             lines.iter().any(|l| l.kind == SystemKind::Done),
             "{set} {text:?} heard as {:?} did not finish a job: {all:#?}",
             r.text
         );
         assert!(
-            all.iter().any(|l| l.to_lowercase().contains(&object.to_lowercase())),
+            all.iter()
+                .any(|l| l.to_lowercase().contains(&object.to_lowercase())),
             "{text:?}: no line names {object}: {all:#?}"
         );
     }
@@ -133,7 +156,13 @@ async fn the_watch_session_runs_from_speech_clean_and_with_noise() {
     let (r, lines) = turn(&bus, &sys, session, &p).await;
     assert_eq!(r.search, "parameter:object", "{r:?}");
     assert!(r.text.contains("berger classic"), "{r:?}");
-    assert!(lines.iter().any(|l| matches!(l.kind, SystemKind::Announce | SystemKind::Done | SystemKind::Confirm)), "{lines:?}");
+    assert!(
+        lines.iter().any(|l| matches!(
+            l.kind,
+            SystemKind::Announce | SystemKind::Done | SystemKind::Confirm
+        )),
+        "{lines:?}"
+    );
 
     // Off-command speech is rejected and never reaches the dialogue.
     let session = "voice-off";
@@ -145,10 +174,16 @@ async fn the_watch_session_runs_from_speech_clean_and_with_noise() {
     let (r, _) = turn(&bus, &sys, session, &p).await;
     assert!(!r.accepted && !r.dispatched && r.text.is_empty(), "{r:?}");
     let heard = tokio::time::timeout(Duration::from_secs(3), sys.recv()).await;
-    assert!(heard.is_err(), "the dialogue answered a rejected clip: {heard:?}");
+    assert!(
+        heard.is_err(),
+        "the dialogue answered a rejected clip: {heard:?}"
+    );
 
     // `skillmesh listen` prints the transcript and confidence.
     let v = mesh.cli_json(&["listen", dir.join("step1.wav").to_str().unwrap(), "--json"]);
     assert_eq!(v["accepted"], true, "{v}");
-    assert!(v["text"].as_str().unwrap_or("").contains("precise clock"), "{v}");
+    assert!(
+        v["text"].as_str().unwrap_or("").contains("precise clock"),
+        "{v}"
+    );
 }

@@ -103,7 +103,9 @@ impl Bus {
                 Some(f) => format!("with the config {}", f.display()),
                 None => format!("at {:?}", cfg.connect),
             };
-            BusError::Zenoh(format!("cannot join the bus {target}: {e} (is the mesh running? `skillmesh up`)"))
+            BusError::Zenoh(format!(
+                "cannot join the bus {target}: {e} (is the mesh running? `skillmesh up`)"
+            ))
         })?;
         Ok(Bus { session })
     }

@@ -87,10 +87,20 @@ impl Drop for OwnMesh {
 
 fn start_mesh() -> anyhow::Result<(String, OwnMesh)> {
     let endpoint = skillmesh_bus::free_tcp_endpoint();
-    let state_dir = std::env::temp_dir().join(format!("skillmesh-bench-e2e-{}", std::process::id()));
+    let state_dir =
+        std::env::temp_dir().join(format!("skillmesh-bench-e2e-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&state_dir);
     let out = std::process::Command::new(std::env::current_exe()?)
-        .args(["up", "--detach", "--scenario", "mrk40", "--sim-speed", "0", "--listen", &endpoint])
+        .args([
+            "up",
+            "--detach",
+            "--scenario",
+            "mrk40",
+            "--sim-speed",
+            "0",
+            "--listen",
+            &endpoint,
+        ])
         .arg("--state-dir")
         .arg(&state_dir)
         .env("SKILLMESH_LOG", "warn,zenoh=warn")
@@ -117,7 +127,11 @@ fn pct(sorted: &[f64], p: f64) -> f64 {
 
 fn summary(mut v: Vec<f64>) -> serde_json::Value {
     v.sort_by(|a, b| a.partial_cmp(b).unwrap());
-    let mean = if v.is_empty() { f64::NAN } else { v.iter().sum::<f64>() / v.len() as f64 };
+    let mean = if v.is_empty() {
+        f64::NAN
+    } else {
+        v.iter().sum::<f64>() / v.len() as f64
+    };
     let r = |x: f64| (x * 1000.0).round() / 1000.0;
     json!({
         "n": v.len(),
@@ -141,11 +155,16 @@ async fn pick(bus: &Bus, candidates: &[&str], intent: &str) -> anyhow::Result<(S
             lang: Some("en".into()),
             intents: vec![],
         };
-        let r: ParseReply = bus.query(keys::NLU_PARSE, &req, Duration::from_secs(30)).await?;
+        let r: ParseReply = bus
+            .query(keys::NLU_PARSE, &req, Duration::from_secs(30))
+            .await?;
         if r.intent == intent && r.confidence >= 0.8 {
             return Ok((c.to_string(), r.confidence));
         }
-        if r.intent == intent && r.confidence >= 0.5 && best.as_ref().is_none_or(|b| b.1 < r.confidence) {
+        if r.intent == intent
+            && r.confidence >= 0.5
+            && best.as_ref().is_none_or(|b| b.1 < r.confidence)
+        {
             best = Some((c.to_string(), r.confidence));
         }
         seen.push(format!("{c:?} → {} {:.2}", r.intent, r.confidence));
@@ -187,7 +206,11 @@ async fn direct_hops(bus: &Bus, bring: &str) -> serde_json::Value {
         };
         let t = Instant::now();
         if bus
-            .query::<_, skillmesh_proto::planner::PlanReply>(keys::PLANNER_PLAN, &req, Duration::from_secs(10))
+            .query::<_, skillmesh_proto::planner::PlanReply>(
+                keys::PLANNER_PLAN,
+                &req,
+                Duration::from_secs(10),
+            )
             .await
             .is_ok()
         {
@@ -226,9 +249,13 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
             .map_err(|e| anyhow::anyhow!("service {s} is not up: {e}"))?;
     }
     let (tx, mut rx) = mpsc::unbounded_channel::<(Instant, Heard)>();
-    let system = bus.subscribe::<SystemUtterance>("skillmesh/dialogue/*/system").await?;
+    let system = bus
+        .subscribe::<SystemUtterance>("skillmesh/dialogue/*/system")
+        .await?;
     let jobs = bus.subscribe::<JobEvent>(keys::EXECUTOR_EVENTS_ANY).await?;
-    let outcomes = bus.subscribe::<CommandEvent>(keys::ROBOT_OUTCOME_ANY).await?;
+    let outcomes = bus
+        .subscribe::<CommandEvent>(keys::ROBOT_OUTCOME_ANY)
+        .await?;
     let t = tx.clone();
     tokio::spawn(async move {
         while let Some(i) = system.recv().await {
@@ -318,7 +345,10 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
                     s.job.get_or_insert(ev.job_id);
                     s.job_event.get_or_insert(ms(at, t0));
                     match &ev.kind {
-                        JobEventKind::Node { state: NodeState::Running, .. } => {
+                        JobEventKind::Node {
+                            state: NodeState::Running,
+                            ..
+                        } => {
                             nodes.entry(ev.job_id).or_insert(at);
                         }
                         JobEventKind::Job { state, reason } if state.is_final() => {

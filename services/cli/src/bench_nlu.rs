@@ -93,7 +93,11 @@ fn held_out(dir: &Path) -> anyhow::Result<Vec<EvalCase>> {
         let text = std::fs::read_to_string(&f)?;
         cases.extend(load_cases(&text).map_err(|e| anyhow::anyhow!("{}: {e}", f.display()))?);
     }
-    anyhow::ensure!(!cases.is_empty(), "{}: no held-out sentences", dir.display());
+    anyhow::ensure!(
+        !cases.is_empty(),
+        "{}: no held-out sentences",
+        dir.display()
+    );
     Ok(cases)
 }
 
@@ -162,8 +166,7 @@ async fn over_the_bus(root: &Path, a: &Args) -> anyhow::Result<serde_json::Value
     let endpoint = free_tcp_endpoint();
     let router = Bus::open(&BusConfig::router(&endpoint)).await?;
     let open = || async { Bus::open(&BusConfig::client(&endpoint)).await };
-    let scratch =
-        std::env::temp_dir().join(format!("skillmesh-bench-nlu-{}", std::process::id()));
+    let scratch = std::env::temp_dir().join(format!("skillmesh-bench-nlu-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&scratch);
     let (stop_tx, stop_rx) = watch::channel(false);
     let stopped = |mut rx: watch::Receiver<bool>| async move {
@@ -206,7 +209,11 @@ async fn over_the_bus(root: &Path, a: &Args) -> anyhow::Result<serde_json::Value
     };
     // The first answer comes once the KB is mirrored and the model trained.
     let first: ParseReply = client
-        .query(keys::NLU_PARSE, &request(&cases[0].text), Duration::from_secs(60))
+        .query(
+            keys::NLU_PARSE,
+            &request(&cases[0].text),
+            Duration::from_secs(60),
+        )
         .await?;
     let ready_ms = started.elapsed().as_secs_f64() * 1000.0;
     std::hint::black_box(first);

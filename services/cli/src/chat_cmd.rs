@@ -339,16 +339,32 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
         if track.awaiting || idle {
             if let Some(mut text) = queue.pop_front() {
                 if let Some(path) = text.strip_prefix(WAV_PREFIX).map(std::path::PathBuf::from) {
-                    let r = skillmesh_voice::client::recognize_file(&bus, &path, Some(&session), Duration::from_secs(30)).await?;
-                    match skillmesh_voice::client::to_utterance(&r, a.lang.clone(), Some(a.at.clone())) {
+                    let r = skillmesh_voice::client::recognize_file(
+                        &bus,
+                        &path,
+                        Some(&session),
+                        Duration::from_secs(30),
+                    )
+                    .await?;
+                    match skillmesh_voice::client::to_utterance(
+                        &r,
+                        a.lang.clone(),
+                        Some(a.at.clone()),
+                    ) {
                         Some(u) => {
-                            println!("{}", serde_json::json!({"type": "user", "session": session, "wav": path.display().to_string(), "text": u.text, "asr_confidence": u.asr_confidence}));
+                            println!(
+                                "{}",
+                                serde_json::json!({"type": "user", "session": session, "wav": path.display().to_string(), "text": u.text, "asr_confidence": u.asr_confidence})
+                            );
                             bus.publish(&keys::dialogue_user(&session), &u).await?;
                             track.sent();
                             sent_any = true;
                             since = tokio::time::Instant::now();
                         }
-                        None => println!("{}", serde_json::json!({"type": "rejected", "session": session, "wav": path.display().to_string()})),
+                        None => println!(
+                            "{}",
+                            serde_json::json!({"type": "rejected", "session": session, "wav": path.display().to_string()})
+                        ),
                     }
                     continue;
                 }

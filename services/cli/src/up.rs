@@ -324,7 +324,10 @@ pub async fn up(a: UpArgs) -> anyhow::Result<ExitCode> {
             job_timeout: 600,
             wav: vec![],
             speak: false,
-            client: crate::args::ClientArgs { connect: a.listen.clone(), zenoh_config: None },
+            client: crate::args::ClientArgs {
+                connect: a.listen.clone(),
+                zenoh_config: None,
+            },
         };
         tokio::select! {
             r = crate::chat_cmd::run(chat) => {

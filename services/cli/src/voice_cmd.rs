@@ -33,8 +33,8 @@ pub struct ListenArgs {
 pub async fn listen(a: ListenArgs) -> anyhow::Result<ExitCode> {
     let v = match &a.grammar {
         Some(g) => {
-            let jsgf = std::fs::read_to_string(g)
-                .map_err(|e| anyhow::anyhow!("{}: {e}", g.display()))?;
+            let jsgf =
+                std::fs::read_to_string(g).map_err(|e| anyhow::anyhow!("{}: {e}", g.display()))?;
             let (file, param) = (a.file.clone(), a.parameter.clone());
             let r = tokio::task::spawn_blocking(move || {
                 skillmesh_voice::client::listen_local(&file, &jsgf, param.as_deref())
@@ -68,9 +68,16 @@ pub async fn listen(a: ListenArgs) -> anyhow::Result<ExitCode> {
             v["decode_ms"].as_f64().unwrap_or(0.0)
         );
     } else {
-        println!("(not a command: rejected, {:.0} ms)", v["decode_ms"].as_f64().unwrap_or(0.0));
+        println!(
+            "(not a command: rejected, {:.0} ms)",
+            v["decode_ms"].as_f64().unwrap_or(0.0)
+        );
     }
-    Ok(if accepted { ExitCode::SUCCESS } else { ExitCode::from(3) })
+    Ok(if accepted {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(3)
+    })
 }
 
 /// Arguments of `skillmesh service voice`.

@@ -137,7 +137,10 @@ impl Shared {
                             Duration::from_secs(10),
                         )
                         .await;
-                    tracing::debug!(us = t.elapsed().as_micros() as u64, "timing: executor submit");
+                    tracing::debug!(
+                        us = t.elapsed().as_micros() as u64,
+                        "timing: executor submit"
+                    );
                     match reply {
                         Ok(r) => Some(Event::Submitted { job_id: r.job_id }),
                         Err(e) => Some(Event::SubmitFailed {
@@ -170,7 +173,10 @@ impl Shared {
                 let t = std::time::Instant::now();
                 let ctx = self.ctx();
                 queue.extend(session.handle(event, &ctx));
-                tracing::debug!(us = t.elapsed().as_micros() as u64, "timing: session handles an answer");
+                tracing::debug!(
+                    us = t.elapsed().as_micros() as u64,
+                    "timing: session handles an answer"
+                );
             }
         }
     }
@@ -215,7 +221,10 @@ async fn session_actor(shared: Arc<Shared>, id: String, mut rx: mpsc::UnboundedR
                     },
                     &ctx,
                 );
-                tracing::debug!(us = t.elapsed().as_micros() as u64, "timing: session handles the utterance");
+                tracing::debug!(
+                    us = t.elapsed().as_micros() as u64,
+                    "timing: session handles the utterance"
+                );
                 shared.perform(s, actions, u.utterance_id, &lines).await;
             }
             Input::Job(ev) => {

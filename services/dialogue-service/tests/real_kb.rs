@@ -292,24 +292,61 @@ fn the_worker_session_of_7_5_over_the_real_kb() {
 fn parts_elsewhere_are_explained_in_german() {
     let mut ctx = world("mrk40");
     let mut s = Session::new("w", Some(skillmesh_dialogue::Lang::De), "workbench");
-    let a = s.handle(parse("Bring mir das EdelGold B-", "bring_object", 0.9, &[("object", "edelgold_b_minus")]), &ctx);
+    let a = s.handle(
+        parse(
+            "Bring mir das EdelGold B-",
+            "bring_object",
+            0.9,
+            &[("object", "edelgold_b_minus")],
+        ),
+        &ctx,
+    );
     run_job(&mut s, &ctx, &a);
     set(&mut ctx, vec![at("edelgold_b_minus", "workbench")]);
-    let a = s.handle(parse("Ich habe das Precise Clock A3 eingeschraubt", "bring_object", 0.48, &[("object", "precise_clock_a3")]), &ctx);
+    let a = s.handle(
+        parse(
+            "Ich habe das Precise Clock A3 eingeschraubt",
+            "bring_object",
+            0.48,
+            &[("object", "precise_clock_a3")],
+        ),
+        &ctx,
+    );
     assert!(reports(&a).is_empty(), "{a:?}");
     assert!(texts(&a).join(" ").contains("ist nicht bei dir"), "{a:?}");
     set(&mut ctx, vec![at("precise_clock_a3", "workbench")]);
-    let a = s.handle(parse("Ich habe das Uhrwerk eingeschraubt", "bring_object", 0.48, &[("object", "clockwork")]), &ctx);
+    let a = s.handle(
+        parse(
+            "Ich habe das Uhrwerk eingeschraubt",
+            "bring_object",
+            0.48,
+            &[("object", "clockwork")],
+        ),
+        &ctx,
+    );
     let r = reports(&a);
     assert_eq!(r.len(), 1, "{a:?}");
     set(&mut ctx, r[0].changes.clone());
-    let a = s.handle(parse("Bring mir das Precise Clock A3", "bring_object", 0.9, &[("object", "precise_clock_a3")]), &ctx);
+    let a = s.handle(
+        parse(
+            "Bring mir das Precise Clock A3",
+            "bring_object",
+            0.9,
+            &[("object", "precise_clock_a3")],
+        ),
+        &ctx,
+    );
     let t = texts(&a).join(" ");
     assert!(t.contains("ist Teil von EdelGold B-"), "{t}");
     assert!(t.contains("Was soll ich dir bringen?"), "{t}");
 }
 
-fn act(robot: &str, skill: &str, location: &str, object: Option<&str>) -> skillmesh_proto::planner::PlannedAction {
+fn act(
+    robot: &str,
+    skill: &str,
+    location: &str,
+    object: Option<&str>,
+) -> skillmesh_proto::planner::PlannedAction {
     skillmesh_proto::planner::PlannedAction {
         node_id: format!("{skill}@{location}"),
         robot: robot.into(),
@@ -327,20 +364,32 @@ fn act(robot: &str, skill: &str, location: &str, object: Option<&str>) -> skillm
 #[test]
 fn a_cooperative_transport_is_announced_briefly() {
     let ctx = world("mrk40");
-    let Event::PlanResult(PlanReply::Planned { mut plan }) = plan(&[Action::RequestPlan(skillmesh_proto::TaskCall {
-        task: "bring_object".into(),
-        args: BTreeMap::new(),
-        session: None,
-        worker_location: None,
-        lang: None,
-    })]) else {
+    let Event::PlanResult(PlanReply::Planned { mut plan }) =
+        plan(&[Action::RequestPlan(skillmesh_proto::TaskCall {
+            task: "bring_object".into(),
+            args: BTreeMap::new(),
+            session: None,
+            worker_location: None,
+            lang: None,
+        })])
+    else {
         unreachable!()
     };
     plan.actions = vec![
         act("baxter_1", "move", "storage", None),
         act("baxter_1", "grab", "storage", Some("edelgold_b_minus")),
-        act("mir_toolbox_1", "store", "storage", Some("edelgold_b_minus")),
-        act("mir_toolbox_1", "move", "workbench", Some("edelgold_b_minus")),
+        act(
+            "mir_toolbox_1",
+            "store",
+            "storage",
+            Some("edelgold_b_minus"),
+        ),
+        act(
+            "mir_toolbox_1",
+            "move",
+            "workbench",
+            Some("edelgold_b_minus"),
+        ),
         act("mobipick_1", "move", "workbench", None),
         act("mobipick_1", "grab", "workbench", Some("edelgold_b_minus")),
         act("yumi_1", "inspect", "yumi_cell", Some("edelgold_b_minus")),
@@ -348,7 +397,10 @@ fn a_cooperative_transport_is_announced_briefly() {
     let parts = skillmesh_dialogue::announce::segments(&ctx, &plan, skillmesh_dialogue::Lang::En);
     assert_eq!(parts.len(), 2, "{parts:?}");
     assert!(parts[0].starts_with("Baxter, MiR"), "{parts:?}");
-    assert!(parts[0].ends_with("and MobiPick bring the EdelGold B- to the workbench"), "{parts:?}");
+    assert!(
+        parts[0].ends_with("and MobiPick bring the EdelGold B- to the workbench"),
+        "{parts:?}"
+    );
     assert!(parts[1].contains("inspects the EdelGold B-"), "{parts:?}");
     let de = skillmesh_dialogue::announce::segments(&ctx, &plan, skillmesh_dialogue::Lang::De);
     assert!(de[0].contains("bringen EdelGold B- zum Ort"), "{de:?}");

@@ -511,9 +511,9 @@ pub fn manual_no_workpiece(lang: Lang) -> String {
 /// The worker reports joining a part that is not at hand.
 pub fn manual_not_here(lang: Lang, part: &str, at: &str) -> String {
     match lang {
-        Lang::En => format!(
-            "The {part} is not at your place, it is at the {at}, so I have not noted it."
-        ),
+        Lang::En => {
+            format!("The {part} is not at your place, it is at the {at}, so I have not noted it.")
+        }
         Lang::De => format!(
             "{} ist nicht bei dir, sondern bei {at}; deshalb habe ich es nicht vermerkt.",
             capitalise(part)

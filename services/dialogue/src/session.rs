@@ -1107,7 +1107,11 @@ impl Session {
         };
         // Nothing remembered (the part came another way): the one such part at hand.
         let from_place = || -> Option<String> {
-            let concepts = if named.is_empty() { &rule.parts } else { &named };
+            let concepts = if named.is_empty() {
+                &rule.parts
+            } else {
+                &named
+            };
             let here: BTreeSet<String> = concepts
                 .iter()
                 .flat_map(|c| ctx.instances_of(c))
@@ -1140,9 +1144,9 @@ impl Session {
         let wp_at = ctx
             .property(&wp, "location")
             .and_then(|v| v.as_str().map(str::to_string));
-        if let Some(at) = part_at.filter(|at| {
-            *at != self.worker_location && *at != wp && Some(at) != wp_at.as_ref()
-        }) {
+        if let Some(at) = part_at
+            .filter(|at| *at != self.worker_location && *at != wp && Some(at) != wp_at.as_ref())
+        {
             let at_label = ctx.label(&at, lang).unwrap_or(at.clone());
             return vec![self.say(
                 phrases::manual_not_here(lang, &part_label, &at_label),

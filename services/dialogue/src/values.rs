@@ -192,7 +192,8 @@ impl Grounder<'_> {
                     .ctx
                     .property(&whole, "location")
                     .and_then(|v| v.as_str().map(|l| self.label(l)));
-                let msg = phrases::part_of(self.lang, &label, &self.label(&whole), place.as_deref());
+                let msg =
+                    phrases::part_of(self.lang, &label, &self.label(&whole), place.as_deref());
                 return Err(self.problem(ProblemKind::Elsewhere, msg));
             }
         }

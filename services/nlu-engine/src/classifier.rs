@@ -49,7 +49,12 @@ pub fn features_grouped(tokens: &[String], stems: &[String]) -> Vec<(String, u16
     // tell these apart when every other word is shared.
     if tokens.len() >= 3 {
         f.push((
-            format!("fl:{}_{}|{}", tokens[0], tokens[1], tokens[tokens.len() - 1]),
+            format!(
+                "fl:{}_{}|{}",
+                tokens[0],
+                tokens[1],
+                tokens[tokens.len() - 1]
+            ),
             NO_WORD,
         ));
     }

@@ -308,7 +308,11 @@ impl Gazetteer {
             .map(|c| (c.clone(), COMPOUND_SCORE))
             .collect();
         // The longest head is the most specific name ("Stahlarmband", not "Armband").
-        let longest = out.iter().map(|(c, _)| c.chars().count()).max().unwrap_or(0);
+        let longest = out
+            .iter()
+            .map(|(c, _)| c.chars().count())
+            .max()
+            .unwrap_or(0);
         out.retain(|(c, _)| c.chars().count() == longest);
         out.sort_by(|a, b| a.0.cmp(&b.0));
         out

@@ -35,7 +35,11 @@ fn the_real_corpus_checks() {
     for scenario in ["mrk40", "study"] {
         let s = spec(scenario);
         s.check().unwrap_or_else(|e| panic!("{scenario}: {e}"));
-        assert!(s.intents.len() >= 5, "{scenario}: {} intents", s.intents.len());
+        assert!(
+            s.intents.len() >= 5,
+            "{scenario}: {} intents",
+            s.intents.len()
+        );
     }
 }
 
@@ -97,9 +101,14 @@ fn instances_are_also_called_by_name_and_kind() {
     assert!(de.contains(&"Gehäuse SilverLine C2".to_string()), "{de:?}");
     // A label that already names the kind is not doubled ("Edelgold B plus housing housing").
     let b = value(&s, "bring_object", "object", "edelgold_b_plus").expect("edelgold_b_plus");
-    assert!(names(b, Lang::En).iter().all(|n| !n.to_lowercase().contains("housing housing")));
+    assert!(names(b, Lang::En)
+        .iter()
+        .all(|n| !n.to_lowercase().contains("housing housing")));
     let mut seen = std::collections::BTreeSet::new();
-    assert!(en.iter().all(|n| seen.insert(n.to_lowercase())), "no duplicates: {en:?}");
+    assert!(
+        en.iter().all(|n| seen.insert(n.to_lowercase())),
+        "no duplicates: {en:?}"
+    );
 }
 
 #[test]

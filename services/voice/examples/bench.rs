@@ -9,9 +9,13 @@ fn main() -> anyhow::Result<()> {
     let dir = std::env::temp_dir().join(format!("skillmesh-voice-bench-{}", std::process::id()));
     // GARBAGE=-3 tries another garbage penalty (calibration).
     let penalty = std::env::var("GARBAGE").ok().and_then(|g| g.parse().ok());
-    let v = run_bench_with(penalty, &jsgf, &dir, &[Voice::EspeakUs, Voice::EspeakUsM3, Voice::Flite], &|a, b| {
-        skillmesh_voice::offline::same_command(&model, a, b)
-    })?;
+    let v = run_bench_with(
+        penalty,
+        &jsgf,
+        &dir,
+        &[Voice::EspeakUs, Voice::EspeakUsM3, Voice::Flite],
+        &|a, b| skillmesh_voice::offline::same_command(&model, a, b),
+    )?;
     let _ = std::fs::remove_dir_all(&dir);
     println!("{}", serde_json::to_string_pretty(&v)?);
     Ok(())

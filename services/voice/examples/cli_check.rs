@@ -29,7 +29,10 @@ async fn main() -> anyhow::Result<std::process::ExitCode> {
             Ok(std::process::ExitCode::SUCCESS)
         }
         Cmd::BenchVoice(a) => {
-            println!("{}", serde_json::to_string_pretty(&bench_voice::run(a).await?)?);
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&bench_voice::run(a).await?)?
+            );
             Ok(std::process::ExitCode::SUCCESS)
         }
     }

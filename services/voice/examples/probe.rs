@@ -18,7 +18,12 @@ fn main() -> anyhow::Result<()> {
     for a in args {
         if let Some(sent) = a.strip_prefix("accept:") {
             let net = skillmesh_voice::fsg::compile(&skillmesh_voice::grammar::Jsgf::parse(&g)?)?;
-            println!("{} states, {} arcs; accepts {sent:?}: {}", net.states, net.arcs.len(), net.accepts(sent));
+            println!(
+                "{} states, {} arcs; accepts {sent:?}: {}",
+                net.states,
+                net.arcs.len(),
+                net.accepts(sent)
+            );
             continue;
         }
         match a.as_str() {
@@ -28,7 +33,10 @@ fn main() -> anyhow::Result<()> {
             _ => {
                 let audio = wav::for_model(&std::fs::read(&a)?, &a)?;
                 let rec = r.recognize(&audio, &listen)?;
-                println!("{a}\t{}\t{:.3}\t{:.1}ms\t{}", rec.garbage_phones, rec.confidence, rec.decode_ms, rec.text);
+                println!(
+                    "{a}\t{}\t{:.3}\t{:.1}ms\t{}",
+                    rec.garbage_phones, rec.confidence, rec.decode_ms, rec.text
+                );
             }
         }
     }

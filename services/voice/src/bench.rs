@@ -73,7 +73,12 @@ impl Voice {
                 "espeak-ng",
                 vec![
                     "-v".into(),
-                    if *self == Voice::EspeakUs { "en-us" } else { "en-us+m3" }.into(),
+                    if *self == Voice::EspeakUs {
+                        "en-us"
+                    } else {
+                        "en-us+m3"
+                    }
+                    .into(),
                     "-w".into(),
                     out.display().to_string(),
                     "--".into(),
@@ -82,11 +87,18 @@ impl Voice {
             ),
             Voice::Flite => (
                 "flite",
-                vec!["-t".into(), text.into(), "-o".into(), out.display().to_string()],
+                vec![
+                    "-t".into(),
+                    text.into(),
+                    "-o".into(),
+                    out.display().to_string(),
+                ],
             ),
         };
         let o = Command::new(prog).args(&args).output().map_err(|e| {
-            VoiceError::Output(format!("cannot run {prog}: {e} (install the Debian package `{prog}`)"))
+            VoiceError::Output(format!(
+                "cannot run {prog}: {e} (install the Debian package `{prog}`)"
+            ))
         })?;
         if !o.status.success() {
             return Err(VoiceError::Output(format!(
@@ -99,7 +111,11 @@ impl Voice {
 
     /// Is the synthesizer installed?
     pub fn available(&self) -> bool {
-        let prog = if *self == Voice::Flite { "flite" } else { "espeak-ng" };
+        let prog = if *self == Voice::Flite {
+            "flite"
+        } else {
+            "espeak-ng"
+        };
         Command::new(prog).arg("--version").output().is_ok()
     }
 }
@@ -108,7 +124,11 @@ impl Voice {
 /// than 2 % of the peak, so leading and trailing silence does not flatter the ratio).
 /// Deterministic for a given seed.
 pub fn add_noise(a: &wav::Audio, snr_db: f64, seed: u64) -> wav::Audio {
-    let peak = a.samples.iter().map(|s| s.unsigned_abs() as f64).fold(0.0, f64::max);
+    let peak = a
+        .samples
+        .iter()
+        .map(|s| s.unsigned_abs() as f64)
+        .fold(0.0, f64::max);
     let active: Vec<f64> = a
         .samples
         .iter()
@@ -121,7 +141,10 @@ pub fn add_noise(a: &wav::Audio, snr_db: f64, seed: u64) -> wav::Audio {
         active.iter().map(|s| s * s).sum::<f64>() / active.len() as f64
     };
     let noise_rms = (power / 10f64.powf(snr_db / 10.0)).sqrt();
-    let mut state = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407) | 1;
+    let mut state = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407)
+        | 1;
     let mut uniform = move || {
         // xorshift64*
         state ^= state >> 12;
@@ -139,7 +162,10 @@ pub fn add_noise(a: &wav::Audio, snr_db: f64, seed: u64) -> wav::Audio {
             (*s as f64 + g * noise_rms).clamp(-32768.0, 32767.0) as i16
         })
         .collect();
-    wav::Audio { rate: a.rate, samples }
+    wav::Audio {
+        rate: a.rate,
+        samples,
+    }
 }
 
 /// Words for scoring: lowercase, letter/digit runs split ("a3" → "a 3") so that the two ways
@@ -192,19 +218,38 @@ pub fn make_clips(dir: &Path, voices: &[Voice], snr_db: f64) -> Result<Vec<Clip>
     std::fs::create_dir_all(dir)
         .map_err(|e| VoiceError::Output(format!("cannot create {}: {e}", dir.display())))?;
     let mut out = vec![];
-    let sentences = COMMANDS.iter().map(|s| (s, true)).chain(OFF_COMMANDS.iter().map(|s| (s, false)));
+    let sentences = COMMANDS
+        .iter()
+        .map(|s| (s, true))
+        .chain(OFF_COMMANDS.iter().map(|s| (s, false)));
     for (i, (text, command)) in sentences.enumerate() {
         for v in voices {
             let clean = dir.join(format!("{i:02}-{:?}.wav", v).to_lowercase());
             v.synthesize(text, &clean)?;
-            out.push(Clip { text: text.to_string(), command, voice: *v, noisy: false, path: clean.clone() });
+            out.push(Clip {
+                text: text.to_string(),
+                command,
+                voice: *v,
+                noisy: false,
+                path: clean.clone(),
+            });
             let bytes = std::fs::read(&clean)
                 .map_err(|e| VoiceError::Audio(format!("{}: {e}", clean.display())))?;
-            let noisy = add_noise(&wav::parse(&bytes, &clean.display().to_string())?, snr_db, i as u64);
+            let noisy = add_noise(
+                &wav::parse(&bytes, &clean.display().to_string())?,
+                snr_db,
+                i as u64,
+            );
             let np = clean.with_extension("noisy.wav");
             std::fs::write(&np, wav::encode(&noisy))
                 .map_err(|e| VoiceError::Output(format!("{}: {e}", np.display())))?;
-            out.push(Clip { text: text.to_string(), command, voice: *v, noisy: true, path: np });
+            out.push(Clip {
+                text: text.to_string(),
+                command,
+                voice: *v,
+                noisy: true,
+                path: np,
+            });
         }
     }
     Ok(out)
@@ -252,7 +297,10 @@ pub fn figures(outcomes: &[&Outcome]) -> SetFigures {
     SetFigures {
         command_clips: cmds.len(),
         word_error_rate: ratio(errors, words),
-        command_accuracy: ratio(cmds.iter().filter(|o| o.command_correct).count(), cmds.len()),
+        command_accuracy: ratio(
+            cmds.iter().filter(|o| o.command_correct).count(),
+            cmds.len(),
+        ),
         false_rejections: cmds.iter().filter(|o| !o.accepted).count(),
         off_command_clips: off.len(),
         off_command_rejected: rejected,
@@ -277,7 +325,11 @@ pub fn run_clips(
         let r = rec.recognize(&audio, &Listen::Command)?;
         let reference = score_words(&c.text);
         // A rejected command counts every word as deleted.
-        let hyp = if r.accepted { score_words(&r.text) } else { vec![] };
+        let hyp = if r.accepted {
+            score_words(&r.text)
+        } else {
+            vec![]
+        };
         out.push(Outcome {
             reference: c.text.clone(),
             hypothesis: r.text.clone(),
@@ -329,7 +381,11 @@ pub fn latency(outcomes: &[Outcome]) -> Latency {
 /// Commands of [`COMMANDS`] that the grammar does not hold (they are reported, not scored
 /// as recognizer errors).
 pub fn outside_grammar<'a>(net: &Network, sentences: &[&'a str]) -> Vec<&'a str> {
-    sentences.iter().copied().filter(|s| !net.accepts(s)).collect()
+    sentences
+        .iter()
+        .copied()
+        .filter(|s| !net.accepts(s))
+        .collect()
 }
 
 /// The report: clean and noisy figures (all voices, and per voice), latency, the misses.
@@ -353,7 +409,13 @@ pub fn summary(outcomes: &[Outcome], grammar_gaps: &[&str]) -> serde_json::Value
         .collect();
     let misses: Vec<serde_json::Value> = outcomes
         .iter()
-        .filter(|o| if o.command { !o.command_correct || o.word_errors > 0 } else { o.accepted })
+        .filter(|o| {
+            if o.command {
+                !o.command_correct || o.word_errors > 0
+            } else {
+                o.accepted
+            }
+        })
         .map(|o| {
             serde_json::json!({
                 "voice": o.voice.name(), "noisy": o.noisy, "reference": o.reference,
@@ -430,23 +492,49 @@ mod tests {
 
     #[test]
     fn word_errors_count_edits() {
-        assert_eq!(word_errors(&w("bring me the gold"), &w("bring me the gold")), 0);
-        assert_eq!(word_errors(&w("bring me the gold"), &w("bring the gold please")), 2);
+        assert_eq!(
+            word_errors(&w("bring me the gold"), &w("bring me the gold")),
+            0
+        );
+        assert_eq!(
+            word_errors(&w("bring me the gold"), &w("bring the gold please")),
+            2
+        );
         assert_eq!(word_errors(&w("a b c"), &w("")), 3);
         assert_eq!(word_errors(&w(""), &w("x y")), 2);
-        assert_eq!(word_errors(&w("precise clock a3"), &w("precise clock a 3")), 0);
+        assert_eq!(
+            word_errors(&w("precise clock a3"), &w("precise clock a 3")),
+            0
+        );
     }
 
     #[test]
     fn noise_has_the_requested_ratio() {
         let speech = wav::Audio {
             rate: 16000,
-            samples: (0..16000).map(|i| if i < 4000 { 0 } else { ((i as f64 * 0.05).sin() * 8000.0) as i16 }).collect(),
+            samples: (0..16000)
+                .map(|i| {
+                    if i < 4000 {
+                        0
+                    } else {
+                        ((i as f64 * 0.05).sin() * 8000.0) as i16
+                    }
+                })
+                .collect(),
         };
         let noisy = add_noise(&speech, 10.0, 7);
-        let diff: Vec<f64> = noisy.samples.iter().zip(&speech.samples).map(|(a, b)| *a as f64 - *b as f64).collect();
+        let diff: Vec<f64> = noisy
+            .samples
+            .iter()
+            .zip(&speech.samples)
+            .map(|(a, b)| *a as f64 - *b as f64)
+            .collect();
         let noise_p = diff.iter().map(|d| d * d).sum::<f64>() / diff.len() as f64;
-        let speech_p = speech.samples[4000..].iter().map(|s| (*s as f64).powi(2)).sum::<f64>() / 12000.0;
+        let speech_p = speech.samples[4000..]
+            .iter()
+            .map(|s| (*s as f64).powi(2))
+            .sum::<f64>()
+            / 12000.0;
         let snr = 10.0 * (speech_p / noise_p).log10();
         assert!((snr - 10.0).abs() < 0.5, "snr {snr}");
         assert_eq!(add_noise(&speech, 10.0, 7), noisy, "deterministic");
@@ -468,9 +556,17 @@ mod tests {
             decode_ms: 10.0,
             audio_seconds: 1.0,
         };
-        let all = [o(true, true, 0, true), o(true, true, 1, false), o(false, false, 0, false), o(false, true, 0, false)];
+        let all = [
+            o(true, true, 0, true),
+            o(true, true, 1, false),
+            o(false, false, 0, false),
+            o(false, true, 0, false),
+        ];
         let f = figures(&all.iter().collect::<Vec<_>>());
-        assert_eq!((f.command_clips, f.off_command_clips, f.off_command_rejected), (2, 2, 1));
+        assert_eq!(
+            (f.command_clips, f.off_command_clips, f.off_command_rejected),
+            (2, 2, 1)
+        );
         assert!((f.word_error_rate - 0.1).abs() < 1e-9 && (f.command_accuracy - 0.5).abs() < 1e-9);
         let l = latency(&all);
         assert_eq!((l.utterances, l.max_ms), (4, 10.0));

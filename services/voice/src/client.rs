@@ -48,7 +48,9 @@ pub async fn say_file(
         worker_location: worker_location.map(str::to_string),
         ..Default::default()
     };
-    Ok(bus.query(VOICE_RECOGNIZE, &req, Duration::from_secs(30)).await?)
+    Ok(bus
+        .query(VOICE_RECOGNIZE, &req, Duration::from_secs(30))
+        .await?)
 }
 
 /// `chat --wav A.wav B.wav ...`: each file one utterance, in order, for `session`. Call it
@@ -81,18 +83,29 @@ pub fn to_utterance(
 }
 
 /// Recognizes a WAV file here, without a mesh, against a JSGF grammar text.
-pub fn listen_local(path: &Path, jsgf: &str, parameter: Option<&str>) -> Result<Recognition, VoiceError> {
-    let bytes = std::fs::read(path)
-        .map_err(|e| VoiceError::Audio(format!("{}: {e}", path.display())))?;
+pub fn listen_local(
+    path: &Path,
+    jsgf: &str,
+    parameter: Option<&str>,
+) -> Result<Recognition, VoiceError> {
+    let bytes =
+        std::fs::read(path).map_err(|e| VoiceError::Audio(format!("{}: {e}", path.display())))?;
     let audio = wav::for_model(&bytes, &path.display().to_string())?;
     let mut r = Recognizer::new(&ModelPaths::en_us())?;
     r.set_grammar(jsgf)?;
-    let listen = parameter.map(|p| Listen::Parameter(p.to_string())).unwrap_or(Listen::Command);
+    let listen = parameter
+        .map(|p| Listen::Parameter(p.to_string()))
+        .unwrap_or(Listen::Command);
     r.recognize(&audio, &listen)
 }
 
 /// `chat --speak`: says a system line in its session's language (blocking; call it from
 /// `tokio::task::spawn_blocking`).
 pub fn speak_system(u: &SystemUtterance) -> Result<(), VoiceError> {
-    tts::speak(&u.text, &u.lang, &tts::Voice::default(), &tts::Output::Device)
+    tts::speak(
+        &u.text,
+        &u.lang,
+        &tts::Voice::default(),
+        &tts::Output::Device,
+    )
 }

@@ -81,7 +81,9 @@ fn lex(body: &str, rule: &str) -> Result<Vec<Tok>, VoiceError> {
                 while i < cs.len() && !cs[i].is_whitespace() && !"()[]|<{".contains(cs[i]) {
                     i += 1;
                 }
-                out.push(Tok::Word(cs[start..i].iter().collect::<String>().to_lowercase()));
+                out.push(Tok::Word(
+                    cs[start..i].iter().collect::<String>().to_lowercase(),
+                ));
             }
         }
     }
@@ -101,7 +103,11 @@ impl Parser<'_> {
             self.at += 1;
             alts.push(self.seq()?);
         }
-        Ok(if alts.len() == 1 { alts.pop().unwrap_or(Expr::Null) } else { Expr::Alt(alts) })
+        Ok(if alts.len() == 1 {
+            alts.pop().unwrap_or(Expr::Null)
+        } else {
+            Expr::Alt(alts)
+        })
     }
 
     fn seq(&mut self) -> Result<Expr, VoiceError> {
@@ -133,7 +139,11 @@ impl Parser<'_> {
                         )));
                     }
                     self.at += 1;
-                    items.push(if o == '[' { Expr::Opt(Box::new(inner)) } else { inner });
+                    items.push(if o == '[' {
+                        Expr::Opt(Box::new(inner))
+                    } else {
+                        inner
+                    });
                 }
             }
         }
@@ -147,7 +157,11 @@ impl Parser<'_> {
 
 /// Parses one rule body.
 pub fn parse_body(body: &str, rule: &str) -> Result<Expr, VoiceError> {
-    let mut p = Parser { toks: lex(body, rule)?, at: 0, rule };
+    let mut p = Parser {
+        toks: lex(body, rule)?,
+        at: 0,
+        rule,
+    };
     let e = p.alts()?;
     if p.at != p.toks.len() {
         return Err(VoiceError::Grammar(format!(
@@ -283,7 +297,13 @@ impl<'a> Compiler<'a> {
         for r in &grammar.rules {
             parsed.insert(r.name.clone(), parse_body(&r.body, &r.name)?);
         }
-        Ok(Compiler { grammar, parsed, shared: HashMap::new(), net: Network::default(), depth: 0 })
+        Ok(Compiler {
+            grammar,
+            parsed,
+            shared: HashMap::new(),
+            net: Network::default(),
+            depth: 0,
+        })
     }
 
     pub fn compile(mut self, top: Option<&str>) -> Result<Network, VoiceError> {
@@ -308,17 +328,19 @@ impl<'a> Compiler<'a> {
     }
 
     fn rule(&mut self, name: &str, from: usize) -> Result<usize, VoiceError> {
-        let e = self
-            .parsed
-            .get(name)
-            .cloned()
-            .ok_or_else(|| VoiceError::Grammar(format!("rule <{name}> is referenced but not defined")))?;
+        let e = self.parsed.get(name).cloned().ok_or_else(|| {
+            VoiceError::Grammar(format!("rule <{name}> is referenced but not defined"))
+        })?;
         self.depth += 1;
         if self.depth > 50 {
             return Err(VoiceError::Grammar(format!("rule <{name}> is recursive")));
         }
         let out = if is_shared(name) {
-            let body = self.grammar.rule(name).map(|r| r.body.clone()).unwrap_or_default();
+            let body = self
+                .grammar
+                .rule(name)
+                .map(|r| r.body.clone())
+                .unwrap_or_default();
             let (entry, exit) = match self.shared.get(&body) {
                 Some(x) => *x,
                 None => {
@@ -414,7 +436,12 @@ impl<'a> Compiler<'a> {
             }
             if cur == from {
                 self.net.arc(from, end, None);
-            } else if !self.net.arcs.iter().any(|(a, b, w)| *a == cur && *b == end && w.is_none()) {
+            } else if !self
+                .net
+                .arcs
+                .iter()
+                .any(|(a, b, w)| *a == cur && *b == end && w.is_none())
+            {
                 self.net.arc(cur, end, None);
             }
         }
@@ -455,7 +482,13 @@ mod tests {
         ] {
             assert!(n.accepts(s), "{s}");
         }
-        for s in ["bring me", "never", "edelgold b minus", "bring me the edelgold b", "yes okay"] {
+        for s in [
+            "bring me",
+            "never",
+            "edelgold b minus",
+            "bring me the edelgold b",
+            "yes okay",
+        ] {
             assert!(!n.accepts(s), "{s}");
         }
     }
@@ -463,8 +496,15 @@ mod tests {
     #[test]
     fn identical_slot_lists_are_built_once_with_a_shared_trie() {
         let n = net();
-        let edelgold = n.arcs.iter().filter(|(_, _, w)| w.as_deref() == Some("edelgold")).count();
-        assert_eq!(edelgold, 1, "one trie node for `edelgold` across both intents");
+        let edelgold = n
+            .arcs
+            .iter()
+            .filter(|(_, _, w)| w.as_deref() == Some("edelgold"))
+            .count();
+        assert_eq!(
+            edelgold, 1,
+            "one trie node for `edelgold` across both intents"
+        );
         // The price of sharing: another template's continuation may follow a shared list.
         assert!(n.accepts("i need edelgold b minus to the customer"));
     }

@@ -88,7 +88,9 @@ impl Jsgf {
         }
         let name = name.ok_or_else(|| VoiceError::Grammar("JSGF has no `grammar NAME;`".into()))?;
         if !rules.iter().any(|r| r.public) {
-            return Err(VoiceError::Grammar(format!("JSGF grammar {name} has no public rule")));
+            return Err(VoiceError::Grammar(format!(
+                "JSGF grammar {name} has no public rule"
+            )));
         }
         Ok(Jsgf { name, rules })
     }
@@ -141,7 +143,11 @@ impl Jsgf {
         }
         let mut alts: Vec<String> = vec![format!(
             "[the | a | an | my | to the | to] ({})",
-            slots.iter().map(|s| format!("<{s}>")).collect::<Vec<_>>().join(" | ")
+            slots
+                .iter()
+                .map(|s| format!("<{s}>"))
+                .collect::<Vec<_>>()
+                .join(" | ")
         )];
         for a in ANSWER_RULES {
             if self.rule(a).is_some() {
@@ -163,7 +169,10 @@ impl Jsgf {
 
     /// JSGF text with a new public rule `<top>` and every old rule kept, made private.
     pub fn with_public(&self, top: &str, body: &str) -> String {
-        let mut s = format!("#JSGF V1.0;\n\ngrammar {};\n\npublic <{top}> = {body};\n\n", self.name);
+        let mut s = format!(
+            "#JSGF V1.0;\n\ngrammar {};\n\npublic <{top}> = {body};\n\n",
+            self.name
+        );
         for r in &self.rules {
             s.push_str(&format!("<{}> = {};\n", r.name, r.body));
         }
@@ -203,13 +212,19 @@ mod tests {
         for w in ["bring", "edelgold", "a3", "45", "mm", "yes", "cancel"] {
             assert!(v.contains(w), "{w} missing from {v:?}");
         }
-        assert!(!v.contains("bring_object__object") && !v.contains("comment"), "{v:?}");
+        assert!(
+            !v.contains("bring_object__object") && !v.contains("comment"),
+            "{v:?}"
+        );
     }
 
     #[test]
     fn narrows_to_every_rule_of_the_parameter_plus_answers() {
         let g = Jsgf::parse(G).unwrap();
-        assert_eq!(g.parameter_rules("object"), ["bring_object__object", "move_object__object"]);
+        assert_eq!(
+            g.parameter_rules("object"),
+            ["bring_object__object", "move_object__object"]
+        );
         let n = g.narrowed("object").unwrap();
         assert!(n.contains("public <answer> = [the | a | an | my | to the | to] (<bring_object__object> | <move_object__object>) | <affirm> | <cancel>;"), "{n}");
         // The narrowed grammar parses again and keeps the rules it refers to, all private.
@@ -232,7 +247,9 @@ mod tests {
     fn bad_grammars_are_named() {
         let e = Jsgf::parse("grammar x;\n<a> = b;").unwrap_err().to_string();
         assert!(e.contains("no public rule"), "{e}");
-        let e = Jsgf::parse("grammar x;\npublic a = b;").unwrap_err().to_string();
+        let e = Jsgf::parse("grammar x;\npublic a = b;")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("angle brackets"), "{e}");
         let e = Jsgf::parse("public <a> = b;").unwrap_err().to_string();
         assert!(e.contains("grammar NAME"), "{e}");

@@ -12,7 +12,10 @@ pub fn nlu_for(kb_dir: &Path, tasks_dir: &Path) -> anyhow::Result<(String, Model
         anyhow::anyhow!(
             "KB {} does not load:\n{}",
             kb_dir.display(),
-            errs.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n")
+            errs.iter()
+                .map(|e| e.to_string())
+                .collect::<Vec<_>>()
+                .join("\n")
         )
     })?;
     let lib = skillmesh_taskmodel::TaskLibrary::load_dir(tasks_dir)
@@ -36,5 +39,6 @@ fn meaning(p: &Parse) -> (String, Vec<(String, String)>) {
 
 /// Do two sentences mean the same command to the NLU (same intent, same slot values)?
 pub fn same_command(model: &Model, reference: &str, hypothesis: &str) -> bool {
-    meaning(&model.parse(reference, Some(Lang::En))) == meaning(&model.parse(hypothesis, Some(Lang::En)))
+    meaning(&model.parse(reference, Some(Lang::En)))
+        == meaning(&model.parse(hypothesis, Some(Lang::En)))
 }

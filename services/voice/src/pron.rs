@@ -73,8 +73,25 @@ pub struct Entry {
 }
 
 const ONES: [&str; 20] = [
-    "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
-    "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen",
+    "zero",
+    "one",
+    "two",
+    "three",
+    "four",
+    "five",
+    "six",
+    "seven",
+    "eight",
+    "nine",
+    "ten",
+    "eleven",
+    "twelve",
+    "thirteen",
+    "fourteen",
+    "fifteen",
+    "sixteen",
+    "seventeen",
+    "eighteen",
     "nineteen",
 ];
 const TENS: [&str; 10] = [
@@ -114,9 +131,32 @@ pub fn number_words(n: u32) -> Vec<&'static str> {
 }
 
 const LETTERS: [&str; 26] = [
-    "EY", "B IY", "S IY", "D IY", "IY", "EH F", "JH IY", "EY CH", "AY", "JH EY", "K EY", "EH L",
-    "EH M", "EH N", "OW", "P IY", "K Y UW", "AA R", "EH S", "T IY", "Y UW", "V IY",
-    "D AH B AH L Y UW", "EH K S", "W AY", "Z IY",
+    "EY",
+    "B IY",
+    "S IY",
+    "D IY",
+    "IY",
+    "EH F",
+    "JH IY",
+    "EY CH",
+    "AY",
+    "JH EY",
+    "K EY",
+    "EH L",
+    "EH M",
+    "EH N",
+    "OW",
+    "P IY",
+    "K Y UW",
+    "AA R",
+    "EH S",
+    "T IY",
+    "Y UW",
+    "V IY",
+    "D AH B AH L Y UW",
+    "EH K S",
+    "W AY",
+    "Z IY",
 ];
 
 /// Generates pronunciations for the words of a grammar.
@@ -173,15 +213,18 @@ impl<'a> Pronouncer<'a> {
     /// Letter+digit codes ("a3", "b2", "s1", "40mm"): letters spelled (or a unit word), digits
     /// as a number.
     fn spelled(&self, w: &str) -> Option<Vec<String>> {
-        if !w.chars().any(|c| c.is_ascii_digit()) || !w.chars().all(|c| c.is_ascii_alphanumeric())
-        {
+        if !w.chars().any(|c| c.is_ascii_digit()) || !w.chars().all(|c| c.is_ascii_alphanumeric()) {
             return None;
         }
         // Split into runs of digits and letters.
         let mut runs: Vec<String> = vec![];
         for c in w.chars() {
             match runs.last_mut() {
-                Some(r) if r.chars().next().map(|x| x.is_ascii_digit()) == Some(c.is_ascii_digit()) => r.push(c),
+                Some(r)
+                    if r.chars().next().map(|x| x.is_ascii_digit()) == Some(c.is_ascii_digit()) =>
+                {
+                    r.push(c)
+                }
                 _ => runs.push(c.to_string()),
             }
         }
@@ -200,7 +243,11 @@ impl<'a> Pronouncer<'a> {
             };
             variants = variants
                 .iter()
-                .flat_map(|v| options.iter().map(move |o| format!("{v} {o}").trim().to_string()))
+                .flat_map(|v| {
+                    options
+                        .iter()
+                        .map(move |o| format!("{v} {o}").trim().to_string())
+                })
                 .collect();
         }
         Some(variants)
@@ -218,11 +265,15 @@ impl<'a> Pronouncer<'a> {
         let mut best: Vec<Option<(u32, String)>> = vec![None; n + 1];
         best[0] = Some((0, String::new()));
         for i in 0..n {
-            let Some((c, p)) = best[i].clone() else { continue };
+            let Some((c, p)) = best[i].clone() else {
+                continue;
+            };
             for j in (i + 2)..=n {
                 let piece = &w[i..j];
                 let found = if piece.len() >= 3 || (i == 0 && j == n) {
-                    self.first(piece).map(|x| (1, x)).or_else(|| self.inflected(piece).map(|x| (1, x)))
+                    self.first(piece)
+                        .map(|x| (1, x))
+                        .or_else(|| self.inflected(piece).map(|x| (1, x)))
                 } else {
                     None
                 }
@@ -290,10 +341,26 @@ pub fn letter_to_sound(w: &str) -> Option<String> {
         return None;
     }
     const DIGRAPHS: &[(&str, &str)] = &[
-        ("sch", "SH"), ("tch", "CH"), ("ch", "K"), ("sh", "SH"), ("th", "TH"), ("ph", "F"),
-        ("ck", "K"), ("ng", "NG"), ("qu", "K W"), ("ee", "IY"), ("ea", "IY"), ("oo", "UW"),
-        ("ou", "AW"), ("ai", "EY"), ("ay", "EY"), ("ei", "AY"), ("ie", "IY"), ("oa", "OW"),
-        ("au", "AW"), ("eu", "OY"),
+        ("sch", "SH"),
+        ("tch", "CH"),
+        ("ch", "K"),
+        ("sh", "SH"),
+        ("th", "TH"),
+        ("ph", "F"),
+        ("ck", "K"),
+        ("ng", "NG"),
+        ("qu", "K W"),
+        ("ee", "IY"),
+        ("ea", "IY"),
+        ("oo", "UW"),
+        ("ou", "AW"),
+        ("ai", "EY"),
+        ("ay", "EY"),
+        ("ei", "AY"),
+        ("ie", "IY"),
+        ("oa", "OW"),
+        ("au", "AW"),
+        ("eu", "OY"),
     ];
     let mut out: Vec<&str> = vec![];
     let mut i = 0;
@@ -311,23 +378,61 @@ pub fn letter_to_sound(w: &str) -> Option<String> {
         let last = i + 1 == n;
         let vowel_count = chars.iter().filter(|c| "aeiou".contains(**c)).count();
         let p = match c {
-            'a' => if last { "AH" } else { "AA" },
+            'a' => {
+                if last {
+                    "AH"
+                } else {
+                    "AA"
+                }
+            }
             'e' => {
                 if last && vowel_count > 1 {
                     i += 1;
                     continue;
                 }
                 // Unstressed e before a final consonant: schwa ("edel" → EH D AH L).
-                if i > 0 && i + 2 == n { "AH" } else { "EH" }
+                if i > 0 && i + 2 == n {
+                    "AH"
+                } else {
+                    "EH"
+                }
             }
             'i' => "IY",
             'o' => "OW",
             'u' => "UW",
-            'y' => if i == 0 { "Y" } else { "IY" },
-            'b' => "B", 'c' => if matches!(chars.get(i + 1), Some('e' | 'i' | 'y')) { "S" } else { "K" },
-            'd' => "D", 'f' => "F", 'g' => "G", 'h' => "HH", 'j' => "JH", 'k' => "K", 'l' => "L",
-            'm' => "M", 'n' => "N", 'p' => "P", 'q' => "K", 'r' => "R", 's' => "S", 't' => "T",
-            'v' => "V", 'w' => "W", 'x' => "K S", 'z' => "Z",
+            'y' => {
+                if i == 0 {
+                    "Y"
+                } else {
+                    "IY"
+                }
+            }
+            'b' => "B",
+            'c' => {
+                if matches!(chars.get(i + 1), Some('e' | 'i' | 'y')) {
+                    "S"
+                } else {
+                    "K"
+                }
+            }
+            'd' => "D",
+            'f' => "F",
+            'g' => "G",
+            'h' => "HH",
+            'j' => "JH",
+            'k' => "K",
+            'l' => "L",
+            'm' => "M",
+            'n' => "N",
+            'p' => "P",
+            'q' => "K",
+            'r' => "R",
+            's' => "S",
+            't' => "T",
+            'v' => "V",
+            'w' => "W",
+            'x' => "K S",
+            'z' => "Z",
             _ => return None,
         };
         // Double consonants sound once.
@@ -400,7 +505,10 @@ mod tests {
         assert_eq!(number_words(45), ["forty", "five"]);
         assert_eq!(number_words(0), ["zero"]);
         assert_eq!(number_words(300), ["three", "hundred"]);
-        assert_eq!(number_words(1204), ["one", "thousand", "two", "hundred", "four"]);
+        assert_eq!(
+            number_words(1204),
+            ["one", "thousand", "two", "hundred", "four"]
+        );
         let l = lex();
         let e = Pronouncer::new(&l).entry("45").unwrap();
         assert_eq!(e.phones, ["F AO R T IY F AY V"]);
@@ -414,8 +522,15 @@ mod tests {
         assert_eq!(p.entry("a3").unwrap().phones, ["EY TH R IY"]);
         let mm = p.entry("45mm").unwrap();
         assert_eq!(mm.source, Source::Spelled);
-        assert!(mm.phones.contains(&"F AO R T IY F AY V EH M EH M".to_string()), "{mm:?}");
-        assert!(mm.phones.iter().any(|x| x.ends_with("M IH L AH M IY T ER")), "{mm:?}");
+        assert!(
+            mm.phones
+                .contains(&"F AO R T IY F AY V EH M EH M".to_string()),
+            "{mm:?}"
+        );
+        assert!(
+            mm.phones.iter().any(|x| x.ends_with("M IH L AH M IY T ER")),
+            "{mm:?}"
+        );
     }
 
     #[test]
@@ -423,8 +538,14 @@ mod tests {
         let l = lex();
         let p = Pronouncer::new(&l);
         let c = p.entry("crystalclear").unwrap();
-        assert_eq!((c.source, c.phones[0].as_str()), (Source::Compound, "K R IH S T AH L K L IH R"));
-        assert_eq!(p.entry("silverline").unwrap().phones[0], "S IH L V ER L AY N");
+        assert_eq!(
+            (c.source, c.phones[0].as_str()),
+            (Source::Compound, "K R IH S T AH L K L IH R")
+        );
+        assert_eq!(
+            p.entry("silverline").unwrap().phones[0],
+            "S IH L V ER L AY N"
+        );
         assert_eq!(p.entry("workpiece").unwrap().phones[0], "W ER K P IY S");
         // A piece without entry is sounded out, the known one kept.
         assert_eq!(p.entry("edelgold").unwrap().phones[0], "EH D AH L G OW L D");

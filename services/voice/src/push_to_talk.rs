@@ -10,11 +10,13 @@ use crate::VoiceError;
 
 /// The recorder command line for `out`.
 pub fn recorder(out: &Path) -> Vec<String> {
-    ["arecord", "-q", "-f", "S16_LE", "-r", "16000", "-c", "1", "-t", "wav"]
-        .iter()
-        .map(|s| s.to_string())
-        .chain(std::iter::once(out.display().to_string()))
-        .collect()
+    [
+        "arecord", "-q", "-f", "S16_LE", "-r", "16000", "-c", "1", "-t", "wav",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .chain(std::iter::once(out.display().to_string()))
+    .collect()
 }
 
 /// Waits for Enter, records until the next Enter, and leaves a WAV file at `out`. Returns
@@ -32,12 +34,16 @@ pub fn record_turn(input: &mut impl BufRead, out: &Path) -> Result<bool, VoiceEr
         .stderr(Stdio::piped())
         .spawn()
         .map_err(|e| {
-            VoiceError::Audio(format!("cannot run arecord: {e} (install the Debian package `alsa-utils`)"))
+            VoiceError::Audio(format!(
+                "cannot run arecord: {e} (install the Debian package `alsa-utils`)"
+            ))
         })?;
     line.clear();
     input.read_line(&mut line).map_err(io)?;
     // SIGINT makes arecord finish the WAV header.
-    let _ = Command::new("kill").args(["-INT", &child.id().to_string()]).status();
+    let _ = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status();
     let out_status = child.wait().map_err(io)?;
     if !out.exists() {
         return Err(VoiceError::Audio(format!(

@@ -144,9 +144,8 @@ fn temp_dict_path() -> PathBuf {
 }
 
 fn write_dict(path: &PathBuf, text: &str) -> Result<(), VoiceError> {
-    std::fs::write(path, text).map_err(|e| {
-        VoiceError::Engine(format!("cannot write dictionary {}: {e}", path.display()))
-    })
+    std::fs::write(path, text)
+        .map_err(|e| VoiceError::Engine(format!("cannot write dictionary {}: {e}", path.display())))
 }
 
 impl Recognizer {
@@ -183,8 +182,15 @@ impl Recognizer {
         }
         write_dict(&self.dict_path, &dict)?;
         self.decoder.load_dict(&self.dict_path)?;
-        let net = with_garbage(crate::fsg::compile(&g)?, self.calibration.garbage_phone_log_penalty);
-        self.decoder.set_fsg(COMMAND_SEARCH, &net.to_fsg(COMMAND_SEARCH), &self.fsg_path())?;
+        let net = with_garbage(
+            crate::fsg::compile(&g)?,
+            self.calibration.garbage_phone_log_penalty,
+        );
+        self.decoder.set_fsg(
+            COMMAND_SEARCH,
+            &net.to_fsg(COMMAND_SEARCH),
+            &self.fsg_path(),
+        )?;
         self.entries = entries;
         self.narrowed.clear();
         self.grammar = Some(g);
@@ -222,7 +228,11 @@ impl Recognizer {
             Listen::Command => Ok(COMMAND_SEARCH.to_string()),
             Listen::Answer => {
                 if let Some(done) = self.narrowed.get(ANSWER_KEY) {
-                    return Ok(if *done { ANSWER_KEY.to_string() } else { COMMAND_SEARCH.to_string() });
+                    return Ok(if *done {
+                        ANSWER_KEY.to_string()
+                    } else {
+                        COMMAND_SEARCH.to_string()
+                    });
                 }
                 let Some(text) = g.answers() else {
                     self.narrowed.insert(ANSWER_KEY.to_string(), false);
@@ -233,7 +243,8 @@ impl Recognizer {
                     self.calibration.garbage_phone_log_penalty,
                 );
                 let scratch = self.fsg_path();
-                self.decoder.set_fsg(ANSWER_KEY, &net.to_fsg("answer"), &scratch)?;
+                self.decoder
+                    .set_fsg(ANSWER_KEY, &net.to_fsg("answer"), &scratch)?;
                 self.narrowed.insert(ANSWER_KEY.to_string(), true);
                 Ok(ANSWER_KEY.to_string())
             }
@@ -251,7 +262,8 @@ impl Recognizer {
                             self.calibration.garbage_phone_log_penalty,
                         );
                         let scratch = self.fsg_path();
-                        self.decoder.set_fsg(&name, &net.to_fsg("answer"), &scratch)?;
+                        self.decoder
+                            .set_fsg(&name, &net.to_fsg("answer"), &scratch)?;
                         self.narrowed.insert(p.clone(), true);
                         Ok(name)
                     }
@@ -286,10 +298,18 @@ impl Recognizer {
         tracing::debug!(search = %search, hyp = %h.text, score = h.score, frames = h.frames, "decoded");
         let words: Vec<&str> = h.text.split_whitespace().collect();
         let garbage = words.iter().filter(|w| is_garbage(w)).count();
-        let text = if garbage > 0 { String::new() } else { words.join(" ") };
+        let text = if garbage > 0 {
+            String::new()
+        } else {
+            words.join(" ")
+        };
         let frames = h.frames.max(1);
         let per_frame = h.score as f64 / frames as f64;
-        let confidence = if text.is_empty() { 0.0 } else { self.calibration.fit(per_frame) };
+        let confidence = if text.is_empty() {
+            0.0
+        } else {
+            self.calibration.fit(per_frame)
+        };
         let accepted = !text.is_empty() && confidence >= self.calibration.min_confidence;
         Ok(Recognition {
             text,
@@ -316,7 +336,10 @@ mod tests {
     use crate::fsg;
 
     fn net() -> Network {
-        let g = Jsgf::parse("grammar g;\npublic <a> = bring me <a__object>;\n<a__object> = gold | silver;\n").unwrap();
+        let g = Jsgf::parse(
+            "grammar g;\npublic <a> = bring me <a__object>;\n<a__object> = gold | silver;\n",
+        )
+        .unwrap();
         fsg::compile(&g).unwrap()
     }
 
@@ -324,14 +347,26 @@ mod tests {
     fn the_garbage_branch_rivals_the_grammar_from_start_to_end() {
         let n = with_garbage(net(), -2.0);
         assert!(n.accepts("bring me gold"), "the grammar stays");
-        assert!(n.accepts("ph_w ph_ah ph_t"), "any phone sequence is garbage");
-        assert!(!n.accepts("bring me ph_g"), "garbage does not mix into a sentence");
+        assert!(
+            n.accepts("ph_w ph_ah ph_t"),
+            "any phone sequence is garbage"
+        );
+        assert!(
+            !n.accepts("bring me ph_g"),
+            "garbage does not mix into a sentence"
+        );
         assert!(!n.accepts(""), "at least one phone");
         assert_eq!(n.weighted.len(), PHONES.len());
         let p = (-2.0f64).exp();
-        assert!(n.weighted.iter().all(|(_, _, w, q)| is_garbage(w) && (q - p).abs() < 1e-12));
+        assert!(n
+            .weighted
+            .iter()
+            .all(|(_, _, w, q)| is_garbage(w) && (q - p).abs() < 1e-12));
         let text = n.to_fsg("c");
-        assert!(text.contains(" ph_zh\n") && text.contains(&format!("{p:e}")), "{text}");
+        assert!(
+            text.contains(" ph_zh\n") && text.contains(&format!("{p:e}")),
+            "{text}"
+        );
     }
 
     #[test]

@@ -43,7 +43,11 @@ impl Default for VoiceConfig {
 
 enum Job {
     Grammar(String, u64),
-    Recognize(wav::Audio, Listen, oneshot::Sender<Result<(Recognition, u64), VoiceError>>),
+    Recognize(
+        wav::Audio,
+        Listen,
+        oneshot::Sender<Result<(Recognition, u64), VoiceError>>,
+    ),
 }
 
 /// The recognizer thread: grammars and audio come in order over one channel.
@@ -59,7 +63,11 @@ fn spawn_recognizer(model: ModelPaths) -> Result<mpsc::UnboundedSender<Job>, Voi
                     Job::Grammar(g, v) => match rec.set_grammar(&g) {
                         Ok(()) => {
                             version = v;
-                            tracing::info!(version = v, words = rec.entries().len(), "voice grammar loaded");
+                            tracing::info!(
+                                version = v,
+                                words = rec.entries().len(),
+                                "voice grammar loaded"
+                            );
                         }
                         Err(e) => tracing::error!(version = v, "voice grammar refused: {e}"),
                     },
@@ -74,7 +82,9 @@ fn spawn_recognizer(model: ModelPaths) -> Result<mpsc::UnboundedSender<Job>, Voi
 }
 
 async fn fetch_grammar(bus: &Bus, lang: &str, deadline: Duration) -> anyhow::Result<ExportReply> {
-    let req = ExportRequest { lang: Some(lang.to_string()) };
+    let req = ExportRequest {
+        lang: Some(lang.to_string()),
+    };
     Ok(bus.query(&keys::nlu_export("jsgf"), &req, deadline).await?)
 }
 
@@ -104,14 +114,21 @@ fn audio_of(req: &RecognizeRequest, max: usize) -> Result<wav::Audio, ErrorReply
     if bytes.len() > max {
         return Err(err(
             ErrorCode::Invalid,
-            format!("{what}: {} bytes, more than the {max} accepted", bytes.len()),
+            format!(
+                "{what}: {} bytes, more than the {max} accepted",
+                bytes.len()
+            ),
         ));
     }
     wav::for_model(&bytes, &what).map_err(|e| err(ErrorCode::Invalid, e.to_string()))
 }
 
 /// Runs the voice service until `shutdown` resolves.
-pub async fn run(cfg: VoiceConfig, bus: Bus, shutdown: impl Future<Output = ()>) -> anyhow::Result<()> {
+pub async fn run(
+    cfg: VoiceConfig,
+    bus: Bus,
+    shutdown: impl Future<Output = ()>,
+) -> anyhow::Result<()> {
     let jobs = spawn_recognizer(cfg.model.clone())?;
     let first = fetch_grammar(&bus, &cfg.lang, Duration::from_secs(60)).await?;
     let _ = jobs.send(Job::Grammar(first.content, first.model_version));
@@ -126,14 +143,18 @@ pub async fn run(cfg: VoiceConfig, bus: Bus, shutdown: impl Future<Output = ()>)
                 Ok(g) => {
                     let _ = j.send(Job::Grammar(g.content, g.model_version.max(ev.version)));
                 }
-                Err(e) => tracing::warn!(version = ev.version, "could not fetch the new grammar: {e}"),
+                Err(e) => {
+                    tracing::warn!(version = ev.version, "could not fetch the new grammar: {e}")
+                }
             }
         }
     });
 
     // What each session awaits.
     let awaiting: Arc<Mutex<HashMap<String, Listen>>> = Default::default();
-    let system = bus.subscribe::<SystemUtterance>("skillmesh/dialogue/*/system").await?;
+    let system = bus
+        .subscribe::<SystemUtterance>("skillmesh/dialogue/*/system")
+        .await?;
     let aw = awaiting.clone();
     let _system_task = tokio::spawn(async move {
         while let Some(i) = system.recv().await {
@@ -146,50 +167,58 @@ pub async fn run(cfg: VoiceConfig, bus: Bus, shutdown: impl Future<Output = ()>)
 
     let (b, max) = (bus.clone(), cfg.max_wav_bytes);
     let _served = bus
-        .serve(VOICE_RECOGNIZE, move |_ctx: QueryCtx, req: RecognizeRequest| {
-            let (jobs, awaiting, bus) = (jobs.clone(), awaiting.clone(), b.clone());
-            async move {
-                let audio = audio_of(&req, max)?;
-                let seconds = audio.seconds();
-                let listen = match (&req.parameter, &req.session) {
-                    (Some(p), _) => Listen::Parameter(p.clone()),
-                    (None, Some(s)) => awaiting
-                        .lock()
-                        .ok()
-                        .and_then(|m| m.get(s).cloned())
-                        .unwrap_or(Listen::Command),
-                    (None, None) => Listen::Command,
-                };
-                let (tx, rx) = oneshot::channel();
-                jobs.send(Job::Recognize(audio, listen, tx))
-                    .map_err(|_| err(ErrorCode::Unavailable, "the recognizer stopped"))?;
-                let (r, version) = rx
-                    .await
-                    .map_err(|_| err(ErrorCode::Unavailable, "the recognizer stopped"))?
-                    .map_err(|e| err(ErrorCode::Unavailable, e.to_string()))?;
-                let mut dispatched = false;
-                if req.dispatch && r.accepted {
-                    let Some(session) = &req.session else {
-                        return Err(err(ErrorCode::BadRequest, "`dispatch` needs a `session`"));
+        .serve(
+            VOICE_RECOGNIZE,
+            move |_ctx: QueryCtx, req: RecognizeRequest| {
+                let (jobs, awaiting, bus) = (jobs.clone(), awaiting.clone(), b.clone());
+                async move {
+                    let audio = audio_of(&req, max)?;
+                    let seconds = audio.seconds();
+                    let listen = match (&req.parameter, &req.session) {
+                        (Some(p), _) => Listen::Parameter(p.clone()),
+                        (None, Some(s)) => awaiting
+                            .lock()
+                            .ok()
+                            .and_then(|m| m.get(s).cloned())
+                            .unwrap_or(Listen::Command),
+                        (None, None) => Listen::Command,
                     };
-                    let u = utterance(&r, req.lang.clone(), req.worker_location.clone(), req.utterance_id);
-                    bus.publish(&keys::dialogue_user(session), &u)
+                    let (tx, rx) = oneshot::channel();
+                    jobs.send(Job::Recognize(audio, listen, tx))
+                        .map_err(|_| err(ErrorCode::Unavailable, "the recognizer stopped"))?;
+                    let (r, version) = rx
                         .await
+                        .map_err(|_| err(ErrorCode::Unavailable, "the recognizer stopped"))?
                         .map_err(|e| err(ErrorCode::Unavailable, e.to_string()))?;
-                    dispatched = true;
+                    let mut dispatched = false;
+                    if req.dispatch && r.accepted {
+                        let Some(session) = &req.session else {
+                            return Err(err(ErrorCode::BadRequest, "`dispatch` needs a `session`"));
+                        };
+                        let u = utterance(
+                            &r,
+                            req.lang.clone(),
+                            req.worker_location.clone(),
+                            req.utterance_id,
+                        );
+                        bus.publish(&keys::dialogue_user(session), &u)
+                            .await
+                            .map_err(|e| err(ErrorCode::Unavailable, e.to_string()))?;
+                        dispatched = true;
+                    }
+                    Ok(RecognizeReply {
+                        text: r.text,
+                        confidence: r.confidence,
+                        accepted: r.accepted,
+                        search: r.search,
+                        decode_ms: r.decode_ms,
+                        audio_seconds: seconds,
+                        grammar_version: version,
+                        dispatched,
+                    })
                 }
-                Ok(RecognizeReply {
-                    text: r.text,
-                    confidence: r.confidence,
-                    accepted: r.accepted,
-                    search: r.search,
-                    decode_ms: r.decode_ms,
-                    audio_seconds: seconds,
-                    grammar_version: version,
-                    dispatched,
-                })
-            }
-        })
+            },
+        )
         .await?;
     let _presence = skillmesh_bus::announce(&bus, "voice", || {
         let mut m = serde_json::Map::new();
@@ -248,23 +277,54 @@ mod tests {
 
     #[test]
     fn listens_for_what_the_dialogue_awaits() {
-        assert_eq!(listen_after(&line(SystemKind::Question, true, Some("object"))), Listen::Parameter("object".into()));
-        assert_eq!(listen_after(&line(SystemKind::Confirm, true, None)), Listen::Answer);
-        assert_eq!(listen_after(&line(SystemKind::Done, false, None)), Listen::Command);
+        assert_eq!(
+            listen_after(&line(SystemKind::Question, true, Some("object"))),
+            Listen::Parameter("object".into())
+        );
+        assert_eq!(
+            listen_after(&line(SystemKind::Confirm, true, None)),
+            Listen::Answer
+        );
+        assert_eq!(
+            listen_after(&line(SystemKind::Done, false, None)),
+            Listen::Command
+        );
         // A parameter no longer awaited (the job went on) is not listened for.
-        assert_eq!(listen_after(&line(SystemKind::Announce, false, Some("object"))), Listen::Command);
+        assert_eq!(
+            listen_after(&line(SystemKind::Announce, false, Some("object"))),
+            Listen::Command
+        );
     }
 
     #[test]
     fn audio_needs_exactly_one_source_and_names_bad_bytes() {
         let none = RecognizeRequest::default();
-        assert_eq!(audio_of(&none, 100).unwrap_err().code, ErrorCode::BadRequest);
-        let bad = RecognizeRequest { wav_base64: Some("bm90IGEgd2F2".into()), ..Default::default() };
+        assert_eq!(
+            audio_of(&none, 100).unwrap_err().code,
+            ErrorCode::BadRequest
+        );
+        let bad = RecognizeRequest {
+            wav_base64: Some("bm90IGEgd2F2".into()),
+            ..Default::default()
+        };
         let e = audio_of(&bad, 100).unwrap_err();
-        assert!(e.message.contains("wav_base64") && e.message.contains("RIFF"), "{}", e.message);
-        let big = RecognizeRequest { wav_base64: Some("bm90IGEgd2F2".into()), ..Default::default() };
+        assert!(
+            e.message.contains("wav_base64") && e.message.contains("RIFF"),
+            "{}",
+            e.message
+        );
+        let big = RecognizeRequest {
+            wav_base64: Some("bm90IGEgd2F2".into()),
+            ..Default::default()
+        };
         assert_eq!(audio_of(&big, 3).unwrap_err().code, ErrorCode::Invalid);
-        let missing = RecognizeRequest { path: Some("/nonexistent/x.wav".into()), ..Default::default() };
-        assert_eq!(audio_of(&missing, 100).unwrap_err().code, ErrorCode::NotFound);
+        let missing = RecognizeRequest {
+            path: Some("/nonexistent/x.wav".into()),
+            ..Default::default()
+        };
+        assert_eq!(
+            audio_of(&missing, 100).unwrap_err().code,
+            ErrorCode::NotFound
+        );
     }
 }

@@ -195,7 +195,6 @@ fn path_str(p: &Path) -> Result<CString, VoiceError> {
     cstr(&p.display().to_string(), "a model path")
 }
 
-
 impl Decoder {
     /// Loads the acoustic model once, with `dict` as the (small, generated) dictionary.
     pub fn new(model: &ModelPaths, dict: &Path) -> Result<Decoder, VoiceError> {
@@ -297,7 +296,10 @@ impl Decoder {
     /// (written to `scratch`, which the caller owns).
     pub fn set_fsg(&mut self, name: &str, fsg: &str, scratch: &Path) -> Result<(), VoiceError> {
         std::fs::write(scratch, fsg).map_err(|e| {
-            VoiceError::Engine(format!("cannot write grammar network {}: {e}", scratch.display()))
+            VoiceError::Engine(format!(
+                "cannot write grammar network {}: {e}",
+                scratch.display()
+            ))
         })?;
         let n = cstr(name, "search name")?;
         let p = path_str(scratch)?;
@@ -324,7 +326,12 @@ impl Decoder {
     /// Decodes one whole utterance (16 kHz mono samples) with the named search: `whole` hands
     /// it over in one call (cepstral mean from this utterance alone), else in 2048-sample
     /// blocks as a live microphone would (the mean carried over from earlier utterances).
-    pub fn decode(&mut self, search: &str, samples: &[i16], whole: bool) -> Result<RawHyp, VoiceError> {
+    pub fn decode(
+        &mut self,
+        search: &str,
+        samples: &[i16],
+        whole: bool,
+    ) -> Result<RawHyp, VoiceError> {
         let n = cstr(search, "search name")?;
         // SAFETY: all calls get the valid decoder and buffers that outlive them.
         unsafe {
@@ -337,7 +344,13 @@ impl Decoder {
             let mut rc = 0;
             let size = if whole { samples.len().max(1) } else { 2048 };
             for block in samples.chunks(size) {
-                rc = (self.api.ps_process_raw)(self.ps, block.as_ptr(), block.len(), 0, c_int::from(whole));
+                rc = (self.api.ps_process_raw)(
+                    self.ps,
+                    block.as_ptr(),
+                    block.len(),
+                    0,
+                    c_int::from(whole),
+                );
                 if rc < 0 {
                     break;
                 }

@@ -116,14 +116,41 @@ mod tests {
 
     #[test]
     fn command_line_protects_text_that_looks_like_a_flag() {
-        let v = Voice { speed_wpm: Some(150), variant: Some("+f3".into()) };
-        let a = command_line("-w /etc/passwd", "de", &v, &Output::Wav(Path::new("/tmp/o.wav")));
-        assert_eq!(a, ["espeak-ng", "-v", "de+f3", "-s", "150", "-w", "/tmp/o.wav", "--", "-w /etc/passwd"]);
+        let v = Voice {
+            speed_wpm: Some(150),
+            variant: Some("+f3".into()),
+        };
+        let a = command_line(
+            "-w /etc/passwd",
+            "de",
+            &v,
+            &Output::Wav(Path::new("/tmp/o.wav")),
+        );
+        assert_eq!(
+            a,
+            [
+                "espeak-ng",
+                "-v",
+                "de+f3",
+                "-s",
+                "150",
+                "-w",
+                "/tmp/o.wav",
+                "--",
+                "-w /etc/passwd"
+            ]
+        );
     }
 
     #[test]
     fn grade_signs_are_spoken() {
-        assert_eq!(spoken_form("Please bring me the EdelGold B-"), "Please bring me the EdelGold B minus");
-        assert_eq!(spoken_form("the A+, then - alone."), "the A plus, then - alone.");
+        assert_eq!(
+            spoken_form("Please bring me the EdelGold B-"),
+            "Please bring me the EdelGold B minus"
+        );
+        assert_eq!(
+            spoken_form("the A+, then - alone."),
+            "the A plus, then - alone."
+        );
     }
 }

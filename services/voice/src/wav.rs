@@ -134,7 +134,11 @@ pub fn resample(a: &Audio, to: u32) -> Audio {
             }
             let x = t - k as f64;
             let arg = std::f64::consts::PI * x * cutoff;
-            let sinc = if arg.abs() < 1e-9 { 1.0 } else { arg.sin() / arg };
+            let sinc = if arg.abs() < 1e-9 {
+                1.0
+            } else {
+                arg.sin() / arg
+            };
             let w = 0.5 + 0.5 * (std::f64::consts::PI * x / half as f64).cos();
             acc += a.samples[k as usize] as f64 * sinc * cutoff * w;
         }
@@ -186,7 +190,10 @@ mod tests {
         Audio {
             rate,
             samples: (0..n)
-                .map(|i| ((i as f64 * hz * 2.0 * std::f64::consts::PI / rate as f64).sin() * 10000.0) as i16)
+                .map(|i| {
+                    ((i as f64 * hz * 2.0 * std::f64::consts::PI / rate as f64).sin() * 10000.0)
+                        as i16
+                })
                 .collect(),
         }
     }
@@ -204,7 +211,11 @@ mod tests {
         let r = resample(&a, 16000);
         assert_eq!(r.rate, 16000);
         assert!((r.seconds() - 1.0).abs() < 0.01, "{}", r.seconds());
-        let peak = r.samples[100..15900].iter().map(|s| s.unsigned_abs()).max().unwrap();
+        let peak = r.samples[100..15900]
+            .iter()
+            .map(|s| s.unsigned_abs())
+            .max()
+            .unwrap();
         assert!((9000..=10500).contains(&peak), "1 kHz tone peak {peak}");
     }
 
@@ -212,13 +223,20 @@ mod tests {
     fn resampling_removes_tones_above_the_new_nyquist() {
         let a = tone(22050, 10000.0, 0.5);
         let r = resample(&a, 16000);
-        let peak = r.samples[100..7900].iter().map(|s| s.unsigned_abs()).max().unwrap();
+        let peak = r.samples[100..7900]
+            .iter()
+            .map(|s| s.unsigned_abs())
+            .max()
+            .unwrap();
         assert!(peak < 2500, "10 kHz tone leaks with peak {peak}");
     }
 
     #[test]
     fn stereo_is_mixed_down() {
-        let mut b = encode(&Audio { rate: 8000, samples: vec![100, 300, -50, 50] });
+        let mut b = encode(&Audio {
+            rate: 8000,
+            samples: vec![100, 300, -50, 50],
+        });
         // Patch to 2 channels: the 4 samples become 2 stereo frames.
         b[22] = 2;
         let a = parse(&b, "s.wav").unwrap();
@@ -227,9 +245,14 @@ mod tests {
 
     #[test]
     fn rejects_non_wav_and_odd_formats_with_the_name() {
-        let e = parse(b"hello world, not audio", "x.wav").unwrap_err().to_string();
+        let e = parse(b"hello world, not audio", "x.wav")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("x.wav") && e.contains("RIFF"), "{e}");
-        let mut b = encode(&Audio { rate: 8000, samples: vec![1, 2] });
+        let mut b = encode(&Audio {
+            rate: 8000,
+            samples: vec![1, 2],
+        });
         b[34] = 12; // 12-bit samples
         let e = parse(&b, "y.wav").unwrap_err().to_string();
         assert!(e.contains("y.wav") && e.contains("12 bits"), "{e}");
@@ -237,7 +260,10 @@ mod tests {
 
     #[test]
     fn tolerates_streaming_header_with_unknown_data_size() {
-        let mut b = encode(&Audio { rate: 8000, samples: vec![5, 6, 7] });
+        let mut b = encode(&Audio {
+            rate: 8000,
+            samples: vec![5, 6, 7],
+        });
         b[40..44].copy_from_slice(&u32::MAX.to_le_bytes());
         assert_eq!(parse(&b, "p.wav").unwrap().samples, vec![5, 6, 7]);
     }

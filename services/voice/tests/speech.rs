@@ -28,7 +28,9 @@ fn tools_present() -> bool {
 
 fn nlu() -> &'static (String, Model) {
     static NLU: OnceLock<(String, Model)> = OnceLock::new();
-    NLU.get_or_init(|| offline::nlu_for(&repo().join("kb/mrk40"), &repo().join("tasks/mrk40")).unwrap())
+    NLU.get_or_init(|| {
+        offline::nlu_for(&repo().join("kb/mrk40"), &repo().join("tasks/mrk40")).unwrap()
+    })
 }
 
 fn recognizer(jsgf: &str) -> Recognizer {
@@ -38,7 +40,10 @@ fn recognizer(jsgf: &str) -> Recognizer {
 }
 
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("skillmesh-voice-test-{}-{name}", std::process::id()));
+    let d = std::env::temp_dir().join(format!(
+        "skillmesh-voice-test-{}-{name}",
+        std::process::id()
+    ));
     std::fs::create_dir_all(&d).unwrap();
     d
 }
@@ -57,11 +62,21 @@ fn the_first_steps_of_the_watch_session_are_understood_from_speech() {
     let (jsgf, model) = nlu();
     let mut r = recognizer(jsgf);
     let dir = scratch("steps");
-    for (i, s) in ["please bring me the edelgold b minus", "i need a precise clock a3"].iter().enumerate() {
+    for (i, s) in [
+        "please bring me the edelgold b minus",
+        "i need a precise clock a3",
+    ]
+    .iter()
+    .enumerate()
+    {
         let a = spoken(s, Voice::EspeakUs, &dir, &format!("s{i}"));
         let got = r.recognize(&a, &Listen::Command).unwrap();
         assert!(got.accepted, "{s:?} rejected: {got:?}");
-        assert!(offline::same_command(model, s, &got.text), "{s:?} heard as {:?}", got.text);
+        assert!(
+            offline::same_command(model, s, &got.text),
+            "{s:?} heard as {:?}",
+            got.text
+        );
         assert!(got.confidence > 0.5 && got.confidence <= 1.0, "{got:?}");
         assert_eq!(got.search, "command");
     }
@@ -74,10 +89,21 @@ fn off_command_speech_is_rejected_not_forced_into_a_command() {
     }
     let mut r = recognizer(&nlu().0);
     let dir = scratch("off");
-    for (i, s) in ["what time is it", "hello how are you doing", "did you see the game last night"].iter().enumerate() {
+    for (i, s) in [
+        "what time is it",
+        "hello how are you doing",
+        "did you see the game last night",
+    ]
+    .iter()
+    .enumerate()
+    {
         let a = spoken(s, Voice::EspeakUs, &dir, &format!("o{i}"));
         let got = r.recognize(&a, &Listen::Command).unwrap();
-        assert!(!got.accepted && got.text.is_empty(), "{s:?} taken as {:?}", got.text);
+        assert!(
+            !got.accepted && got.text.is_empty(),
+            "{s:?} taken as {:?}",
+            got.text
+        );
         assert!(got.garbage_phones > 0, "{got:?}");
         assert_eq!(got.confidence, 0.0);
     }
@@ -91,15 +117,23 @@ fn an_awaited_parameter_narrows_recognition_to_its_values_and_answers() {
     let mut r = recognizer(&nlu().0);
     let dir = scratch("narrow");
     let a = spoken("the edelgold b minus", Voice::EspeakUs, &dir, "value");
-    let got = r.recognize(&a, &Listen::Parameter("object".into())).unwrap();
+    let got = r
+        .recognize(&a, &Listen::Parameter("object".into()))
+        .unwrap();
     assert_eq!(got.search, "parameter:object");
     assert!(got.accepted, "{got:?}");
     assert!(got.text.ends_with("edelgold b minus"), "{got:?}");
     let yes = spoken("yes", Voice::EspeakUs, &dir, "yes");
     let got = r.recognize(&yes, &Listen::Answer).unwrap();
-    assert_eq!((got.search.as_str(), got.text.as_str(), got.accepted), ("answer", "yes", true), "{got:?}");
+    assert_eq!(
+        (got.search.as_str(), got.text.as_str(), got.accepted),
+        ("answer", "yes", true),
+        "{got:?}"
+    );
     // A parameter no rule holds falls back to the whole command grammar.
-    let got = r.recognize(&a, &Listen::Parameter("colour".into())).unwrap();
+    let got = r
+        .recognize(&a, &Listen::Parameter("colour".into()))
+        .unwrap();
     assert_eq!(got.search, "command");
 }
 
@@ -112,22 +146,41 @@ fn a_new_grammar_makes_new_products_speakable() {
     let old = nlu().0.clone();
     let rule = "<bring_object__object> = ";
     assert!(old.contains(rule), "the NLU grammar has no {rule}");
-    let new = old.replace(rule, &format!("{rule}golden anchor housing | zyrkonia box | "));
+    let new = old.replace(
+        rule,
+        &format!("{rule}golden anchor housing | zyrkonia box | "),
+    );
     let mut r = recognizer(&old);
     let dir = scratch("update");
-    let a = spoken("bring me the golden anchor housing", Voice::EspeakUs, &dir, "p");
+    let a = spoken(
+        "bring me the golden anchor housing",
+        Voice::EspeakUs,
+        &dir,
+        "p",
+    );
     let before = r.recognize(&a, &Listen::Command).unwrap();
     assert!(!before.text.contains("golden anchor"), "{before:?}");
     r.set_grammar(&new).unwrap();
     let after = r.recognize(&a, &Listen::Command).unwrap();
-    assert!(after.accepted && after.text.ends_with("golden anchor housing"), "{after:?}");
+    assert!(
+        after.accepted && after.text.ends_with("golden anchor housing"),
+        "{after:?}"
+    );
     // The invented name got a generated pronunciation.
     let z = &r.entries()["zyrkonia"];
     assert_ne!(z.source, skillmesh_voice::pron::Source::Dictionary);
-    assert!(r.dictionary_text().contains("zyrkonia "), "{}", r.dictionary_text());
+    assert!(
+        r.dictionary_text().contains("zyrkonia "),
+        "{}",
+        r.dictionary_text()
+    );
     // And the old vocabulary still decodes after the dictionary changed.
     let b = spoken("i need a precise clock a3", Voice::EspeakUs, &dir, "q");
-    assert!(r.recognize(&b, &Listen::Command).unwrap().text.contains("precise clock"));
+    assert!(r
+        .recognize(&b, &Listen::Command)
+        .unwrap()
+        .text
+        .contains("precise clock"));
 }
 
 #[test]
@@ -144,7 +197,11 @@ fn a_command_with_10_db_noise_is_still_understood() {
     let noisy = add_noise(&clean, 10.0, 1);
     let got = r.recognize(&noisy, &Listen::Command).unwrap();
     assert!(got.accepted, "{got:?}");
-    assert!(offline::same_command(model, s, &got.text), "{s:?} heard as {:?}", got.text);
+    assert!(
+        offline::same_command(model, s, &got.text),
+        "{s:?} heard as {:?}",
+        got.text
+    );
     assert!(score_words(&got.text).len() >= 4, "{got:?}");
 }
 
@@ -154,7 +211,10 @@ fn audio_at_another_rate_is_refused_by_the_recognizer() {
         return;
     }
     let mut r = recognizer(&nlu().0);
-    let a = wav::Audio { rate: 8000, samples: vec![0; 8000] };
+    let a = wav::Audio {
+        rate: 8000,
+        samples: vec![0; 8000],
+    };
     let e = r.recognize(&a, &Listen::Command).unwrap_err().to_string();
     assert!(e.contains("8000 Hz"), "{e}");
 }
@@ -167,7 +227,10 @@ fn system_lines_are_spoken_in_the_session_language_to_a_wav_file() {
     use skillmesh_voice::tts::{speak, Output, Voice as TtsVoice};
     let dir = scratch("tts");
     let mut seconds = vec![];
-    for (lang, text) in [("en", "Finished: bring the EdelGold B- to you."), ("de", "Fertig: die EdelGold B- ist da.")] {
+    for (lang, text) in [
+        ("en", "Finished: bring the EdelGold B- to you."),
+        ("de", "Fertig: die EdelGold B- ist da."),
+    ] {
         let p = dir.join(format!("{lang}.wav"));
         speak(text, lang, &TtsVoice::default(), &Output::Wav(&p)).unwrap();
         let a = wav::parse(&std::fs::read(&p).unwrap(), lang).unwrap();
@@ -176,9 +239,18 @@ fn system_lines_are_spoken_in_the_session_language_to_a_wav_file() {
     assert!(seconds.iter().all(|s| *s > 1.0), "{seconds:?}");
     // Speech output is heard again by the recognizer as the command it names.
     let p = dir.join("again.wav");
-    speak("i need a precise clock a3", "en", &TtsVoice::default(), &Output::Wav(&p)).unwrap();
+    speak(
+        "i need a precise clock a3",
+        "en",
+        &TtsVoice::default(),
+        &Output::Wav(&p),
+    )
+    .unwrap();
     let got = recognizer(&nlu().0)
-        .recognize(&wav::for_model(&std::fs::read(&p).unwrap(), "again").unwrap(), &Listen::Command)
+        .recognize(
+            &wav::for_model(&std::fs::read(&p).unwrap(), "again").unwrap(),
+            &Listen::Command,
+        )
         .unwrap();
     assert!(got.text.contains("precise clock"), "{got:?}");
 }
