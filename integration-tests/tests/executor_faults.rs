@@ -46,6 +46,7 @@ async fn plan(bus: &Bus, call: &str) -> Plan {
         call: TaskCall::parse(call).unwrap(),
         exclude_robots: vec![],
         exhaustive: false,
+        reserve: false,
     };
     match bus
         .query::<_, PlanReply>(keys::PLANNER_PLAN, &req, LONG)

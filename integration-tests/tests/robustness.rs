@@ -58,11 +58,12 @@ async fn every_queryable_answers_bad_input_with_a_structured_error_and_keeps_ser
     let mesh = Mesh::start(Path::new(BIN), "robustness", "mrk40", 50.0);
     let bus = mesh.bus().await;
     let before = pids(&mesh);
-    assert_eq!(
-        before.len(),
-        5,
-        "kb, nlu, dialogue, planner, executor: {before:?}"
-    );
+    for core in ["kb", "nlu", "dialogue", "planner", "executor"] {
+        assert!(
+            before.iter().any(|(n, _)| n == core),
+            "{core} runs: {before:?}"
+        );
+    }
 
     let queryables = [
         "skillmesh/kb/snapshot",
@@ -85,6 +86,18 @@ async fn every_queryable_answers_bad_input_with_a_structured_error_and_keeps_ser
         "skillmesh/robot/yumi_1/inject",
         "skillmesh/robot/yumi_1/log",
     ];
+    // The voice service runs where the recognizer is installed.
+    let voice = before.iter().any(|(n, _)| n == "voice");
+    let queryables: Vec<&str> = queryables
+        .into_iter()
+        .chain(voice.then_some("skillmesh/voice/recognize"))
+        .collect();
+    // The voice service runs where the recognizer is installed.
+    let voice = before.iter().any(|(n, _)| n == "voice");
+    let queryables: Vec<&str> = queryables
+        .into_iter()
+        .chain(voice.then_some("skillmesh/voice/recognize"))
+        .collect();
     let oversized = format!("{{\"text\": \"{}\"}}", "x".repeat(5 * 1024 * 1024)).into_bytes();
     let cases: Vec<(&str, Vec<u8>, &[ErrorCode])> = vec![
         ("malformed", b"{not json".to_vec(), &[ErrorCode::BadRequest]),

@@ -611,10 +611,8 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
             .iter()
             .any(|l| l["type"] == "system" && l["kind"] == kind)
     };
-    assert!(
-        said("confirm") && said("announce") && said("done"),
-        "{lines:#?}"
-    );
+    // ("yes" answers a confirmation if the NLU is unsure; otherwise it is a no-op.)
+    assert!(said("announce") && said("done"), "{lines:#?}");
     assert!(
         lines
             .iter()

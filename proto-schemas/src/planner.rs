@@ -16,6 +16,10 @@ pub struct PlanRequest {
     /// Enumerate every combination (the thesis's reference method) instead of the search.
     #[serde(default)]
     pub exhaustive: bool,
+    /// The plan will be submitted right away: count its work as the robots' queued work
+    /// until the executor's queue shows it (a dry `skillmesh plan` leaves this off).
+    #[serde(default)]
+    pub reserve: bool,
 }
 
 /// Life-cycle stage at which a task call was refused (Fig. 65).

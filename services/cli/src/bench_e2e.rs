@@ -203,6 +203,7 @@ async fn direct_hops(bus: &Bus, bring: &str) -> serde_json::Value {
             call,
             exclude_robots: vec![],
             exhaustive: false,
+            reserve: false,
         };
         let t = Instant::now();
         if bus

@@ -62,15 +62,18 @@ fn parse_call(text: &str) -> anyhow::Result<TaskCall> {
     TaskCall::parse(text).map_err(|e| anyhow::anyhow!("`{text}`: {e}"))
 }
 
+/// Asks the planner; `reserve` when the plan will be submitted right away (`run`).
 pub async fn request_plan(
     bus: &Bus,
     call: TaskCall,
     exhaustive: bool,
+    reserve: bool,
 ) -> anyhow::Result<PlanReply> {
     let req = PlanRequest {
         call,
         exclude_robots: vec![],
         exhaustive,
+        reserve,
     };
     Ok(bus
         .query(keys::PLANNER_PLAN, &req, Duration::from_secs(60))
@@ -211,7 +214,7 @@ fn plan_json(p: &Plan, graph: bool) -> anyhow::Result<String> {
 pub async fn plan(a: PlanArgs) -> anyhow::Result<ExitCode> {
     let call = parse_call(&a.call)?;
     let bus = a.client.open().await?;
-    let reply = request_plan(&bus, call, a.exhaustive).await;
+    let reply = request_plan(&bus, call, a.exhaustive, false).await;
     bus.close().await;
     match reply? {
         PlanReply::Planned { plan } => {
@@ -316,7 +319,7 @@ pub async fn submit_and_follow(
 pub async fn run(a: RunArgs) -> anyhow::Result<ExitCode> {
     let call = parse_call(&a.call)?;
     let bus = a.client.open().await?;
-    let plan = match request_plan(&bus, call, false).await? {
+    let plan = match request_plan(&bus, call, false, true).await? {
         PlanReply::Planned { plan } => *plan,
         PlanReply::Refused { refusal } => {
             emit(

@@ -105,6 +105,7 @@ impl Shared {
                         call,
                         exclude_robots: vec![],
                         exhaustive: false,
+                        reserve: true,
                     };
                     let t = std::time::Instant::now();
                     let reply = self

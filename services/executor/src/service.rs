@@ -63,11 +63,24 @@ enum Msg {
 }
 
 /// What a node event says besides the node and its state.
+#[derive(Default)]
 struct NodeDetail {
     robot: Option<String>,
     skill: Option<String>,
     outcome: Option<String>,
     command_id: Option<Uuid>,
+}
+
+impl NodeDetail {
+    /// The detail of a node that has a command: its robot, skill, command id and outcome.
+    fn command(f: &InFlight, outcome: Option<String>) -> Self {
+        NodeDetail {
+            robot: Some(f.robot.clone()),
+            skill: Some(f.action.skill.clone()),
+            outcome,
+            command_id: Some(f.command_id),
+        }
+    }
 }
 
 struct JobHandle {
@@ -387,18 +400,8 @@ impl Exec {
                     if let Err(e) = self.bus.publish(keys::EXECUTOR_EXCEPTIONS, &ex).await {
                         tracing::warn!("could not publish exception: {e}");
                     }
-                    self.set_node(
-                        &job,
-                        &ctx.node_id,
-                        NodeState::Failed,
-                        NodeDetail {
-                            robot: None,
-                            skill: None,
-                            outcome: None,
-                            command_id: None,
-                        },
-                    )
-                    .await;
+                    self.set_node(&job, &ctx.node_id, NodeState::Failed, NodeDetail::default())
+                        .await;
                     self.set_state(&job, JobState::Exception, Some(ctx.message))
                         .await;
                 }
@@ -427,12 +430,7 @@ impl Exec {
                 job,
                 &f.node_id,
                 NodeState::Disabled,
-                NodeDetail {
-                    robot: Some(f.robot.clone()),
-                    skill: Some(f.action.skill.clone()),
-                    outcome: None,
-                    command_id: Some(f.command_id),
-                },
+                NodeDetail::command(&f, None),
             )
             .await;
         }
@@ -481,12 +479,7 @@ impl Exec {
                 job,
                 &f.node_id,
                 NodeState::Waiting,
-                NodeDetail {
-                    robot: Some(f.robot.clone()),
-                    skill: Some(f.action.skill.clone()),
-                    outcome: None,
-                    command_id: Some(f.command_id),
-                },
+                NodeDetail::command(&f, None),
             )
             .await;
         }
@@ -597,12 +590,7 @@ impl Exec {
                         job,
                         &f.node_id,
                         NodeState::Running,
-                        NodeDetail {
-                            robot: Some(f.robot.clone()),
-                            skill: Some(f.action.skill.clone()),
-                            outcome: None,
-                            command_id: Some(f.command_id),
-                        },
+                        NodeDetail::command(&f, None),
                     )
                     .await;
                 }
@@ -640,12 +628,7 @@ impl Exec {
                 job,
                 &f.node_id,
                 NodeState::Failed,
-                NodeDetail {
-                    robot: Some(f.robot.clone()),
-                    skill: Some(f.action.skill.clone()),
-                    outcome: Some(outcome.outcome.clone()),
-                    command_id: Some(f.command_id),
-                },
+                NodeDetail::command(&f, Some(outcome.outcome.clone())),
             )
             .await;
             let reason = format!(
@@ -697,12 +680,7 @@ impl Exec {
                     job,
                     &f.node_id,
                     state,
-                    NodeDetail {
-                        robot: Some(f.robot.clone()),
-                        skill: Some(f.action.skill.clone()),
-                        outcome: Some(run_outcome),
-                        command_id: Some(f.command_id),
-                    },
+                    NodeDetail::command(&f, Some(run_outcome)),
                 )
                 .await;
             }
@@ -781,12 +759,7 @@ impl Exec {
                         job,
                         &f.node_id,
                         state,
-                        NodeDetail {
-                            robot: Some(f.robot.clone()),
-                            skill: Some(f.action.skill.clone()),
-                            outcome: Some(outcome.outcome.clone()),
-                            command_id: Some(f.command_id),
-                        },
+                        NodeDetail::command(&f, Some(outcome.outcome.clone())),
                     )
                     .await;
                 }
@@ -822,6 +795,7 @@ impl Exec {
             call,
             exclude_robots: excluded,
             exhaustive: false,
+            reserve: true,
         };
         let reply = self
             .bus

@@ -197,10 +197,12 @@ impl Planner {
                 for a in &plan.actions {
                     *work.entry(a.robot.clone()).or_default() += a.estimate_s;
                 }
-                self.promised
-                    .lock()
-                    .unwrap_or_else(|e| e.into_inner())
-                    .push((std::time::Instant::now(), work));
+                if req.reserve {
+                    self.promised
+                        .lock()
+                        .unwrap_or_else(|e| e.into_inner())
+                        .push((std::time::Instant::now(), work));
+                }
                 tracing::info!(task = %req.call.task, robots = ?plan.chosen.robots, cost = plan.chosen.cost.total, ms = plan.planning_ms, "planned");
                 PlanReply::Planned {
                     plan: Box::new(plan),
