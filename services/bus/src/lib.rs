@@ -5,10 +5,12 @@
 //! Zenoh panics on a current-thread Tokio runtime: everything here assumes the
 //! multi-thread runtime (`#[tokio::main]`, `#[tokio::test(flavor = "multi_thread")]`).
 
+mod alive;
 mod config;
 mod presence;
 mod session;
 
+pub use alive::AliveSet;
 pub use config::{BusConfig, Mode, DEFAULT_ENDPOINT};
 pub use presence::{announce, Presence};
 pub use session::{

@@ -2,8 +2,7 @@
 //! (central planning, §6.4.1), outcomes routed back by command id, and the work queued
 //! per robot for the planner's cost.
 
-use skillmesh_bus::zenoh::sample::SampleKind;
-use skillmesh_bus::Bus;
+use skillmesh_bus::{AliveSet, Bus};
 use skillmesh_proto::keys;
 use skillmesh_proto::robot::{CommandEvent, CommandReply, CommandRequest, CommandState};
 use std::collections::{BTreeMap, BTreeSet, HashMap};
@@ -41,7 +40,6 @@ impl Outcome {
 
 #[derive(Default)]
 struct Shared {
-    alive: BTreeSet<String>,
     waiters: HashMap<Uuid, oneshot::Sender<Outcome>>,
     locks: HashMap<String, Arc<tokio::sync::Mutex<()>>>,
     queued: BTreeMap<String, f64>,
@@ -51,34 +49,23 @@ struct Shared {
 pub struct RobotPool {
     bus: Bus,
     shared: Arc<Mutex<Shared>>,
+    alive: AliveSet,
     _tasks: Arc<Vec<tokio::task::JoinHandle<()>>>,
 }
 
 impl RobotPool {
     pub async fn start(bus: &Bus) -> anyhow::Result<RobotPool> {
         let shared = Arc::new(Mutex::new(Shared::default()));
-        let alive = bus.watch_alive(keys::ROBOT_ALIVE_ANY).await?;
-        let s = shared.clone();
-        let t1 = tokio::spawn(async move {
-            while let Ok(sample) = alive.recv_async().await {
-                let key = sample.key_expr().to_string();
-                let Some(robot) = keys::robot_id_of(&key) else {
-                    continue;
-                };
-                let mut g = s.lock().unwrap();
-                match sample.kind() {
-                    SampleKind::Put => {
-                        if g.alive.insert(robot.to_string()) {
-                            tracing::info!(robot, "robot adapter alive");
-                        }
-                    }
-                    SampleKind::Delete => {
-                        g.alive.remove(robot);
-                        tracing::warn!(robot, "robot adapter lost its liveliness token");
-                    }
+        let alive = AliveSet::follow(bus, keys::ROBOT_ALIVE_ANY, |key, up| {
+            if let Some(robot) = keys::robot_id_of(key) {
+                if up {
+                    tracing::info!(robot, "robot adapter alive");
+                } else {
+                    tracing::warn!(robot, "robot adapter lost its liveliness token");
                 }
             }
-        });
+        })
+        .await?;
         let outcomes = bus
             .subscribe::<CommandEvent>(keys::ROBOT_OUTCOME_ANY)
             .await?;
@@ -96,16 +83,22 @@ impl RobotPool {
         Ok(RobotPool {
             bus: bus.clone(),
             shared,
-            _tasks: Arc::new(vec![t1, t2]),
+            alive,
+            _tasks: Arc::new(vec![t2]),
         })
     }
 
     pub fn is_alive(&self, robot: &str) -> bool {
-        self.shared.lock().unwrap().alive.contains(robot)
+        self.alive.contains(&keys::robot_alive(robot))
     }
 
     pub fn alive(&self) -> BTreeSet<String> {
-        self.shared.lock().unwrap().alive.clone()
+        self.alive
+            .keys()
+            .iter()
+            .filter_map(|k| keys::robot_id_of(k))
+            .map(str::to_string)
+            .collect()
     }
 
     /// Estimated seconds of work queued or running per robot.

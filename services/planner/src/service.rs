@@ -44,6 +44,8 @@ struct Planner {
     plans: Mutex<u64>,
     /// One plan at a time, so that each plan sees the work the previous one took on.
     turn: tokio::sync::Mutex<()>,
+    /// Robots whose adapters hold their liveliness token (followed, not asked per plan).
+    alive: skillmesh_bus::AliveSet,
     /// Work promised by recent plans that the executor's queue may not show yet (the
     /// dialogue submits right after planning): robot → seconds, with when it was planned.
     promised: Mutex<Vec<(std::time::Instant, BTreeMap<String, f64>)>>,
@@ -153,11 +155,7 @@ impl Planner {
                 }
             }
         }
-        let alive = self
-            .bus
-            .alive(keys::ROBOT_ALIVE_ANY, Duration::from_millis(500))
-            .await
-            .unwrap_or_default();
+        let alive = self.alive.keys();
         let mut exclude: BTreeMap<String, String> = req
             .exclude_robots
             .iter()
@@ -254,6 +252,16 @@ pub async fn run(
         cfg,
         plans: Mutex::new(0),
         turn: tokio::sync::Mutex::new(()),
+        alive: {
+            let alive =
+                skillmesh_bus::AliveSet::follow(&bus, keys::ROBOT_ALIVE_ANY, |_, _| {}).await?;
+            // The tokens already alive arrive as history; give them a moment before serving.
+            let since = std::time::Instant::now();
+            while alive.keys().is_empty() && since.elapsed() < Duration::from_secs(1) {
+                tokio::time::sleep(Duration::from_millis(20)).await;
+            }
+            alive
+        },
         promised: Mutex::new(Vec::new()),
     });
     let events = bus.subscribe::<JobEvent>(keys::EXECUTOR_EVENTS_ANY).await?;

@@ -192,7 +192,8 @@ struct Pending {
 /// A task run. See the module docs.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Run {
-    task: TaskGraph,
+    /// Shared: the simulation forks a run at every skill selector, and the graph never changes.
+    task: std::sync::Arc<TaskGraph>,
     options: RunOptions,
     vars: BTreeMap<String, Slot>,
     bindings: BTreeMap<String, Value>,
@@ -342,7 +343,7 @@ impl Run {
         let mut node_status = BTreeMap::new();
         node_status.insert(start.clone(), NodeStatus::Running);
         Ok(Run {
-            task,
+            task: std::sync::Arc::new(task),
             options,
             vars,
             bindings,
