@@ -642,7 +642,8 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
 async fn a_killed_executor_resumes_and_a_killed_adapter_is_replanned_around() {
     let _one = ONE_MESH_AT_A_TIME.lock().await;
     let t0 = Instant::now();
-    let mesh = Mesh::start(Path::new(BIN), "exec-kills", "mrk40", 50.0);
+    // Slow enough that the command is still running when its adapter is killed.
+    let mesh = Mesh::start(Path::new(BIN), "exec-kills", "mrk40", 10.0);
     let bus = mesh.bus().await;
     let events = Events::follow(&bus).await;
 
