@@ -468,15 +468,31 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
     eprintln!("[7] world change: {:?}", replanning.kind);
 
     // 7d. ... and also while the job runs: pause, move the object, resume.
-    mesh.cli_json(&["kb", "set", "steel_band", "location", "storage", "--json"]);
-    let p = plan(&bus, "bring_object(object=steel_band)").await;
-    let job = submit(&bus, p).await;
-    events
-        .wait(job, "a running node", |e| is_node(e, NodeState::Running))
-        .await;
-    control(&bus, job, ControlAction::Pause).await.unwrap();
-    mesh.cli_json(&["kb", "set", "steel_band", "location", "kuka_cell", "--json"]);
-    control(&bus, job, ControlAction::Resume).await.unwrap();
+    // The pause must come before the band is picked up (a grab that already ran moves it
+    // onto the robot, and the KB change would be overwritten); retry until it does.
+    let mut attempt = 0;
+    let job = loop {
+        attempt += 1;
+        mesh.cli_json(&["kb", "set", "steel_band", "location", "storage", "--json"]);
+        let p = plan(&bus, "bring_object(object=steel_band)").await;
+        let job = submit(&bus, p).await;
+        events
+            .wait(job, "a running node", |e| is_node(e, NodeState::Running))
+            .await;
+        control(&bus, job, ControlAction::Pause).await.unwrap();
+        // Let the events of commands issued before the pause arrive.
+        tokio::time::sleep(Duration::from_millis(300)).await;
+        let grabbing = events.kinds(job).iter().any(|k| {
+            matches!(k, JobEventKind::Node { skill: Some(skill), state: NodeState::Waiting | NodeState::Running | NodeState::Finished, .. } if skill == "grab")
+        });
+        if !grabbing || attempt == 5 {
+            mesh.cli_json(&["kb", "set", "steel_band", "location", "kuka_cell", "--json"]);
+            control(&bus, job, ControlAction::Resume).await.unwrap();
+            break job;
+        }
+        control(&bus, job, ControlAction::Resume).await.unwrap();
+        let _ = events.end(job).await;
+    };
     let (state, reason) = events.end(job).await;
     let replanned: Vec<String> = events
         .kinds(job)
@@ -698,23 +714,34 @@ async fn a_killed_executor_resumes_and_a_killed_adapter_is_replanned_around() {
     // 4. kill -9 of the adapter of the robot in use: re-planned (or failed) within 2 s.
     let p = plan(&bus, "bring_object(object=berger_classic)").await;
     let job = submit(&bus, p).await;
-    let (_, running) = events
-        .wait(job, "a running node", |e| is_node(e, NodeState::Running))
-        .await;
-    let JobEventKind::Node {
-        robot: Some(robot), ..
-    } = running.kind
-    else {
-        panic!("{running:?}")
+    // Kill the adapter of a robot while its command is still running: take the first running
+    // node whose robot still reports itself busy (a command may end before we get to it).
+    let mut after = 0;
+    let (robot, st) = loop {
+        let (_, running) = events
+            .wait(job, "a running node", |e| {
+                is_node(e, NodeState::Running) && e.seq > after
+            })
+            .await;
+        after = running.seq;
+        let JobEventKind::Node {
+            robot: Some(robot), ..
+        } = running.kind
+        else {
+            panic!("{running:?}")
+        };
+        let st: RobotState = bus
+            .query(
+                &keys::robot_state(&robot),
+                &Empty {},
+                Duration::from_secs(10),
+            )
+            .await
+            .unwrap();
+        if st.busy {
+            break (robot, st);
+        }
     };
-    let st: RobotState = bus
-        .query(
-            &keys::robot_state(&robot),
-            &Empty {},
-            Duration::from_secs(10),
-        )
-        .await
-        .unwrap();
     let pid = mesh_pid(&mesh, &["sim-robot", &st.robot_type]).expect("the robot's adapter");
     kill9(pid);
     let killed = Instant::now();
