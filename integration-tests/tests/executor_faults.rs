@@ -47,6 +47,7 @@ async fn plan(bus: &Bus, call: &str) -> Plan {
         exclude_robots: vec![],
         exhaustive: false,
         reserve: false,
+        explain: false,
     };
     match bus
         .query::<_, PlanReply>(keys::PLANNER_PLAN, &req, LONG)
@@ -587,6 +588,8 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
             "inspect=60",
             "--sim-speed",
             "50",
+            // An adapter of the per-question protocol: the planner must fall back to it.
+            "--no-assess",
         ],
     );
     bus.wait_alive(&keys::robot_alive("inspector_py"), Duration::from_secs(30))

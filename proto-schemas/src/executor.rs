@@ -157,4 +157,8 @@ pub struct JobControl {
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct QueueReply {
     pub queued_s: BTreeMap<String, f64>,
+    /// Plans submitted as jobs in the last minute (finished ones included): their work is
+    /// in `queued_s` (or done), so the planner stops counting it as promised.
+    #[serde(default)]
+    pub plans: Vec<Uuid>,
 }

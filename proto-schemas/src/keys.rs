@@ -46,6 +46,9 @@ pub fn robot_check(id: &str) -> String {
 pub fn robot_estimate(id: &str) -> String {
     format!("skillmesh/robot/{id}/estimate")
 }
+pub fn robot_assess(id: &str) -> String {
+    format!("skillmesh/robot/{id}/assess")
+}
 pub fn robot_command(id: &str) -> String {
     format!("skillmesh/robot/{id}/command")
 }

@@ -20,6 +20,15 @@ pub struct PlanRequest {
     /// until the executor's queue shows it (a dry `skillmesh plan` leaves this off).
     #[serde(default)]
     pub reserve: bool,
+    /// List every combination's candidate collections and rejections in the plan
+    /// (`requirements`, `candidates`, `rejected`); a dialogue that only submits the plan
+    /// turns this off, which is much faster for tasks with many combinations.
+    #[serde(default = "yes")]
+    pub explain: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 /// Life-cycle stage at which a task call was refused (Fig. 65).

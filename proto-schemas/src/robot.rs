@@ -57,6 +57,38 @@ pub struct EstimateReply {
     pub seconds: f64,
 }
 
+/// Every check and estimate a plan needs from one robot, in one round trip
+/// (`.../assess`): the planner's questions batched, answered in the same order. Equivalent
+/// to one `check` per entry of `checks` and one `estimate` (from the robot's current
+/// location) per entry of `estimates`.
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema)]
+pub struct AssessRequest {
+    pub robot: String,
+    #[serde(default)]
+    pub checks: Vec<RobotAction>,
+    /// Each entry: the actions of one segment, estimated together.
+    #[serde(default)]
+    pub estimates: Vec<Vec<RobotAction>>,
+}
+
+/// One estimate of an [`AssessReply`]: seconds, or why the robot cannot estimate it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct AssessEstimate {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seconds: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct AssessReply {
+    pub robot: String,
+    /// One per requested check, in order.
+    pub checks: Vec<CheckReply>,
+    /// One per requested estimate, in order.
+    pub estimates: Vec<AssessEstimate>,
+}
+
 /// A command to execute one action (`.../command`). Idempotent by `command_id`:
 /// sending the same id again never executes twice, it returns the command's state.
 #[derive(Clone, Debug, Serialize, Deserialize, JsonSchema)]

@@ -36,6 +36,8 @@ pub fn all() -> Vec<(String, RootSchema)> {
         enveloped::<robot::CheckReply>("CheckReply"),
         enveloped::<robot::EstimateRequest>("EstimateRequest"),
         enveloped::<robot::EstimateReply>("EstimateReply"),
+        enveloped::<robot::AssessRequest>("AssessRequest"),
+        enveloped::<robot::AssessReply>("AssessReply"),
         enveloped::<robot::CommandRequest>("CommandRequest"),
         enveloped::<robot::CommandReply>("CommandReply"),
         enveloped::<robot::CommandEvent>("CommandEvent"),

@@ -8,6 +8,8 @@ the skillmesh bus exactly like the Rust adapter SDK does:
   liveliness  skillmesh/adapter/{type}/{instance}   (one per adapter process)
   queryable   skillmesh/robot/{id}/check     CheckRequest    -> CheckReply
   queryable   skillmesh/robot/{id}/estimate  EstimateRequest -> EstimateReply
+  queryable   skillmesh/robot/{id}/assess    AssessRequest   -> AssessReply (the planner's
+                                             checks and estimates for this robot, batched)
   queryable   skillmesh/robot/{id}/command   CommandRequest  -> CommandReply
   queryable   skillmesh/robot/{id}/state     {}              -> RobotState
   queryable   skillmesh/robot/{id}/inject    InjectFailure   -> InjectReply
@@ -201,14 +203,38 @@ class Robot:
         robot = self.same_robot(msg)
         actions = [parse_action(a, f"actions[{i}]") for i, a in enumerate(need(msg, "actions", list))]
         at = opt(msg, "from_location", str, self.location)
+        return {"robot": robot, "seconds": self.seconds(at, actions, "actions")}
+
+    def seconds(self, at, actions, where):
         total = 0.0
         for i, a in enumerate(actions):
             try:
                 total += self.plan(at, a)
             except ValueError as e:
-                raise BadRequest("invalid", str(e), f"actions[{i}]")
+                raise BadRequest("invalid", str(e), f"{where}[{i}]")
             at = a["location"] if self.speed_mps is not None else at
-        return {"robot": robot, "seconds": total}
+        return total
+
+    def on_assess(self, msg):
+        """Every check and estimate of one plan in one round trip, answered in order."""
+        robot = self.same_robot(msg)
+        checks = []
+        for i, a in enumerate(opt(msg, "checks", list, [])):
+            reason = self.verdict(parse_action(a, f"checks[{i}]"))
+            c = {"robot": robot, "ok": reason is None}
+            if reason is not None:
+                c["reason"] = reason
+            checks.append(c)
+        estimates = []
+        for i, seg in enumerate(opt(msg, "estimates", list, [])):
+            if not isinstance(seg, list):
+                raise BadRequest("invalid", "expected a list of actions", f"estimates[{i}]")
+            actions = [parse_action(a, f"estimates[{i}][{j}]") for j, a in enumerate(seg)]
+            try:
+                estimates.append({"seconds": self.seconds(self.location, actions, f"estimates[{i}]")})
+            except BadRequest as e:
+                estimates.append({"error": e.message})
+        return {"robot": robot, "checks": checks, "estimates": estimates}
 
     def on_state(self, _msg):
         with self.lock:
@@ -359,6 +385,9 @@ def main(argv=None):
     p.add_argument("--map", action="append", type=map_arg, metavar="LOCATION=X,Y")
     p.add_argument("--sim-speed", type=float, default=1.0, help="time runs this many times faster; 0 = no waiting")
     p.add_argument("--seed", type=int, default=0, help="seed of probabilistic failure injection")
+    p.add_argument("--no-assess", action="store_true",
+                   help="serve only the per-question check/estimate keys, like an adapter "
+                        "written before `assess` (the planner falls back to them)")
     p.add_argument("--exit-on-stdin-eof", action="store_true",
                    help="shut down gracefully when stdin closes (for supervisors and tests)")
     args = p.parse_args(argv)
@@ -376,7 +405,8 @@ def main(argv=None):
 
     robot = Robot(args, publish)
     queryables = [serve(session, f"{base}/{name}", getattr(robot, f"on_{name}"))
-                  for name in ("check", "estimate", "command", "state", "inject", "log")]
+                  for name in ("check", "estimate", "assess", "command", "state", "inject", "log")
+                  if not (args.no_assess and name == "assess")]
     # Queryables first, then the token: a robot seen alive answers at once.
     tokens = [session.liveliness().declare_token(f"{base}/alive"),
               session.liveliness().declare_token(f"skillmesh/adapter/{args.robot_type}/{args.instance}")]

@@ -8,7 +8,7 @@ use skillmesh_bus::zenoh::liveliness::LivelinessToken;
 use skillmesh_bus::{Bus, BusError, Served};
 use skillmesh_proto::keys;
 use skillmesh_proto::robot::{
-    CheckReply, CheckRequest, CommandEvent, CommandLog, CommandReply, CommandRequest, CommandState,
+    AssessEstimate, AssessReply, AssessRequest, CheckReply, CheckRequest, CommandEvent, CommandLog, CommandReply, CommandRequest, CommandState,
     EstimateReply, EstimateRequest, InjectFailure, InjectReply, RobotAction, RobotState,
 };
 use skillmesh_proto::{Empty, ErrorCode, ErrorReply};
@@ -369,6 +369,7 @@ async fn serve_robot<D: RobotDriver>(
     }
     serve!(keys::robot_check(id), CheckRequest, on_check);
     serve!(keys::robot_estimate(id), EstimateRequest, on_estimate);
+    serve!(keys::robot_assess(id), AssessRequest, on_assess);
     serve!(keys::robot_command(id), CommandRequest, on_command);
     serve!(keys::robot_state(id), Empty, on_state);
     serve!(keys::robot_inject(id), InjectFailure, on_inject);
@@ -468,17 +469,31 @@ impl<D: RobotDriver> Inner<D> {
     ) -> Result<EstimateReply, ErrorReply> {
         same_robot(id, &req.robot)?;
         let ctx = self.ctx(&*self.entry(id)?);
-        for (i, a) in req.actions.iter().enumerate() {
-            Self::admissible(&ctx, a)
+        let seconds = self
+            .seconds(&ctx, req.from_location.as_deref(), &req.actions)
+            .await?;
+        Ok(EstimateReply {
+            robot: id.to_string(),
+            seconds,
+        })
+    }
+
+    /// The driver's estimate of `actions` from `from` (the robot's location when absent),
+    /// after the SDK's own admissibility rules.
+    async fn seconds(
+        &self,
+        ctx: &RobotCtx,
+        from: Option<&str>,
+        actions: &[RobotAction],
+    ) -> Result<f64, ErrorReply> {
+        for (i, a) in actions.iter().enumerate() {
+            Self::admissible(ctx, a)
                 .map_err(|r| ErrorReply::invalid(r).with_field(format!("actions[{i}]")))?;
         }
-        let from = req
-            .from_location
-            .clone()
-            .unwrap_or_else(|| ctx.robot.location.clone());
+        let from = from.unwrap_or(&ctx.robot.location);
         let seconds = self
             .driver
-            .estimate(&ctx, &from, &req.actions)
+            .estimate(ctx, from, actions)
             .await
             .map_err(ErrorReply::invalid)?;
         if !seconds.is_finite() || seconds < 0.0 {
@@ -486,9 +501,45 @@ impl<D: RobotDriver> Inner<D> {
                 "the driver estimated {seconds} s"
             )));
         }
-        Ok(EstimateReply {
+        Ok(seconds)
+    }
+
+    /// The planner's questions for one robot in one round trip: every answer is the one
+    /// `check` / `estimate` would give, against one snapshot of the robot's state.
+    async fn on_assess(
+        self: Arc<Self>,
+        id: &str,
+        req: AssessRequest,
+    ) -> Result<AssessReply, ErrorReply> {
+        same_robot(id, &req.robot)?;
+        let ctx = self.ctx(&*self.entry(id)?);
+        let mut checks = Vec::with_capacity(req.checks.len());
+        for action in &req.checks {
+            let verdict = self.verdict(&ctx, action).await;
+            checks.push(CheckReply {
+                robot: id.to_string(),
+                ok: verdict.is_ok(),
+                reason: verdict.err(),
+            });
+        }
+        let mut estimates = Vec::with_capacity(req.estimates.len());
+        for actions in &req.estimates {
+            estimates.push(match self.seconds(&ctx, None, actions).await {
+                Ok(s) => AssessEstimate {
+                    seconds: Some(s),
+                    error: None,
+                },
+                Err(e) => AssessEstimate {
+                    seconds: None,
+                    error: Some(e.message),
+                },
+            });
+        }
+        tracing::debug!(robot = %id, checks = checks.len(), estimates = estimates.len(), "assess");
+        Ok(AssessReply {
             robot: id.to_string(),
-            seconds,
+            checks,
+            estimates,
         })
     }
 

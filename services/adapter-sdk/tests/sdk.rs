@@ -203,6 +203,49 @@ async fn check_and_estimate_answer_with_reasons() {
         "{err}"
     );
 
+    // `assess` batches the same questions and answers each as check/estimate would.
+    let heavy = {
+        let mut h = action("grab", "storage");
+        h.inputs.insert("object".into(), json!("housing_1"));
+        h.objects.insert(
+            "housing_1".into(),
+            [("weight".to_string(), json!(180))].into_iter().collect(),
+        );
+        h
+    };
+    let checks = vec![
+        action("move", "workbench"),
+        action("glue", "workbench"),
+        heavy,
+    ];
+    let estimates = vec![
+        vec![action("move", "workbench")],
+        vec![action("move", "workbench"), action("glue", "storage")],
+    ];
+    let rep = client
+        .query::<_, AssessReply>(
+            &keys::robot_assess("bot_1"),
+            &AssessRequest {
+                robot: "bot_1".into(),
+                checks: checks.clone(),
+                estimates: estimates.clone(),
+            },
+            WAIT,
+        )
+        .await
+        .unwrap();
+    assert_eq!(rep.checks.len(), 3);
+    for (c, a) in rep.checks.iter().zip(checks) {
+        assert_eq!(c, &check(a).await, "assess answers like check");
+    }
+    assert_eq!(rep.estimates[0].seconds, Some(12.0));
+    assert!(
+        rep.estimates[1].seconds.is_none()
+            && rep.estimates[1].error.as_deref().unwrap().contains("glue"),
+        "an estimate the robot cannot give says why: {:?}",
+        rep.estimates[1]
+    );
+
     // A request naming another robot is refused by field.
     let err = client
         .query::<_, CheckReply>(

@@ -204,6 +204,7 @@ async fn direct_hops(bus: &Bus, bring: &str) -> serde_json::Value {
             exclude_robots: vec![],
             exhaustive: false,
             reserve: false,
+            explain: false,
         };
         let t = Instant::now();
         if bus

@@ -74,6 +74,8 @@ pub async fn request_plan(
         exclude_robots: vec![],
         exhaustive,
         reserve,
+        // `run` submits the plan at once; `plan` shows the explanation.
+        explain: !reserve,
     };
     Ok(bus
         .query(keys::PLANNER_PLAN, &req, Duration::from_secs(60))

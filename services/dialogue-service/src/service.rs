@@ -106,6 +106,7 @@ impl Shared {
                         exclude_robots: vec![],
                         exhaustive: false,
                         reserve: true,
+                        explain: false,
                     };
                     let t = std::time::Instant::now();
                     let reply = self

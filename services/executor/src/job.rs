@@ -105,11 +105,7 @@ pub fn start_run(plan: &Plan) -> Result<Run, String> {
 
 /// The run's state as journaled: its JSON without the (large, constant) task graph.
 pub fn run_state(run: &Run) -> serde_json::Value {
-    let mut v = serde_json::to_value(run).expect("runs serialize");
-    if let Some(o) = v.as_object_mut() {
-        o.remove("task");
-    }
-    v
+    run.state()
 }
 
 pub fn restore_run(plan: &Plan, state: &serde_json::Value) -> Result<Run, String> {

@@ -796,6 +796,7 @@ impl Exec {
             exclude_robots: excluded,
             exhaustive: false,
             reserve: true,
+            explain: false,
         };
         let reply = self
             .bus
@@ -962,13 +963,18 @@ pub async fn run(
         .serve(keys::EXECUTOR_SUBMIT, move |_ctx, req: SubmitRequest| {
             let e = e.clone();
             async move {
+                let t = std::time::Instant::now();
                 let mut job = Job::new(req.plan).map_err(|m| {
                     ErrorReply::invalid(format!("plan refused: {m}")).with_field("plan")
                 })?;
+                let built = t.elapsed();
                 e.prime(&mut job);
+                let primed = t.elapsed();
                 // Answer only once the job is on disk.
                 e.persist(&mut job).await;
+                let persisted = t.elapsed();
                 let id = e.start(job);
+                tracing::debug!(job = %id, build_us = built.as_micros() as u64, prime_us = (primed - built).as_micros() as u64, persist_us = (persisted - primed).as_micros() as u64, "timing: submit");
                 Ok(SubmitReply { job_id: id })
             }
         })
@@ -1071,12 +1077,18 @@ pub async fn run(
                     .map(|h| h.job.clone())
                     .collect();
                 let mut queued_s = e.robots.queued();
+                let mut plans = vec![];
+                let recent = crate::job::now_ms().saturating_sub(60_000);
                 for j in jobs {
-                    for (robot, s) in j.lock().unwrap().remaining_work() {
+                    let j = j.lock().unwrap();
+                    for (robot, s) in j.remaining_work() {
                         *queued_s.entry(robot).or_default() += s;
                     }
+                    if j.created_ms >= recent {
+                        plans.push(j.plan.plan_id);
+                    }
                 }
-                Ok(QueueReply { queued_s })
+                Ok(QueueReply { queued_s, plans })
             }
         })
         .await?;

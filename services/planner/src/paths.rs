@@ -20,7 +20,7 @@ use skillmesh_skills::{Binding, Domains, LocationTerm, Robot, SimpleRequirement,
 use skillmesh_taskmodel::model::Kind;
 use skillmesh_taskmodel::run::{Completion, ExceptionContext, Run, RunOptions, SegmentStart, Step};
 use skillmesh_taskmodel::simulate::{free_variable_uses, TraceEnd};
-use skillmesh_taskmodel::{simulate, KbWorld, Overlay, SimOptions, TaskGraph, Trace};
+use skillmesh_taskmodel::{simulate_shared, KbWorld, Overlay, SimOptions, TaskGraph, Trace};
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 /// How many free-variable bindings are simulated at most.
@@ -269,7 +269,7 @@ pub fn domains_of(
 /// `variables`: the free variables with the locations to simulate (see [`domains_of`]).
 pub fn paths(
     call: &TaskCall,
-    task: &TaskGraph,
+    task: &std::sync::Arc<TaskGraph>,
     args: &BTreeMap<String, Value>,
     kb: &KnowledgeBase,
     variables: Vec<(String, Vec<String>)>,
@@ -309,7 +309,7 @@ pub fn paths(
             .iter()
             .map(|(k, v)| (k.clone(), Value::String(v.clone())))
             .collect();
-        let ts = simulate(task, args, &bv, &view, &opts).map_err(|e| {
+        let ts = simulate_shared(task, args, &bv, &view, &opts).map_err(|e| {
             refusal(
                 Stage::Simulate,
                 "simulation",

@@ -49,22 +49,29 @@ pub fn fleet_from_kb(
             out.unavailable.insert(id.clone(), why.clone());
         }
         r.in_service = !out.unavailable.contains_key(&id);
+        out.robots.push(r);
+    }
+    set_queued(&mut out.robots, queued);
+    out
+}
+
+/// Each robot's work already queued at the executor (seconds; unusable figures count 0).
+pub fn set_queued(robots: &mut [Robot], queued: &BTreeMap<String, f64>) {
+    for r in robots {
         r.queued_work_s = queued
-            .get(&id)
+            .get(&r.id)
             .copied()
             .filter(|s| s.is_finite() && *s >= 0.0)
             .unwrap_or(0.0);
-        out.robots.push(r);
     }
-    out
 }
 
 /// What the simulation made of a call (stages 2–4): the same for equal inputs, so it is
 /// shared ([`PathCache`]) between plans of one call on one KB state.
 pub struct Simulated {
-    pub task: TaskGraph,
-    /// The unfolded graph as JSON, for the plan.
-    pub graph: Value,
+    pub task: Arc<TaskGraph>,
+    /// The unfolded graph as JSON, for the plan (shared: it is the same for every plan).
+    pub graph: Arc<Value>,
     pub itax: String,
     pub combinations: Vec<Combination>,
     /// Per combination, per trace, per robot requirement: the segment id in `table`.
@@ -104,8 +111,9 @@ impl std::ops::Deref for Prepared {
 #[derive(Default)]
 pub struct PathCache {
     entries: HashMap<String, Arc<Simulated>>,
-    /// Unfolded tasks by id (the library does not change while the planner runs).
-    tasks: HashMap<String, Arc<TaskGraph>>,
+    /// Unfolded tasks by id, with their JSON (the library does not change while the
+    /// planner runs).
+    tasks: HashMap<String, (Arc<TaskGraph>, Arc<Value>)>,
     pub hits: u64,
     pub misses: u64,
 }
@@ -139,15 +147,19 @@ pub fn prepare_cached(
     cache: Option<&mut PathCache>,
 ) -> Result<Prepared, Refusal> {
     let (def, args) = initialize(call, kb, lib)?;
-    let task = match cache.as_deref() {
+    let (task, graph) = match cache.as_deref() {
         Some(c) if c.tasks.contains_key(&def.id) => c.tasks[&def.id].clone(),
-        _ => Arc::new(unfolded(lib, &def.id)?),
+        _ => {
+            let task = unfolded(lib, &def.id)?;
+            let graph = serde_json::to_value(&task).unwrap_or(Value::Null);
+            (Arc::new(task), Arc::new(graph))
+        }
     };
     let mut cache = cache;
     if let Some(c) = cache.as_deref_mut() {
         c.tasks
             .entry(def.id.clone())
-            .or_insert_with(|| task.clone());
+            .or_insert_with(|| (task.clone(), graph.clone()));
     }
     let domains = if task.free_variables.is_empty() {
         vec![]
@@ -170,7 +182,7 @@ pub fn prepare_cached(
             }
             None => {
                 cache.misses += 1;
-                let s = Arc::new(simulate_call(call, (*task).clone(), &args, kb, domains)?);
+                let s = Arc::new(simulate_call(call, task.clone(), graph.clone(), &args, kb, domains)?);
                 if cache.entries.len() >= CACHE_ENTRIES {
                     cache.entries.clear();
                 }
@@ -178,7 +190,7 @@ pub fn prepare_cached(
                 s
             }
         },
-        None => Arc::new(simulate_call(call, (*task).clone(), &args, kb, domains)?),
+        None => Arc::new(simulate_call(call, task.clone(), graph.clone(), &args, kb, domains)?),
     };
     let robot_ix = fleet
         .robots
@@ -210,7 +222,8 @@ fn unfolded(lib: &TaskLibrary, id: &str) -> Result<TaskGraph, Refusal> {
 
 fn simulate_call(
     call: &TaskCall,
-    task: TaskGraph,
+    task: Arc<TaskGraph>,
+    graph: Arc<Value>,
     args: &BTreeMap<String, Value>,
     kb: &KnowledgeBase,
     variables: Vec<(String, Vec<String>)>,
@@ -243,7 +256,7 @@ fn simulate_call(
         segments.push(per_trace);
     }
     Ok(Simulated {
-        graph: serde_json::to_value(&task).unwrap_or(Value::Null),
+        graph,
         task,
         itax,
         combinations: found.combinations,

@@ -8,16 +8,19 @@
 
 use crate::answers::Answers;
 use crate::decide::{decide, DecideOptions};
-use crate::pipeline::{fleet_from_kb, prepare_cached, PathCache, Prepared};
-use skillmesh_bus::{announce, Bus};
+use crate::pipeline::{fleet_from_kb, prepare_cached, set_queued, PathCache, Prepared};
+use skillmesh_bus::{announce, Bus, BusError};
 use skillmesh_kb_client::KbMirror;
 use skillmesh_proto::executor::{JobEvent, JobEventKind, NodeState, QueueReply};
 use skillmesh_proto::planner::{PlanReply, PlanRequest};
-use skillmesh_proto::robot::{CheckReply, CheckRequest, EstimateReply, EstimateRequest};
+use skillmesh_proto::robot::{
+    AssessReply, AssessRequest, CheckReply, CheckRequest, EstimateReply, EstimateRequest,
+    RobotAction,
+};
 use skillmesh_proto::{keys, Empty, ErrorReply};
 use skillmesh_skills::CostModel;
 use skillmesh_taskmodel::TaskLibrary;
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::future::Future;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
@@ -48,7 +51,9 @@ struct Planner {
     alive: skillmesh_bus::AliveSet,
     /// Work promised by recent plans that the executor's queue may not show yet (the
     /// dialogue submits right after planning): robot → seconds, with when it was planned.
-    promised: Mutex<Vec<(std::time::Instant, BTreeMap<String, f64>)>>,
+    promised: Mutex<Vec<(std::time::Instant, uuid::Uuid, BTreeMap<String, f64>)>>,
+    /// Robots whose adapters answer `check`/`estimate` but not `assess`.
+    per_question: Arc<Mutex<BTreeSet<String>>>,
 }
 
 /// How long a plan's work counts as promised before the executor's queue must show it.
@@ -59,15 +64,155 @@ enum Reply {
     Estimate((usize, u32), f64),
 }
 
-/// Asks every adapter question concurrently; a robot that does not answer (or answers
-/// with an error) is left without an answer and so unavailable for that question.
-pub async fn ask_robots(bus: &Bus, p: &Prepared, deadline: Duration) -> Answers {
+/// One robot's share of a plan's questions.
+#[derive(Default)]
+struct RobotQuestions {
+    checks: Vec<u32>,
+    estimates: Vec<u32>,
+}
+
+/// How long a robot's adapter may take to show it answers `assess` before the planner
+/// falls back to one `check`/`estimate` query per question (adapters that predate it).
+const ASSESS_PROBE: Duration = Duration::from_millis(250);
+
+/// Asks every robot its questions concurrently, one `assess` round trip per robot (or one
+/// query per question for robots in `per_question`, whose adapters do not serve `assess`).
+/// A robot that does not answer (or answers with an error) is left without an answer and
+/// so unavailable for that question.
+pub async fn ask_robots(
+    bus: &Bus,
+    p: &Prepared,
+    deadline: Duration,
+    per_question: &Arc<Mutex<BTreeSet<String>>>,
+) -> Answers {
     let q = p.questions();
-    let mut set: JoinSet<Option<Reply>> = JoinSet::new();
-    for (r, a) in q.checks {
+    let mut by_robot: BTreeMap<usize, RobotQuestions> = BTreeMap::new();
+    for &(r, a) in &q.checks {
+        by_robot.entry(r).or_default().checks.push(a);
+    }
+    for &(r, s) in &q.estimates {
+        by_robot.entry(r).or_default().estimates.push(s);
+    }
+    let mut set: JoinSet<Vec<Reply>> = JoinSet::new();
+    for (r, rq) in by_robot {
         let robot = p.robots[r].id.clone();
-        let action = p.table.actions[a as usize].clone();
+        let checks: Vec<RobotAction> = rq
+            .checks
+            .iter()
+            .map(|&a| p.table.actions[a as usize].clone())
+            .collect();
+        let estimates: Vec<Vec<RobotAction>> = rq
+            .estimates
+            .iter()
+            .map(|&s| p.table.segment_actions(s).cloned().collect())
+            .collect();
         let bus = bus.clone();
+        let legacy = per_question.clone();
+        let span = tracing::debug_span!("assess", robot = %robot);
+        set.spawn(tracing::Instrument::instrument(async move {
+            let known_legacy = lock(&legacy).contains(&robot);
+            if !known_legacy {
+                let req = AssessRequest {
+                    robot: robot.clone(),
+                    checks,
+                    estimates,
+                };
+                match bus
+                    .query::<_, AssessReply>(
+                        &keys::robot_assess(&robot),
+                        &req,
+                        deadline.min(ASSESS_PROBE),
+                    )
+                    .await
+                {
+                    Ok(rep) => return assessed(r, &rq, rep),
+                    Err(BusError::NoReply { .. }) => {}
+                    Err(e) => {
+                        tracing::debug!(robot = %robot, "no assess answer: {e}");
+                        return vec![];
+                    }
+                }
+                let replies = one_by_one(&bus, r, &robot, &rq, req, deadline).await;
+                if !replies.is_empty() {
+                    tracing::info!(robot = %robot, "the adapter does not serve `assess`; asking it one question at a time");
+                    lock(&legacy).insert(robot);
+                }
+                return replies;
+            }
+            let req = AssessRequest {
+                robot: robot.clone(),
+                checks,
+                estimates,
+            };
+            one_by_one(&bus, r, &robot, &rq, req, deadline).await
+        }, span));
+    }
+    let mut answers = Answers::default();
+    while let Some(done) = set.join_next().await {
+        match done {
+            Ok(replies) => {
+                for reply in replies {
+                    match reply {
+                        Reply::Check(k, v) => {
+                            answers.checks.insert(k, v);
+                        }
+                        Reply::Estimate(k, v) => {
+                            answers.estimates.insert(k, v);
+                        }
+                    }
+                }
+            }
+            Err(e) => tracing::warn!("a robot question task failed: {e}"),
+        }
+    }
+    answers
+}
+
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// The answers of an `assess` reply; a reply of the wrong shape answers nothing.
+fn assessed(r: usize, rq: &RobotQuestions, rep: AssessReply) -> Vec<Reply> {
+    if rep.checks.len() != rq.checks.len() || rep.estimates.len() != rq.estimates.len() {
+        tracing::warn!(robot = %rep.robot, "assess reply of the wrong shape: {} checks and {} estimates for {} and {}", rep.checks.len(), rep.estimates.len(), rq.checks.len(), rq.estimates.len());
+        return vec![];
+    }
+    let mut out = Vec::with_capacity(rq.checks.len() + rq.estimates.len());
+    for (&a, c) in rq.checks.iter().zip(rep.checks) {
+        out.push(Reply::Check(
+            (r, a),
+            if c.ok {
+                Ok(())
+            } else {
+                Err(c.reason.unwrap_or_else(|| "declined".into()))
+            },
+        ));
+    }
+    for (&s, e) in rq.estimates.iter().zip(rep.estimates) {
+        match e.seconds {
+            Some(secs) if secs.is_finite() && secs >= 0.0 => {
+                out.push(Reply::Estimate((r, s), secs))
+            }
+            _ => tracing::debug!(robot = %rep.robot, "no estimate: {}", e.error.unwrap_or_default()),
+        }
+    }
+    out
+}
+
+/// The per-question protocol: one `check` query per action and one `estimate` per
+/// segment, concurrently.
+async fn one_by_one(
+    bus: &Bus,
+    r: usize,
+    robot: &str,
+    rq: &RobotQuestions,
+    req: AssessRequest,
+    deadline: Duration,
+) -> Vec<Reply> {
+    let mut set: JoinSet<Option<Reply>> = JoinSet::new();
+    for (&a, action) in rq.checks.iter().zip(req.checks) {
+        let (bus, robot) = (bus.clone(), robot.to_string());
         set.spawn(async move {
             let req = CheckRequest {
                 robot: robot.clone(),
@@ -92,10 +237,8 @@ pub async fn ask_robots(bus: &Bus, p: &Prepared, deadline: Duration) -> Answers 
             }
         });
     }
-    for (r, s) in q.estimates {
-        let robot = p.robots[r].id.clone();
-        let actions = p.table.segment_actions(s).cloned().collect();
-        let bus = bus.clone();
+    for (&s, actions) in rq.estimates.iter().zip(req.estimates) {
+        let (bus, robot) = (bus.clone(), robot.to_string());
         set.spawn(async move {
             let req = EstimateRequest {
                 robot: robot.clone(),
@@ -120,41 +263,34 @@ pub async fn ask_robots(bus: &Bus, p: &Prepared, deadline: Duration) -> Answers 
             }
         });
     }
-    let mut answers = Answers::default();
+    let mut out = vec![];
     while let Some(done) = set.join_next().await {
-        match done {
-            Ok(Some(Reply::Check(k, v))) => {
-                answers.checks.insert(k, v);
-            }
-            Ok(Some(Reply::Estimate(k, v))) => {
-                answers.estimates.insert(k, v);
-            }
-            Ok(None) => {}
-            Err(e) => tracing::warn!("a robot question task failed: {e}"),
+        if let Ok(Some(reply)) = done {
+            out.push(reply);
         }
     }
-    answers
+    out
 }
 
 impl Planner {
     async fn plan(&self, req: PlanRequest) -> PlanReply {
         let _turn = self.turn.lock().await;
+        let t0 = std::time::Instant::now();
+        let ms = |t: std::time::Instant| t.elapsed().as_secs_f64() * 1e3;
         let kb = self.kb.current();
-        let mut queued: BTreeMap<String, f64> = self
-            .bus
-            .query::<_, QueueReply>(keys::EXECUTOR_QUEUE, &Empty {}, Duration::from_millis(300))
-            .await
-            .map(|q| q.queued_s)
-            .unwrap_or_default();
-        {
-            let mut promised = self.promised.lock().unwrap_or_else(|e| e.into_inner());
-            promised.retain(|(at, _)| at.elapsed() < PROMISE_TTL);
-            for (_, work) in promised.iter() {
-                for (robot, secs) in work {
-                    *queued.entry(robot.clone()).or_default() += secs;
-                }
-            }
-        }
+        // The executor's queue only enters the cost: fetch it while preparing and asking.
+        let queue = {
+            let bus = self.bus.clone();
+            tokio::spawn(async move {
+                bus.query::<_, QueueReply>(
+                    keys::EXECUTOR_QUEUE,
+                    &Empty {},
+                    Duration::from_millis(300),
+                )
+                .await
+                .unwrap_or_default()
+            })
+        };
         let alive = self.alive.keys();
         let mut exclude: BTreeMap<String, String> = req
             .exclude_robots
@@ -168,7 +304,8 @@ impl Planner {
                     .or_insert_with(|| "no adapter on the bus".to_string());
             }
         }
-        let fleet = fleet_from_kb(&kb, &exclude, &queued);
+        let fleet = fleet_from_kb(&kb, &exclude, &BTreeMap::new());
+        let t1 = std::time::Instant::now();
         let prepared = match prepare_cached(
             &req.call,
             &kb,
@@ -182,10 +319,37 @@ impl Planner {
                 return PlanReply::Refused { refusal };
             }
         };
-        let answers = ask_robots(&self.bus, &prepared, self.cfg.robot_deadline).await;
+        let prepare_ms = ms(t1);
+        let t2 = std::time::Instant::now();
+        let answers = ask_robots(
+            &self.bus,
+            &prepared,
+            self.cfg.robot_deadline,
+            &self.per_question,
+        )
+        .await;
+        let ask_ms = ms(t2);
+        let t3 = std::time::Instant::now();
+        let queue = queue.await.unwrap_or_default();
+        let queue_ms = ms(t3);
+        let mut queued = queue.queued_s;
+        {
+            let mut promised = lock(&self.promised);
+            promised.retain(|(at, plan, _)| {
+                at.elapsed() < PROMISE_TTL && !queue.plans.contains(plan)
+            });
+            for (_, _, work) in promised.iter() {
+                for (robot, secs) in work {
+                    *queued.entry(robot.clone()).or_default() += secs;
+                }
+            }
+        }
+        let mut prepared = prepared;
+        set_queued(&mut prepared.robots, &queued);
         let model = self.cost.lock().unwrap_or_else(|e| e.into_inner()).clone();
         let opts = DecideOptions {
             exhaustive: req.exhaustive,
+            explain: req.explain,
             ..Default::default()
         };
         match decide(&prepared, &answers, &model, &opts) {
@@ -199,9 +363,9 @@ impl Planner {
                     self.promised
                         .lock()
                         .unwrap_or_else(|e| e.into_inner())
-                        .push((std::time::Instant::now(), work));
+                        .push((std::time::Instant::now(), plan.plan_id, work));
                 }
-                tracing::info!(task = %req.call.task, robots = ?plan.chosen.robots, cost = plan.chosen.cost.total, ms = plan.planning_ms, "planned");
+                tracing::info!(task = %req.call.task, robots = ?plan.chosen.robots, cost = plan.chosen.cost.total, queue_ms, prepare_ms, ask_ms, questions = answers.checks.len() + answers.estimates.len(), total_ms = ms(t0), "planned");
                 PlanReply::Planned {
                     plan: Box::new(plan),
                 }
@@ -263,6 +427,7 @@ pub async fn run(
             alive
         },
         promised: Mutex::new(Vec::new()),
+        per_question: Arc::default(),
     });
     let events = bus.subscribe::<JobEvent>(keys::EXECUTOR_EVENTS_ANY).await?;
     let p = planner.clone();

@@ -179,6 +179,28 @@ async fn the_python_adapter_serves_a_robot_like_the_sdk() {
         "{err}"
     );
 
+    // assess: the planner's batched questions, answered in order like check/estimate
+    let req = AssessRequest {
+        robot: "conveyor_1".into(),
+        checks: vec![action("store", "shipping"), action("fly", "shipping")],
+        estimates: vec![
+            vec![action("store", "shipping"), action("place", "shipping")],
+            vec![action("fly", "shipping")],
+        ],
+    };
+    let rep: AssessReply = bus
+        .query(&keys::robot_assess("conveyor_1"), &req, WAIT)
+        .await
+        .unwrap();
+    assert_eq!(rep.robot, "conveyor_1");
+    assert!(rep.checks[0].ok, "{rep:?}");
+    assert!(!rep.checks[1].ok && rep.checks[1].reason.is_some(), "{rep:?}");
+    assert_eq!(rep.estimates[0].seconds, Some(6.0));
+    assert!(
+        rep.estimates[1].seconds.is_none() && rep.estimates[1].error.is_some(),
+        "{rep:?}"
+    );
+
     // command: running events with progress, then done; busy; duplicate; log; state
     let outcomes = bus
         .subscribe::<CommandEvent>(&keys::robot_outcome("conveyor_1"))

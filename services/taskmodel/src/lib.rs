@@ -55,5 +55,5 @@ pub mod unfold;
 pub use classify::{classify, ITax};
 pub use dot::to_dot;
 pub use run::{Completion, RobotAction, Run, RunOptions, Step};
-pub use simulate::{simulate, simulate_all, SimOptions, Trace};
+pub use simulate::{simulate, simulate_all, simulate_shared, SimOptions, Trace};
 pub use unfold::unfold;

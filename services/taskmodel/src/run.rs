@@ -212,6 +212,36 @@ pub struct Run {
     cancelled: Vec<RobotAction>,
 }
 
+/// The node `id` in the graph nested at `path`. A free function so that callers holding
+/// `&mut Run` can borrow a node from their own `Arc` of the graph instead of cloning it
+/// (a selector's node holds whole subgraphs).
+fn node_in<'g>(task: &'g TaskGraph, path: &[(String, usize)], id: &str) -> Result<&'g Node, String> {
+    task.root
+        .nested(path)
+        .and_then(|g| g.nodes.get(id))
+        .ok_or_else(|| format!("transition to unknown node `{id}`"))
+}
+
+/// A run's state without its task graph: [`Run::state`]'s form. The fields and their
+/// names are [`Run`]'s, so the state plus `"task"` deserializes as a `Run`.
+#[derive(Serialize)]
+struct RunStateRef<'a> {
+    options: &'a RunOptions,
+    vars: &'a BTreeMap<String, Slot>,
+    bindings: &'a BTreeMap<String, Value>,
+    choices: &'a BTreeMap<String, String>,
+    threads: &'a Vec<Thread>,
+    pending: &'a BTreeMap<u64, Pending>,
+    unreported: &'a Vec<u64>,
+    status: &'a RunStatus,
+    next_action: u64,
+    segments: &'a Vec<SegmentInfo>,
+    steps: u64,
+    node_status: &'a BTreeMap<String, NodeStatus>,
+    robots_announced: &'a BTreeSet<u32>,
+    cancelled: &'a Vec<RobotAction>,
+}
+
 fn has_calls(g: &Graph) -> Option<String> {
     let mut found = None;
     g.walk(&mut |n| {
@@ -294,11 +324,12 @@ pub fn check_arguments(
 impl Run {
     /// Starts a run of an unfolded task with arguments and free-variable bindings (scoped names).
     pub fn new(
-        task: TaskGraph,
+        task: impl Into<std::sync::Arc<TaskGraph>>,
         args: BTreeMap<String, Value>,
         bindings: BTreeMap<String, Value>,
         options: RunOptions,
     ) -> Result<Run, String> {
+        let task: std::sync::Arc<TaskGraph> = task.into();
         if let Some(id) = has_calls(&task.root) {
             return Err(format!(
                 "task `{}` is not unfolded (call node `{id}`)",
@@ -343,7 +374,7 @@ impl Run {
         let mut node_status = BTreeMap::new();
         node_status.insert(start.clone(), NodeStatus::Running);
         Ok(Run {
-            task: std::sync::Arc::new(task),
+            task,
             options,
             vars,
             bindings,
@@ -377,6 +408,28 @@ impl Run {
     pub fn status(&self) -> &RunStatus {
         &self.status
     }
+    /// The run's state as JSON without the (large, constant) task graph, for journals
+    /// that keep the graph once: insert it again under `"task"` to deserialize a `Run`.
+    pub fn state(&self) -> Value {
+        serde_json::to_value(RunStateRef {
+            options: &self.options,
+            vars: &self.vars,
+            bindings: &self.bindings,
+            choices: &self.choices,
+            threads: &self.threads,
+            pending: &self.pending,
+            unreported: &self.unreported,
+            status: &self.status,
+            next_action: self.next_action,
+            segments: &self.segments,
+            steps: self.steps,
+            node_status: &self.node_status,
+            robots_announced: &self.robots_announced,
+            cancelled: &self.cancelled,
+        })
+        .expect("run state serializes")
+    }
+
     pub fn segments(&self) -> &[SegmentInfo] {
         &self.segments
     }
@@ -450,11 +503,7 @@ impl Run {
     }
 
     fn node(&self, path: &[(String, usize)], id: &str) -> Result<&Node, String> {
-        self.task
-            .root
-            .nested(path)
-            .and_then(|g| g.nodes.get(id))
-            .ok_or_else(|| format!("transition to unknown node `{id}`"))
+        node_in(&self.task, path, id)
     }
 
     fn fail(&mut self, message: String) -> Step {
@@ -615,7 +664,8 @@ impl Run {
 
     fn advance(&mut self, ti: usize, kb: &dyn KbView) -> Result<Option<Step>, String> {
         let t = self.threads[ti].clone();
-        let node = self.node(&t.path, &t.node)?.clone();
+        let task = self.task.clone();
+        let node = node_in(&task, &t.path, &t.node)?;
         let scope = node.scope.as_str();
         match &node.kind {
             Kind::Entry { next } | Kind::Pass { next } => self.goto(ti, next)?,
@@ -878,7 +928,8 @@ impl Run {
             return Ok(());
         };
         let parent_path = &t.path[..t.path.len() - 1];
-        let cnode = self.node(parent_path, &container)?.clone();
+        let task = self.task.clone();
+        let cnode = node_in(&task, parent_path, &container)?;
         match &cnode.kind {
             Kind::Selector { next, .. } => {
                 self.threads[ti].path.pop();
@@ -925,7 +976,8 @@ impl Run {
             return Err(format!("no pending action {action_id}"));
         };
         let t = &self.threads[p.thread];
-        let node = self.node(&t.path, &p.action.node_id)?.clone();
+        let task = self.task.clone();
+        let node = node_in(&task, &t.path, &p.action.node_id)?;
         let Kind::Robot(r) = &node.kind else {
             return Err("action of a non-robot node".into());
         };

@@ -15,6 +15,7 @@ use crate::run::{
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use std::collections::BTreeMap;
+use std::sync::Arc;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SimOptions {
@@ -139,6 +140,17 @@ pub fn simulate(
     kb: &dyn KbView,
     opts: &SimOptions,
 ) -> Result<Vec<Trace>, String> {
+    simulate_shared(&Arc::new(task.clone()), args, bindings, kb, opts)
+}
+
+/// [`simulate`] of a graph the caller shares (no copy of the graph per simulation).
+pub fn simulate_shared(
+    task: &Arc<TaskGraph>,
+    args: &BTreeMap<String, Value>,
+    bindings: &BTreeMap<String, Value>,
+    kb: &dyn KbView,
+    opts: &SimOptions,
+) -> Result<Vec<Trace>, String> {
     let problems = check_arguments(task, args, kb);
     if !problems.is_empty() {
         return Err(problems.join("; "));
@@ -252,11 +264,12 @@ pub fn simulate_all(
     opts: &SimOptions,
 ) -> Result<Vec<Trace>, String> {
     let mut out = Vec::new();
+    let task = Arc::new(task.clone());
     if binding_sets.is_empty() {
-        return simulate(task, args, &BTreeMap::new(), kb, opts);
+        return simulate_shared(&task, args, &BTreeMap::new(), kb, opts);
     }
     for b in binding_sets {
-        out.extend(simulate(task, args, b, kb, opts)?);
+        out.extend(simulate_shared(&task, args, b, kb, opts)?);
     }
     Ok(out)
 }

@@ -546,3 +546,31 @@ fn an_unknown_location_stops_the_run_with_the_node_named() {
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn state_without_the_graph_restores_the_run_mid_parallel() {
+    let kb = kb();
+    let mut run = start(
+        "together",
+        &[("a", json!("ball")), ("b", json!("cube"))],
+        &[("spot", json!("paint_station"))],
+    );
+    let w = Overlay::new(&kb);
+    assert!(matches!(run.step(&w), Step::Choose { .. }));
+    run.choose("how", "both_at_once").unwrap();
+    let Step::Robot { actions } = run.step(&w) else {
+        panic!("both branches' actions")
+    };
+    run.complete(actions[1].action_id, Completion::outcome("success"))
+        .unwrap();
+    let mut state = run.state();
+    assert!(state.get("task").is_none(), "the graph is left out");
+    let full = serde_json::to_value(&run).unwrap();
+    state["task"] = full["task"].clone();
+    let back: Run = serde_json::from_value(state).unwrap();
+    assert_eq!(back, run);
+    // The restored run goes on like the original: the other branch is still pending.
+    let mut a = run.clone();
+    let mut b = back;
+    assert_eq!(a.step(&w), b.step(&w));
+}
