@@ -13,7 +13,9 @@ use skillmesh_proto::executor::{
 };
 use skillmesh_proto::kb::{Change, ChangeSet, ConceptDef, InstanceDef, LocationSpec};
 use skillmesh_proto::planner::{Plan, PlanReply, PlanRequest};
-use skillmesh_proto::robot::{CommandLog, InjectFailure, InjectReply, RobotState};
+use skillmesh_proto::robot::{
+    CancelRequest, CommandLog, CommandReply, CommandState, InjectFailure, InjectReply, RobotState,
+};
 use skillmesh_proto::service::UpdateReply;
 use skillmesh_proto::{keys, Empty, TaskCall};
 use std::collections::{BTreeMap, BTreeSet};
@@ -445,6 +447,84 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
     assert!(refused.is_err(), "{refused:?}");
     // Let the cancelled job's last command end before the next test moves robots.
     tokio::time::sleep(Duration::from_secs(1)).await;
+
+    // 7b'. Cancelling a job stops its robot mid-command: an inspection made to take
+    // 3,000 s (a minute at this speed) ends `cancelled` at the adapter, and the robot is
+    // free again.
+    let durations = |yumi: serde_json::Value, kuka: serde_json::Value| {
+        [("yumi_1", yumi), ("kuka_1", kuka)]
+            .into_iter()
+            .map(|(id, value)| Change::SetProperty {
+                id: id.into(),
+                property: "skill_durations_s".into(),
+                value,
+            })
+            .collect::<Vec<_>>()
+    };
+    kb_update(
+        &bus,
+        durations(
+            serde_json::json!({"glue": 40, "inspect": 3000}),
+            serde_json::json!({"inspect": 3000}),
+        ),
+    )
+    .await;
+    let p = plan(&bus, "inspect_object(object=edelgold_b_minus)").await;
+    let job = submit(&bus, p).await;
+    let (_, inspecting) = events
+        .wait(job, "the inspection running", |e| {
+            matches!(&e.kind, JobEventKind::Node { state: NodeState::Running, skill: Some(s), command_id: Some(_), .. } if s == "inspect")
+        })
+        .await;
+    let JobEventKind::Node {
+        robot: Some(robot),
+        command_id: Some(command),
+        ..
+    } = inspecting.kind
+    else {
+        unreachable!()
+    };
+    control(&bus, job, ControlAction::Cancel).await.unwrap();
+    assert_eq!(events.end(job).await.0, JobState::Cancelled);
+    let ended = {
+        let start = Instant::now();
+        loop {
+            let r: CommandReply = bus
+                .query(
+                    &keys::robot_cancel(&robot),
+                    &CancelRequest {
+                        robot: robot.clone(),
+                        command_id: command,
+                        reason: None,
+                    },
+                    LONG,
+                )
+                .await
+                .unwrap();
+            if let CommandState::Done { outcome, message } = r.state {
+                break (outcome, message, start.elapsed());
+            }
+            assert!(start.elapsed() < Duration::from_secs(30), "{robot} never stopped");
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
+    };
+    assert_eq!(ended.0, "cancelled", "{ended:?}");
+    assert_eq!(ended.1.as_deref(), Some("its job was cancelled"));
+    let state: RobotState = bus
+        .query(&keys::robot_state(&robot), &Empty {}, LONG)
+        .await
+        .unwrap();
+    assert!(!state.busy, "{state:?}");
+    assert!(ended.2 < Duration::from_secs(30), "stopped early: {ended:?}");
+    eprintln!("[7b'] {robot} stopped: {ended:?}");
+    kb_update(
+        &bus,
+        durations(
+            serde_json::json!({"glue": 40, "inspect": 20}),
+            serde_json::json!({"inspect": 25}),
+        ),
+    )
+    .await;
 
     // 7c. The world changes between planning and execution: the object is moved in the KB
     // after planning; the executor notices before the first robot node and re-plans.

@@ -81,6 +81,8 @@ async fn every_queryable_answers_bad_input_with_a_structured_error_and_keeps_ser
         "skillmesh/executor/queue",
         "skillmesh/robot/yumi_1/check",
         "skillmesh/robot/yumi_1/estimate",
+        "skillmesh/robot/yumi_1/assess",
+        "skillmesh/robot/yumi_1/cancel",
         "skillmesh/robot/yumi_1/command",
         "skillmesh/robot/yumi_1/state",
         "skillmesh/robot/yumi_1/inject",

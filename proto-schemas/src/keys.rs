@@ -49,6 +49,9 @@ pub fn robot_estimate(id: &str) -> String {
 pub fn robot_assess(id: &str) -> String {
     format!("skillmesh/robot/{id}/assess")
 }
+pub fn robot_cancel(id: &str) -> String {
+    format!("skillmesh/robot/{id}/cancel")
+}
 pub fn robot_command(id: &str) -> String {
     format!("skillmesh/robot/{id}/command")
 }

@@ -115,6 +115,19 @@ pub enum CommandState {
     Rejected { reason: String },
 }
 
+/// Stop a running command (`.../cancel`), e.g. because its job was cancelled. The robot
+/// stops as soon as it safely can; the command then ends with outcome `cancelled` (its
+/// `Done` event follows on `.../outcome`). Idempotent: the reply is the command's state
+/// (`Running` while it stops, or how it already ended).
+#[derive(Clone, Debug, Serialize, Deserialize, JsonSchema)]
+pub struct CancelRequest {
+    pub robot: String,
+    pub command_id: Uuid,
+    /// Why, for the robot's log and the command's end message.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+}
+
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct CommandReply {
     pub command_id: Uuid,

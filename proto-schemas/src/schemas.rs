@@ -38,6 +38,7 @@ pub fn all() -> Vec<(String, RootSchema)> {
         enveloped::<robot::EstimateReply>("EstimateReply"),
         enveloped::<robot::AssessRequest>("AssessRequest"),
         enveloped::<robot::AssessReply>("AssessReply"),
+        enveloped::<robot::CancelRequest>("CancelRequest"),
         enveloped::<robot::CommandRequest>("CommandRequest"),
         enveloped::<robot::CommandReply>("CommandReply"),
         enveloped::<robot::CommandEvent>("CommandEvent"),

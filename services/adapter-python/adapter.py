@@ -11,6 +11,7 @@ the skillmesh bus exactly like the Rust adapter SDK does:
   queryable   skillmesh/robot/{id}/assess    AssessRequest   -> AssessReply (the planner's
                                              checks and estimates for this robot, batched)
   queryable   skillmesh/robot/{id}/command   CommandRequest  -> CommandReply
+  queryable   skillmesh/robot/{id}/cancel    CancelRequest   -> CommandReply (stop it)
   queryable   skillmesh/robot/{id}/state     {}              -> RobotState
   queryable   skillmesh/robot/{id}/inject    InjectFailure   -> InjectReply
   queryable   skillmesh/robot/{id}/log       {}              -> CommandLog
@@ -141,6 +142,7 @@ class Robot:
         self.failure_probability = (None, 0.0)
         self.rng = random.Random(args.seed)
         self.closing = False
+        self.stop = {}              # running command id -> why it was asked to stop
 
     # state and shapes
     def state(self):
@@ -295,6 +297,19 @@ class Robot:
         threading.Thread(target=self.run, args=(cmd, action, failure), daemon=True).start()
         return reply(False, {"state": "running", "progress": 0.0})
 
+    def on_cancel(self, msg):
+        """Stops the running command; its end (outcome `cancelled`) follows on outcome."""
+        command_id = parse_uuid(msg, "command_id")
+        robot = self.same_robot(msg)
+        reason = opt(msg, "reason", str, "cancelled")
+        with self.lock:
+            if command_id not in self.commands:
+                raise BadRequest("not_found", f"robot `{robot}` has no command {command_id}", "command_id")
+            if self.current == command_id:
+                self.stop[command_id] = reason
+            state = self.commands[command_id]
+        return {"command_id": command_id, "robot": robot, "duplicate": False, **state}
+
     def same_robot(self, msg):
         robot = need(msg, "robot", str)
         if robot != self.id:
@@ -308,22 +323,30 @@ class Robot:
         fraction = 0.5 if failure else 1.0
         real = 0.0 if self.sim_speed <= 0 or self.sim_speed == float("inf") else seconds * fraction / self.sim_speed
         steps = 10
+        stopped = None
         for i in range(1, steps + 1):
             if real > 0:
                 time.sleep(real / steps)
+            with self.lock:
+                stopped = self.stop.get(cmd["command_id"])
+            if stopped is not None:
+                break
             progress = fraction * i / steps
             with self.lock:
                 self.commands[cmd["command_id"]] = {"state": "running", "progress": progress}
             self.publish("outcome", {**cmd, "state": "running", "progress": progress})
-        if failure:
+        if stopped is not None:
+            done = {"state": "done", "outcome": "cancelled", "message": stopped}
+        elif failure:
             done = {"state": "done", "outcome": failure, "message": f"injected failure after {seconds * 0.5:.1f} s"}
         else:
             done = {"state": "done", "outcome": "success", "message": None}
         with self.lock:
             self.commands[cmd["command_id"]] = done
+            self.stop.pop(cmd["command_id"], None)
             self.current = None
             self.log.append(cmd["command_id"])
-            if not failure:
+            if not failure and stopped is None:
                 self.location = action["location"]
             state = self.state()
         # The robot is free before anyone hears it is done.
@@ -405,7 +428,7 @@ def main(argv=None):
 
     robot = Robot(args, publish)
     queryables = [serve(session, f"{base}/{name}", getattr(robot, f"on_{name}"))
-                  for name in ("check", "estimate", "assess", "command", "state", "inject", "log")
+                  for name in ("check", "estimate", "assess", "command", "cancel", "state", "inject", "log")
                   if not (args.no_assess and name == "assess")]
     # Queryables first, then the token: a robot seen alive answers at once.
     tokens = [session.liveliness().declare_token(f"{base}/alive"),

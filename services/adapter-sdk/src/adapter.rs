@@ -8,7 +8,7 @@ use skillmesh_bus::zenoh::liveliness::LivelinessToken;
 use skillmesh_bus::{Bus, BusError, Served};
 use skillmesh_proto::keys;
 use skillmesh_proto::robot::{
-    AssessEstimate, AssessReply, AssessRequest, CheckReply, CheckRequest, CommandEvent, CommandLog, CommandReply, CommandRequest, CommandState,
+    AssessEstimate, AssessReply, AssessRequest, CancelRequest, CheckReply, CheckRequest, CommandEvent, CommandLog, CommandReply, CommandRequest, CommandState,
     EstimateReply, EstimateRequest, InjectFailure, InjectReply, RobotAction, RobotState,
 };
 use skillmesh_proto::{Empty, ErrorCode, ErrorReply};
@@ -118,6 +118,9 @@ struct RobotData {
     log: Vec<Uuid>,
     failures: FailurePlan,
     task: Option<AbortHandle>,
+    /// The running command's own cancellation (a child of the robot's), and why it was
+    /// cancelled once someone asked.
+    stop: Option<(Uuid, CancellationToken, Option<String>)>,
 }
 
 impl RobotData {
@@ -232,6 +235,7 @@ impl<D: RobotDriver> Adapter<D> {
                 log: Vec::new(),
                 failures,
                 task: None,
+                stop: None,
             }),
             admission: tokio::sync::Mutex::new(()),
             serving: Mutex::new(Vec::new()),
@@ -370,6 +374,7 @@ async fn serve_robot<D: RobotDriver>(
     serve!(keys::robot_check(id), CheckRequest, on_check);
     serve!(keys::robot_estimate(id), EstimateRequest, on_estimate);
     serve!(keys::robot_assess(id), AssessRequest, on_assess);
+    serve!(keys::robot_cancel(id), CancelRequest, on_cancel);
     serve!(keys::robot_command(id), CommandRequest, on_command);
     serve!(keys::robot_state(id), Empty, on_state);
     serve!(keys::robot_inject(id), InjectFailure, on_inject);
@@ -543,6 +548,37 @@ impl<D: RobotDriver> Inner<D> {
         })
     }
 
+    /// Stops the running command `req.command_id`; its end is published as usual.
+    async fn on_cancel(
+        self: Arc<Self>,
+        id: &str,
+        req: CancelRequest,
+    ) -> Result<CommandReply, ErrorReply> {
+        same_robot(id, &req.robot)?;
+        let entry = self.entry(id)?;
+        let mut d = lock(&entry.data);
+        let Some(state) = d.commands.get(&req.command_id).cloned() else {
+            return Err(ErrorReply::not_found(format!(
+                "robot `{id}` has no command {}",
+                req.command_id
+            ))
+            .with_field("command_id"));
+        };
+        if let Some((running, token, why)) = d.stop.as_mut() {
+            if *running == req.command_id && !token.is_cancelled() {
+                tracing::info!(robot = %id, command = %req.command_id, reason = ?req.reason, "cancelling the running command");
+                *why = Some(req.reason.clone().unwrap_or_else(|| "cancelled".into()));
+                token.cancel();
+            }
+        }
+        Ok(CommandReply {
+            command_id: req.command_id,
+            robot: id.to_string(),
+            duplicate: false,
+            state,
+        })
+    }
+
     async fn on_state(self: Arc<Self>, id: &str, _req: Empty) -> Result<RobotState, ErrorReply> {
         Ok(lock(&self.entry(id)?.data).state())
     }
@@ -646,7 +682,9 @@ impl<D: RobotDriver> Inner<D> {
         ctx: RobotCtx,
     ) {
         let (tx, mut rx) = mpsc::unbounded_channel();
-        let run = Execution::new(tx, entry.cancel.clone());
+        let stop = entry.cancel.child_token();
+        lock(&entry.data).stop = Some((cmd.command_id, stop.clone(), None));
+        let run = Execution::new(tx, stop);
         self.publish_event(&cmd, CommandState::Running { progress: 0.0 })
             .await;
         let driver = self.driver.clone();
@@ -672,7 +710,19 @@ impl<D: RobotDriver> Inner<D> {
         while let Ok(p) = rx.try_recv() {
             self.progressed(&entry, &cmd, &mut last, p).await;
         }
+        let cancelled = lock(&entry.data)
+            .stop
+            .take()
+            .filter(|(_, t, _)| t.is_cancelled() && !entry.cancel.is_cancelled())
+            .map(|(_, _, why)| why.unwrap_or_else(|| "cancelled".into()));
         let outcome = match result {
+            // Whatever the driver made of being stopped, the command was cancelled (unless
+            // it had already got to the end: then it succeeded, and says so).
+            Ok(o) if cancelled.is_some() && o.outcome != outcomes::SUCCESS => Outcome {
+                outcome: outcomes::CANCELLED.into(),
+                message: cancelled,
+                ..o
+            },
             Ok(o) => o,
             Err(e) if e.is_cancelled() => {
                 Outcome::failed(outcomes::ERROR, "aborted: the adapter shut down")

@@ -12,6 +12,8 @@ pub mod outcomes {
     pub const SUCCESS: &str = "success";
     pub const NAVIGATION_ERROR: &str = "navigation_error";
     pub const ERROR: &str = "error";
+    /// Stopped on request (`.../cancel`, e.g. its job was cancelled).
+    pub const CANCELLED: &str = "cancelled";
 }
 
 /// What a driver sees of a robot when asked something: a snapshot of the robot

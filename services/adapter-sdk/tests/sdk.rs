@@ -10,6 +10,7 @@ use skillmesh_proto::robot::*;
 use skillmesh_proto::{keys, Empty, ErrorCode, ErrorReply};
 use std::sync::atomic::Ordering;
 use std::time::Duration;
+use uuid::Uuid;
 
 fn mobipick(id: &str) -> RobotInfo {
     RobotInfo::new(id, "TestBot", "storage")
@@ -517,6 +518,8 @@ async fn malformed_json_gets_bad_request_on_every_queryable_and_serving_goes_on(
     let all = [
         keys::robot_check("bot_1"),
         keys::robot_estimate("bot_1"),
+        keys::robot_assess("bot_1"),
+        keys::robot_cancel("bot_1"),
         keys::robot_command("bot_1"),
         keys::robot_state("bot_1"),
         keys::robot_inject("bot_1"),
@@ -712,6 +715,77 @@ async fn removing_a_busy_robot_aborts_its_command_with_an_outcome() {
         }
     };
     assert_eq!(outcome, "error");
+    a.shutdown().await;
+    close([client, abus, router]).await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_cancelled_command_stops_early_and_frees_the_robot() {
+    let (router, abus, client) = mesh().await;
+    let a = adapter(&abus, &["bot_1"]).await;
+    let outcomes = client
+        .subscribe::<CommandEvent>(&keys::robot_outcome("bot_1"))
+        .await
+        .unwrap();
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let cancel = |id: Uuid| {
+        let client = client.clone();
+        async move {
+            client
+                .query::<_, CommandReply>(
+                    &keys::robot_cancel("bot_1"),
+                    &CancelRequest {
+                        robot: "bot_1".into(),
+                        command_id: id,
+                        reason: Some("its job was cancelled".into()),
+                    },
+                    WAIT,
+                )
+                .await
+        }
+    };
+    // Unknown commands are named as such.
+    let err = cancel(Uuid::new_v4()).await.unwrap_err();
+    assert_eq!(err.remote().unwrap().code, ErrorCode::NotFound, "{err}");
+
+    // A 20 s move, cancelled at once: it ends `cancelled` with the reason, long before.
+    let mut long = action("move", "workbench");
+    long.inputs.insert("ms".into(), json!(20_000));
+    let cmd = command("bot_1", long);
+    let started = std::time::Instant::now();
+    assert!(matches!(
+        send(&client, &cmd).await.state,
+        CommandState::Running { .. }
+    ));
+    let r = cancel(cmd.command_id).await.unwrap();
+    assert!(matches!(r.state, CommandState::Running { .. }), "{r:?}");
+    let done = loop {
+        let ev = next(&outcomes).await;
+        if let CommandState::Done { .. } = ev.state {
+            break ev.state;
+        }
+    };
+    assert_eq!(
+        done,
+        CommandState::Done {
+            outcome: "cancelled".into(),
+            message: Some("its job was cancelled".into())
+        }
+    );
+    assert!(started.elapsed() < Duration::from_secs(10), "stopped early");
+    // The robot did not get there, and takes the next command.
+    let state: RobotState = client
+        .query(&keys::robot_state("bot_1"), &Empty {}, WAIT)
+        .await
+        .unwrap();
+    assert!(!state.busy && state.location == "storage", "{state:?}");
+    // Cancelling it again answers how it ended, and changes nothing.
+    assert_eq!(cancel(cmd.command_id).await.unwrap().state, done);
+    let next_cmd = command("bot_1", action("move", "workbench"));
+    assert!(matches!(
+        send(&client, &next_cmd).await.state,
+        CommandState::Running { .. }
+    ));
     a.shutdown().await;
     close([client, abus, router]).await;
 }

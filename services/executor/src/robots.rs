@@ -4,7 +4,9 @@
 
 use skillmesh_bus::{AliveSet, Bus};
 use skillmesh_proto::keys;
-use skillmesh_proto::robot::{CommandEvent, CommandReply, CommandRequest, CommandState};
+use skillmesh_proto::robot::{
+    CancelRequest, CommandEvent, CommandReply, CommandRequest, CommandState,
+};
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
@@ -131,6 +133,24 @@ impl RobotPool {
             .queued
             .entry(robot.to_string())
             .or_default() += s;
+    }
+
+    /// Asks the robot's adapter to stop `command_id` (its end still arrives as the
+    /// command's outcome, `cancelled` unless it had already finished).
+    pub async fn cancel(
+        &self,
+        robot: &str,
+        command_id: uuid::Uuid,
+        reason: &str,
+    ) -> Result<CommandReply, skillmesh_bus::BusError> {
+        let req = CancelRequest {
+            robot: robot.to_string(),
+            command_id,
+            reason: Some(reason.to_string()),
+        };
+        self.bus
+            .query::<_, CommandReply>(&keys::robot_cancel(robot), &req, Duration::from_secs(2))
+            .await
     }
 
     /// Runs one command to its end: waits for the robot's turn, sends it, waits for the

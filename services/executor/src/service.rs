@@ -1055,7 +1055,24 @@ pub async fn run(
                             JobState::Cancelled,
                             Some("cancelled by request".into()),
                         )
-                        .await
+                        .await;
+                        // Robots stop what the job had them do.
+                        let running: Vec<(String, Uuid)> = job
+                            .lock()
+                            .unwrap()
+                            .in_flight
+                            .values()
+                            .map(|f| (f.robot.clone(), f.command_id))
+                            .collect();
+                        for (robot, command) in running {
+                            let pool = e.robots.clone();
+                            tokio::spawn(async move {
+                                match pool.cancel(&robot, command, "its job was cancelled").await {
+                                    Ok(r) => tracing::info!(robot = %robot, command = %command, state = ?r.state, "asked the robot to stop"),
+                                    Err(err) => tracing::warn!(robot = %robot, command = %command, "could not stop the command: {err}"),
+                                }
+                            });
+                        }
                     }
                 }
                 wake.notify_one();

@@ -375,6 +375,51 @@ async fn the_python_adapter_serves_a_robot_like_the_sdk() {
         .await
         .unwrap();
 
+    // cancel: a running command stops early with outcome `cancelled` and the reason
+    let cmd = command(action("store", "shipping"));
+    let _: CommandReply = bus
+        .query(&keys::robot_command("conveyor_1"), &cmd, WAIT)
+        .await
+        .unwrap();
+    let cancel = CancelRequest {
+        robot: "conveyor_1".into(),
+        command_id: cmd.command_id,
+        reason: Some("its job was cancelled".into()),
+    };
+    let r: CommandReply = bus
+        .query(&keys::robot_cancel("conveyor_1"), &cancel, WAIT)
+        .await
+        .unwrap();
+    assert!(matches!(r.state, CommandState::Running { .. }), "{r:?}");
+    let deadline = Instant::now() + Duration::from_secs(10);
+    let ended = loop {
+        let r: CommandReply = bus
+            .query(&keys::robot_cancel("conveyor_1"), &cancel, WAIT)
+            .await
+            .unwrap();
+        if !matches!(r.state, CommandState::Running { .. }) {
+            break r.state;
+        }
+        assert!(Instant::now() < deadline, "the command never stopped");
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    };
+    assert_eq!(
+        ended,
+        CommandState::Done {
+            outcome: "cancelled".into(),
+            message: Some("its job was cancelled".into())
+        }
+    );
+    let unknown = CancelRequest {
+        command_id: Uuid::new_v4(),
+        ..cancel
+    };
+    let err = bus
+        .query::<_, CommandReply>(&keys::robot_cancel("conveyor_1"), &unknown, WAIT)
+        .await
+        .unwrap_err();
+    assert_eq!(err.remote().unwrap().code, ErrorCode::NotFound, "{err}");
+
     // graceful shutdown when its stdin closes: tokens go, the process exits cleanly
     let mut child = kid.0.take().unwrap();
     drop(child.stdin.take());
