@@ -29,6 +29,12 @@ enum Service {
     Executor {
         #[arg(long, default_value = "state/executor")]
         state_dir: PathBuf,
+        /// Compact the job journal (one record per job) once it has grown past this many MiB.
+        #[arg(long, default_value_t = 64)]
+        journal_compact_mib: u64,
+        /// Finished jobs kept in the journal when it is compacted (the newest).
+        #[arg(long, default_value_t = 1000)]
+        keep_finished_jobs: usize,
         #[command(flatten)]
         bus: ServiceBusArgs,
     },
@@ -95,10 +101,19 @@ pub async fn run(args: ServiceArgs) -> anyhow::Result<ExitCode> {
             bus.close().await;
             result?;
         }
-        Service::Executor { state_dir, bus } => {
+        Service::Executor {
+            state_dir,
+            journal_compact_mib,
+            keep_finished_jobs,
+            bus,
+        } => {
             let bus = Bus::open(&bus.config()).await?;
             let cfg = skillmesh_executor::ExecutorConfig {
                 state_dir,
+                compaction: skillmesh_executor::commit::Compaction {
+                    min_bytes: journal_compact_mib << 20,
+                    keep_finished: keep_finished_jobs,
+                },
                 ..Default::default()
             };
             let result = skillmesh_executor::run(cfg, bus.clone(), shutdown_signal()).await;

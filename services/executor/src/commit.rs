@@ -8,6 +8,7 @@
 use crate::job::JobRecord;
 use serde::{Deserialize, Serialize};
 use skillmesh_journal::Journal;
+use std::collections::HashMap;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc;
 use tokio::sync::oneshot;
@@ -45,6 +46,57 @@ pub fn journal_stats() -> (u64, u64) {
 
 type Waiter = (JobRecord, oneshot::Sender<Result<(), String>>);
 
+/// When and how much the journal is compacted: it is rewritten to one record per job
+/// (the latest, with its plan) at start and whenever it has grown past `min_bytes` and to
+/// twice its size after the last compaction. Finished jobs beyond the newest
+/// `keep_finished` are dropped then (they are history; running jobs are always kept).
+#[derive(Clone, Copy, Debug)]
+pub struct Compaction {
+    pub min_bytes: u64,
+    pub keep_finished: usize,
+}
+
+impl Default for Compaction {
+    fn default() -> Self {
+        Compaction {
+            min_bytes: 64 << 20,
+            keep_finished: 1000,
+        }
+    }
+}
+
+/// The latest record of every job, each carrying its plan (later records leave it out).
+#[derive(Default)]
+struct Latest {
+    jobs: HashMap<uuid::Uuid, JobRecord>,
+}
+
+impl Latest {
+    fn merge(&mut self, mut rec: JobRecord) {
+        if rec.plan.is_none() {
+            rec.plan = self.jobs.get_mut(&rec.job_id).and_then(|r| r.plan.take());
+        }
+        self.jobs.insert(rec.job_id, rec);
+    }
+
+    /// Forgets finished jobs beyond `keep_finished` and rewrites the journal to the rest.
+    fn compact(&mut self, journal: &mut Journal, c: &Compaction) -> std::io::Result<()> {
+        let mut finished: Vec<(u64, uuid::Uuid)> = self
+            .jobs
+            .values()
+            .filter(|r| r.state.is_final())
+            .map(|r| (r.finished_ms.unwrap_or(r.created_ms), r.job_id))
+            .collect();
+        finished.sort_unstable_by(|a, b| b.cmp(a));
+        for (_, id) in finished.into_iter().skip(c.keep_finished) {
+            self.jobs.remove(&id);
+        }
+        let mut lines: Vec<&JobRecord> = self.jobs.values().collect();
+        lines.sort_by_key(|r| (r.created_ms, r.job_id));
+        journal.rewrite(&lines)
+    }
+}
+
 /// The journal behind its writer thread. Cheap to clone.
 #[derive(Clone)]
 pub struct GroupJournal {
@@ -52,11 +104,24 @@ pub struct GroupJournal {
 }
 
 impl GroupJournal {
-    pub fn start(mut journal: Journal) -> GroupJournal {
+    /// Starts the writer on `journal`, whose latest state of every job is `current`
+    /// (each with its plan; the journal is rewritten to exactly that first, see
+    /// [`Compaction`]).
+    pub fn start(
+        mut journal: Journal,
+        current: Vec<JobRecord>,
+        compaction: Compaction,
+    ) -> std::io::Result<GroupJournal> {
+        let mut latest = Latest::default();
+        for r in current {
+            latest.merge(r);
+        }
+        latest.compact(&mut journal, &compaction)?;
         let (tx, rx) = mpsc::channel::<Waiter>();
         std::thread::Builder::new()
             .name("executor-journal".into())
             .spawn(move || {
+                let mut compacted_at = journal.len_bytes().unwrap_or(0);
                 while let Ok(first) = rx.recv() {
                     let mut batch = vec![first];
                     while batch.len() < MAX_BATCH {
@@ -74,13 +139,27 @@ impl GroupJournal {
                     FSYNCS.fetch_add(1, Ordering::Relaxed);
                     RECORDS.fetch_add(batch.len() as u64, Ordering::Relaxed);
                     let result = written.map_err(|e| e.to_string());
-                    for (_, ack) in batch {
+                    let ok = result.is_ok();
+                    for (rec, ack) in batch {
                         let _ = ack.send(result.clone());
+                        if ok {
+                            latest.merge(rec);
+                        }
+                    }
+                    let size = journal.len_bytes().unwrap_or(0);
+                    if ok && size > compaction.min_bytes.max(compacted_at.saturating_mul(2)) {
+                        match latest.compact(&mut journal, &compaction) {
+                            Ok(()) => {
+                                compacted_at = journal.len_bytes().unwrap_or(0);
+                                tracing::info!(from_bytes = size, to_bytes = compacted_at, jobs = latest.jobs.len(), "executor journal compacted");
+                            }
+                            Err(e) => tracing::error!("compacting the executor journal failed (it keeps growing): {e}"),
+                        }
                     }
                 }
             })
             .expect("spawn the journal writer");
-        GroupJournal { tx }
+        Ok(GroupJournal { tx })
     }
 
     /// Queues a record; the returned future resolves once it is on disk. Queue while
@@ -130,7 +209,7 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("exec-commit-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         let (j, _) = Journal::open::<JournalLine>(&dir, "j").unwrap();
-        let g = GroupJournal::start(j);
+        let g = GroupJournal::start(j, vec![], Compaction::default()).unwrap();
         let mut waits = Vec::new();
         for seq in 0..200u64 {
             let r: JobRecord = serde_json::from_value(serde_json::json!({
@@ -153,5 +232,85 @@ mod tests {
             .collect();
         assert_eq!(seqs, (0..200).collect::<Vec<_>>());
         assert!(lines < 200, "200 queued records took {lines} fsyncs");
+    }
+
+    fn record(job: uuid::Uuid, seq: u64, state: &str, with_plan: bool) -> JobRecord {
+        let plan = with_plan.then(|| {
+            serde_json::json!({
+                "plan_id": job, "call": {"task": "t", "args": {}}, "args": {}, "graph": null,
+                "kb_revision": 0, "itax": "", "actions": [], "requirements": [],
+                "candidates": [], "rejected": [], "explanation": [],
+                "combinations_considered": 0, "planning_ms": 0.0,
+                "chosen": {"combination": "c", "robots": [], "assignment": {}, "bindings": {},
+                           "cost": {"total": 0.0, "robots": []}}
+            })
+        });
+        serde_json::from_value(serde_json::json!({
+            "job_id": job, "plan": plan, "run": {}, "in_flight": [], "state": state,
+            "replans": 0, "excluded": [], "seq": seq, "nodes": {}, "created_ms": seq,
+            "finished_ms": if state == "succeeded" { Some(seq) } else { None }
+        }))
+        .unwrap()
+    }
+
+    #[tokio::test(flavor = "multi_thread")]
+    async fn compaction_keeps_each_jobs_latest_record_with_its_plan_and_the_newest_finished() {
+        let dir = std::env::temp_dir().join(format!("exec-compact-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let (j, _) = Journal::open::<JournalLine>(&dir, "j").unwrap();
+        let c = Compaction {
+            min_bytes: 1,
+            keep_finished: 2,
+        };
+        let g = GroupJournal::start(j, vec![], c).unwrap();
+        let running = uuid::Uuid::new_v4();
+        let done: Vec<uuid::Uuid> = (0..4).map(|_| uuid::Uuid::new_v4()).collect();
+        g.queue(record(running, 1, "running", true)).await.unwrap();
+        for (i, id) in done.iter().enumerate() {
+            let i = i as u64 * 10;
+            g.queue(record(*id, 10 + i, "running", true)).await.unwrap();
+            for seq in 11..15 {
+                g.queue(record(*id, seq + i, "running", false)).await.unwrap();
+            }
+            g.queue(record(*id, 15 + i, "succeeded", false)).await.unwrap();
+        }
+        g.queue(record(running, 99, "running", false)).await.unwrap();
+        drop(g);
+        let read = || {
+            let (j, rec) = Journal::open::<JournalLine>(&dir, "j").unwrap();
+            let records: Vec<JobRecord> = rec
+                .entries
+                .into_iter()
+                .flat_map(JournalLine::into_records)
+                .collect();
+            let n = records.len();
+            let mut latest: HashMap<uuid::Uuid, JobRecord> = HashMap::new();
+            for r in records {
+                let plan = latest.get_mut(&r.job_id).and_then(|p| p.plan.take());
+                let mut r = r;
+                r.plan = r.plan.or(plan);
+                latest.insert(r.job_id, r);
+            }
+            (j, n, latest)
+        };
+        // Compacted while running: far fewer lines than the 26 written, and every job
+        // still there reads back at its latest record, with its plan.
+        let (j, lines, latest) = read();
+        assert!(lines < 20, "{lines} records after compaction");
+        assert_eq!(latest[&running].seq, 99);
+        assert_eq!(latest[&done[3]].seq, 45);
+        assert!(latest.values().all(|r| r.plan.is_some()));
+        // At start (what the executor does after recovery): exactly one record per job
+        // kept, the running one and the two newest finished.
+        let g = GroupJournal::start(j, latest.into_values().collect(), c).unwrap();
+        drop(g);
+        let (_, lines, latest) = read();
+        assert_eq!(lines, 3);
+        let mut ids: Vec<&uuid::Uuid> = latest.keys().collect();
+        ids.sort();
+        let mut want = vec![&running, &done[2], &done[3]];
+        want.sort();
+        assert_eq!(ids, want);
+        assert!(latest.values().all(|r| r.plan.is_some()));
     }
 }

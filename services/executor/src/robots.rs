@@ -262,6 +262,13 @@ impl RobotPool {
             }
             if start.elapsed() > deadline {
                 cleanup(self);
+                // Nobody waits for this command any more: stop the robot doing it.
+                let (pool, id, r) = (self.clone(), req.command_id, robot.to_string());
+                tokio::spawn(async move {
+                    if let Err(e) = pool.cancel(&r, id, "it missed its deadline").await {
+                        tracing::warn!(robot = %r, command = %id, "could not stop a late command: {e}");
+                    }
+                });
                 return Outcome::new(
                     DEADLINE_MISSED,
                     format!(

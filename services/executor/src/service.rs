@@ -34,6 +34,8 @@ pub struct ExecutorConfig {
     pub deadline_slack: Duration,
     /// How long a re-plan may take before the job fails.
     pub planner_deadline: Duration,
+    /// When the job journal is compacted and how many finished jobs it keeps.
+    pub compaction: crate::commit::Compaction,
 }
 
 impl Default for ExecutorConfig {
@@ -44,6 +46,7 @@ impl Default for ExecutorConfig {
             deadline_factor: 3.0,
             deadline_slack: Duration::from_secs(15),
             planner_deadline: Duration::from_secs(20),
+            compaction: Default::default(),
         }
     }
 }
@@ -929,12 +932,22 @@ pub async fn run(
 ) -> anyhow::Result<()> {
     let kb = KbMirror::connect(&bus, Duration::from_secs(30)).await?;
     let robots = RobotPool::start(&bus).await?;
-    let (journal, recovered) = recover(&cfg.state_dir)?;
+    let (journal, mut recovered) = recover(&cfg.state_dir)?;
     let exec = Arc::new(Exec {
         bus: bus.clone(),
         kb,
         robots,
-        journal: GroupJournal::start(journal),
+        journal: {
+            // Start from one record per job: the journal is rewritten to the recovered state.
+            let current = recovered
+                .iter_mut()
+                .map(|j| {
+                    j.plan_dirty = true;
+                    j.record()
+                })
+                .collect();
+            GroupJournal::start(journal, current, cfg.compaction)?
+        },
         jobs: Mutex::new(HashMap::new()),
         cfg,
     });

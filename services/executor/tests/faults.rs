@@ -160,8 +160,8 @@ async fn deadlines_refusals_and_modelled_faults() {
         .add_robot(RobotInfo::new("stuck_1", "Stuck", "storage").with_skill("move", &["storage"]))
         .await
         .unwrap();
-    // A fresh robot for the second case: the first stays busy with its abandoned command
-    // (the protocol has no cancel).
+    // A fresh robot for the second case (the first one's late command is cancelled, but
+    // the cases should not depend on how soon).
     adapter
         .add_robot(RobotInfo::new("stuck_2", "Stuck", "storage").with_skill("move", &["storage"]))
         .await
@@ -176,6 +176,7 @@ async fn deadlines_refusals_and_modelled_faults() {
         deadline_factor: 1.0,
         deadline_slack: Duration::from_millis(400),
         planner_deadline: Duration::from_millis(300),
+        ..Default::default()
     };
     let exec_bus = open().await;
     let s = until(stopped.clone());

@@ -106,6 +106,33 @@ impl Journal {
     pub fn path(&self) -> &Path {
         &self.path
     }
+
+    /// Bytes in the file now.
+    pub fn len_bytes(&self) -> std::io::Result<u64> {
+        Ok(self.file.metadata()?.len())
+    }
+
+    /// Replaces the whole journal with `entries` (compaction: the caller passes what
+    /// supersedes everything written so far). Atomic: the entries go to a temporary file
+    /// that is fsynced and renamed over the journal, and the directory is fsynced; a crash
+    /// at any point leaves either the old journal or the new one, never a mix.
+    pub fn rewrite<T: Serialize>(&mut self, entries: &[T]) -> std::io::Result<()> {
+        let tmp = self.path.with_extension("jsonl.compacting");
+        {
+            let mut out = std::io::BufWriter::new(File::create(&tmp)?);
+            for e in entries {
+                serde_json::to_writer(&mut out, e).expect("journal entries serialize");
+                out.write_all(b"\n")?;
+            }
+            out.into_inner().map_err(|e| e.into_error())?.sync_all()?;
+        }
+        std::fs::rename(&tmp, &self.path)?;
+        if let Some(dir) = self.path.parent() {
+            File::open(dir)?.sync_all()?;
+        }
+        self.file = OpenOptions::new().append(true).open(&self.path)?;
+        Ok(())
+    }
 }
 
 #[cfg(test)]
@@ -134,6 +161,29 @@ mod tests {
             std::env::temp_dir().join(format!("skillmesh-journal-{name}-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&d);
         d
+    }
+
+    #[test]
+    fn a_rewrite_replaces_everything_and_appends_go_on_after_it() {
+        let dir = tmp("rewrite");
+        let (mut j, _) = open(&dir);
+        for r in 1..=5 {
+            j.append(&entry(r)).unwrap();
+        }
+        let before = j.len_bytes().unwrap();
+        j.rewrite(&[entry(5)]).unwrap();
+        assert!(j.len_bytes().unwrap() < before);
+        j.append(&entry(6)).unwrap();
+        drop(j);
+        let (_j, rec) = open(&dir);
+        assert_eq!(
+            rec.entries.iter().map(|e| e.revision).collect::<Vec<_>>(),
+            vec![5, 6]
+        );
+        assert!(
+            !dir.join("kb-journal.jsonl.compacting").exists(),
+            "no temporary file left behind"
+        );
     }
 
     #[test]
