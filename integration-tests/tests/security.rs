@@ -528,6 +528,25 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
         ),
         "positive control: yumi_1 must accept the executor's command: {reply:?}"
     );
+    // ... and a worker cannot stop it either: the cancel is dropped by the router.
+    let cancel = skillmesh_proto::robot::CancelRequest {
+        robot: "yumi_1".into(),
+        command_id: permitted,
+        reason: Some("a worker tried".into()),
+    };
+    let replies = worker
+        .session()
+        .get(keys::robot_cancel("yumi_1"))
+        .payload(encode(&cancel))
+        .encoding(Encoding::APPLICATION_JSON)
+        .timeout(Duration::from_secs(2))
+        .await
+        .unwrap();
+    let mut answered = 0;
+    while replies.recv_async().await.is_ok() {
+        answered += 1;
+    }
+    assert_eq!(answered, 0, "the worker's cancel reached yumi_1's adapter");
     let watch = Instant::now();
     loop {
         let log = command_log(&operator).await;
@@ -541,6 +560,19 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
         );
         tokio::time::sleep(Duration::from_millis(100)).await;
     }
+    // It ran to its end (asking again with its id answers how it ended).
+    let again: CommandReply = as_executor
+        .query(
+            &keys::robot_command("yumi_1"),
+            &inspect_command(permitted),
+            Duration::from_secs(5),
+        )
+        .await
+        .unwrap();
+    assert!(
+        matches!(&again.state, skillmesh_proto::robot::CommandState::Done { outcome, .. } if outcome == "success"),
+        "{again:?}"
+    );
     as_executor.close().await;
 
     // --- a worker cannot pose as a robot -------------------------------------------------

@@ -74,16 +74,21 @@ pub fn decode<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ErrorReply> {
             }
         }
     }
-    let env: Envelope<T> = serde_path_to_error(value)?;
-    Ok(env.body)
+    body(value)
 }
 
-fn serde_path_to_error<T: DeserializeOwned>(value: serde_json::Value) -> Result<T, ErrorReply> {
-    // An empty payload (hand-typed `z_get` without `-p`) stands for `{}`.
-    let value = if value.is_null() {
-        serde_json::json!({})
-    } else {
-        value
+/// The message without its envelope. Deserialized from the object with `v` taken out
+/// rather than through `Envelope<T>`'s `#[serde(flatten)]`, which would buffer the whole
+/// message once more (plans carry their whole execution graph).
+fn body<T: DeserializeOwned>(value: serde_json::Value) -> Result<T, ErrorReply> {
+    let value = match value {
+        // An empty payload (hand-typed `z_get` without `-p`) stands for `{}`.
+        serde_json::Value::Null => serde_json::json!({}),
+        serde_json::Value::Object(mut o) => {
+            o.remove("v");
+            serde_json::Value::Object(o)
+        }
+        other => other,
     };
     serde_json::from_value(value)
         .map_err(|e| ErrorReply::bad_request(format!("payload does not match the message: {e}")))

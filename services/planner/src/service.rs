@@ -17,7 +17,7 @@ use skillmesh_proto::robot::{
     AssessReply, AssessRequest, CheckReply, CheckRequest, EstimateReply, EstimateRequest,
     RobotAction,
 };
-use skillmesh_proto::{keys, Empty, ErrorReply};
+use skillmesh_proto::{keys, Empty, ErrorCode, ErrorReply};
 use skillmesh_skills::CostModel;
 use skillmesh_taskmodel::TaskLibrary;
 use std::collections::{BTreeMap, BTreeSet};
@@ -126,11 +126,13 @@ pub async fn ask_robots(
                     .await
                 {
                     Ok(rep) => return assessed(r, &rq, rep),
-                    Err(BusError::NoReply { .. }) => {}
-                    Err(e) => {
-                        tracing::debug!(robot = %robot, "no assess answer: {e}");
+                    // The adapter itself refused the request: it serves `assess`.
+                    Err(BusError::Remote { error, .. }) if error.code != ErrorCode::Internal => {
+                        tracing::debug!(robot = %robot, "assess refused: {error}");
                         return vec![];
                     }
+                    // No answer (or a timeout): perhaps an adapter without `assess`.
+                    Err(e) => tracing::debug!(robot = %robot, "no assess answer: {e}"),
                 }
                 let replies = one_by_one(&bus, r, &robot, &rq, req, deadline).await;
                 if !replies.is_empty() {
