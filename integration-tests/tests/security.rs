@@ -129,10 +129,16 @@ fn inspect_command(id: uuid::Uuid) -> CommandRequest {
 /// Sends `req` as a raw query and collects every reply, successful or not, that
 /// arrives within `timeout`.
 async fn raw_command(bus: &Bus, req: &CommandRequest, timeout: Duration) -> usize {
+    raw_query(bus, &keys::robot_command(&req.robot), req, timeout).await
+}
+
+/// How many replies, successful or not, a raw query of `msg` on `key` gets in `timeout`
+/// (none when the router drops it).
+async fn raw_query<T: serde::Serialize>(bus: &Bus, key: &str, msg: &T, timeout: Duration) -> usize {
     let replies = bus
         .session()
-        .get(keys::robot_command(&req.robot))
-        .payload(encode(req))
+        .get(key)
+        .payload(encode(msg))
         .encoding(Encoding::APPLICATION_JSON)
         .timeout(timeout)
         .await
@@ -534,18 +540,13 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
         command_id: permitted,
         reason: Some("a worker tried".into()),
     };
-    let replies = worker
-        .session()
-        .get(keys::robot_cancel("yumi_1"))
-        .payload(encode(&cancel))
-        .encoding(Encoding::APPLICATION_JSON)
-        .timeout(Duration::from_secs(2))
-        .await
-        .unwrap();
-    let mut answered = 0;
-    while replies.recv_async().await.is_ok() {
-        answered += 1;
-    }
+    let answered = raw_query(
+        &worker,
+        &keys::robot_cancel("yumi_1"),
+        &cancel,
+        Duration::from_secs(2),
+    )
+    .await;
     assert_eq!(answered, 0, "the worker's cancel reached yumi_1's adapter");
     let watch = Instant::now();
     loop {

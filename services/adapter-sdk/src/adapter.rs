@@ -451,6 +451,17 @@ impl<D: RobotDriver> Inner<D> {
         self.driver.check(ctx, action).await
     }
 
+    /// The answer to one check of `action` (a `check` query's, or one of an `assess`).
+    async fn check_reply(&self, ctx: &RobotCtx, action: &RobotAction) -> CheckReply {
+        let verdict = self.verdict(ctx, action).await;
+        tracing::debug!(robot = %ctx.robot.id, skill = %action.skill, ok = verdict.is_ok(), "check");
+        CheckReply {
+            robot: ctx.robot.id.clone(),
+            ok: verdict.is_ok(),
+            reason: verdict.err(),
+        }
+    }
+
     async fn on_check(
         self: Arc<Self>,
         id: &str,
@@ -458,13 +469,7 @@ impl<D: RobotDriver> Inner<D> {
     ) -> Result<CheckReply, ErrorReply> {
         same_robot(id, &req.robot)?;
         let ctx = self.ctx(&*self.entry(id)?);
-        let verdict = self.verdict(&ctx, &req.action).await;
-        tracing::debug!(robot = %id, skill = %req.action.skill, ok = verdict.is_ok(), "check");
-        Ok(CheckReply {
-            robot: id.to_string(),
-            ok: verdict.is_ok(),
-            reason: verdict.err(),
-        })
+        Ok(self.check_reply(&ctx, &req.action).await)
     }
 
     async fn on_estimate(
@@ -520,12 +525,7 @@ impl<D: RobotDriver> Inner<D> {
         let ctx = self.ctx(&*self.entry(id)?);
         let mut checks = Vec::with_capacity(req.checks.len());
         for action in &req.checks {
-            let verdict = self.verdict(&ctx, action).await;
-            checks.push(CheckReply {
-                robot: id.to_string(),
-                ok: verdict.is_ok(),
-                reason: verdict.err(),
-            });
+            checks.push(self.check_reply(&ctx, action).await);
         }
         let mut estimates = Vec::with_capacity(req.estimates.len());
         for actions in &req.estimates {

@@ -45,6 +45,16 @@ async fn send(bus: &Bus, cmd: &CommandRequest) -> CommandReply {
         .unwrap()
 }
 
+/// A robot's command events, once the router knows the subscription.
+async fn outcomes_of(bus: &Bus, robot: &str) -> skillmesh_bus::Subscription<CommandEvent> {
+    let sub = bus
+        .subscribe::<CommandEvent>(&keys::robot_outcome(robot))
+        .await
+        .unwrap();
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    sub
+}
+
 async fn gone(bus: &Bus, key: &str) -> bool {
     bus.alive(key, Duration::from_millis(200))
         .await
@@ -416,11 +426,7 @@ async fn the_same_command_id_twice_runs_once_and_a_second_command_while_busy_is_
 async fn an_injected_navigation_error_is_the_next_outcome_only() {
     let (router, abus, client) = mesh().await;
     let a = adapter(&abus, &["bot_1"]).await;
-    let outcomes = client
-        .subscribe::<CommandEvent>(&keys::robot_outcome("bot_1"))
-        .await
-        .unwrap();
-    tokio::time::sleep(Duration::from_millis(300)).await;
+    let outcomes = outcomes_of(&client, "bot_1").await;
     let inj = InjectFailure {
         outcome: "navigation_error".into(),
         count: 1,
@@ -626,11 +632,7 @@ async fn shutdown_aborts_a_long_command_publishes_its_outcome_and_refuses_new_on
     let mut config = AdapterConfig::new("TestBot");
     config.shutdown_grace = Duration::from_millis(200);
     let a = adapter_with(&abus, config, &["bot_1"]).await;
-    let outcomes = client
-        .subscribe::<CommandEvent>(&keys::robot_outcome("bot_1"))
-        .await
-        .unwrap();
-    tokio::time::sleep(Duration::from_millis(300)).await;
+    let outcomes = outcomes_of(&client, "bot_1").await;
     let cmd = command("bot_1", slow(action("move", "workbench"), 20_000));
     send(&client, &cmd).await;
     let start = std::time::Instant::now();
@@ -698,11 +700,7 @@ async fn concurrent_sends_of_one_command_id_start_it_once() {
 async fn removing_a_busy_robot_aborts_its_command_with_an_outcome() {
     let (router, abus, client) = mesh().await;
     let a = adapter(&abus, &["bot_1"]).await;
-    let outcomes = client
-        .subscribe::<CommandEvent>(&keys::robot_outcome("bot_1"))
-        .await
-        .unwrap();
-    tokio::time::sleep(Duration::from_millis(300)).await;
+    let outcomes = outcomes_of(&client, "bot_1").await;
     let cmd = command("bot_1", slow(action("move", "workbench"), 20_000));
     send(&client, &cmd).await;
     tokio::time::sleep(Duration::from_millis(100)).await;
@@ -723,11 +721,7 @@ async fn removing_a_busy_robot_aborts_its_command_with_an_outcome() {
 async fn a_cancelled_command_stops_early_and_frees_the_robot() {
     let (router, abus, client) = mesh().await;
     let a = adapter(&abus, &["bot_1"]).await;
-    let outcomes = client
-        .subscribe::<CommandEvent>(&keys::robot_outcome("bot_1"))
-        .await
-        .unwrap();
-    tokio::time::sleep(Duration::from_millis(300)).await;
+    let outcomes = outcomes_of(&client, "bot_1").await;
     let cancel = |id: Uuid| {
         let client = client.clone();
         async move {

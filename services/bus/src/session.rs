@@ -432,12 +432,22 @@ impl<T: DeserializeOwned> Subscription<T> {
     /// The next sample, or `None` when the session closed.
     pub async fn recv(&self) -> Option<Incoming<T>> {
         let sample = self.sub.recv_async().await.ok()?;
+        Some(Self::incoming(sample))
+    }
+
+    /// A sample that has already arrived, without waiting (to take a burst at once).
+    pub fn try_recv(&self) -> Option<Incoming<T>> {
+        let sample = self.sub.try_recv().ok()??;
+        Some(Self::incoming(sample))
+    }
+
+    fn incoming(sample: zenoh::sample::Sample) -> Incoming<T> {
         let key = sample.key_expr().to_string();
         let msg = decode::<T>(&sample.payload().to_bytes());
         if let Err(e) = &msg {
             tracing::warn!(key = %key, "ignored a malformed sample: {}", e.message);
         }
-        Some(Incoming { key, msg })
+        Incoming { key, msg }
     }
 }
 

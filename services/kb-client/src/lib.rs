@@ -112,32 +112,50 @@ async fn follow(
     events: skillmesh_bus::Subscription<KbEvent>,
     tx: watch::Sender<u64>,
 ) {
-    while let Some(incoming) = events.recv().await {
-        let Ok(event) = incoming.msg else { continue };
-        let current = shared.read().unwrap().clone();
-        if event.revision <= current.revision() {
-            continue; // already seen (e.g. in the snapshot)
+    while let Some(first) = events.recv().await {
+        // Take the whole burst that has arrived (a job's effects come in quick
+        // succession) and apply it as one change set: one copy and one re-index.
+        let mut burst = vec![first];
+        while burst.len() < MAX_BURST {
+            match events.try_recv() {
+                Some(more) => burst.push(more),
+                None => break,
+            }
         }
-        let applied = if event.revision == current.revision() + 1 {
+        let current = shared.read().unwrap().clone();
+        let mut changes = Vec::new();
+        let mut revision = current.revision();
+        let mut in_step = true;
+        for event in burst.into_iter().filter_map(|i| i.msg.ok()) {
+            if event.revision <= revision {
+                continue; // already seen (e.g. in the snapshot)
+            }
+            if event.revision != revision + 1 {
+                in_step = false;
+                break;
+            }
+            changes.extend(event.changes);
+            revision = event.revision;
+        }
+        if in_step && revision == current.revision() {
+            continue;
+        }
+        let applied = in_step && {
             let mut next = (*current).clone();
-            match next.apply(&ChangeSet {
+            let set = ChangeSet {
                 expected_revision: None,
-                changes: event.changes,
-            }) {
-                Ok(rev) if rev == event.revision => {
+                changes,
+            };
+            match next.apply_through(&set, revision) {
+                Ok(_) => {
                     *shared.write().unwrap() = Arc::new(next);
                     true
                 }
-                _ => false,
+                Err(_) => false,
             }
-        } else {
-            false
         };
         if !applied {
-            tracing::info!(
-                revision = event.revision,
-                "kb mirror out of step; fetching a snapshot"
-            );
+            tracing::info!(revision, "kb mirror out of step; fetching a snapshot");
             if let Err(e) = resync(&bus, &shared).await {
                 tracing::warn!("kb mirror resync failed: {e}");
             }
@@ -146,6 +164,9 @@ async fn follow(
         let _ = tx.send(rev);
     }
 }
+
+/// Most events a mirror applies at once.
+const MAX_BURST: usize = 256;
 
 /// Interpreter options for a task call: its language and the context its tasks may read
 /// with `context('worker_location')`. The planner and the executor must agree on these,

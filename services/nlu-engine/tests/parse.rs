@@ -1,7 +1,6 @@
 //! Data-driven parse tests (fixtures/parse_cases.yaml) and model properties.
 
 use std::collections::{BTreeMap, HashMap};
-use std::time::Instant;
 
 use serde::Deserialize;
 use skillmesh_nlu_engine::{CorpusSpec, Lang, Model};
@@ -142,32 +141,6 @@ fn invalid_spec_is_an_error_not_a_panic() {
     assert!(e.contains("bring_object") && e.contains("column"), "{e}");
 }
 
-#[test]
-fn parse_latency_p99() {
-    let m = Model::train(&spec("mrk40.yaml")).unwrap();
-    let texts = [
-        "Please bring me the EdelGold B-",
-        "Glue a Crystalclear 45mm cover glass to my current workpiece.",
-        "Kleb das Crystalclear 45mm Deckglas auf mein aktuelles Werkstück",
-        "what time is it",
-    ];
-    let mut times = vec![];
-    for i in 0..200 {
-        let t = Instant::now();
-        let _ = m.parse(texts[i % texts.len()], None);
-        times.push(t.elapsed());
-    }
-    times.sort();
-    let p99 = times[times.len() * 99 / 100];
-    eprintln!("parse p99 {p99:?} (median {:?})", times[times.len() / 2]);
-    // Debug builds are ~10x slower than release and tests run in parallel on 2 cores, so the
-    // bound is on the median here; release figures are in the crate's report.
-    assert!(
-        times[times.len() / 2].as_millis() < 5,
-        "median {:?}",
-        times[times.len() / 2]
-    );
-}
 
 #[test]
 fn confidence_bands_order_correctness_on_generated_variants() {

@@ -19,6 +19,30 @@ fn error(index: usize, id: &str, field: Option<&str>, message: impl Into<String>
 }
 
 impl KnowledgeBase {
+    /// Applies `set`, the changes of every change set a KB of record applied up to its
+    /// `revision`, in order, and takes that revision: a mirror catching up on several
+    /// events at once copies and re-indexes the KB once instead of once per event.
+    pub fn apply_through(
+        &mut self,
+        set: &ChangeSet,
+        revision: u64,
+    ) -> Result<u64, Vec<ChangeError>> {
+        if revision <= self.revision {
+            return Err(vec![ChangeError {
+                index: None,
+                id: String::new(),
+                field: None,
+                message: format!(
+                    "revision {revision} is not newer than the KB's {}",
+                    self.revision
+                ),
+            }]);
+        }
+        self.apply(set)?;
+        self.revision = revision;
+        Ok(revision)
+    }
+
     /// Applies all changes or none. Returns the new revision (unchanged for an
     /// empty set). Errors name the change index, the id and the field.
     pub fn apply(&mut self, set: &ChangeSet) -> Result<u64, Vec<ChangeError>> {

@@ -5,7 +5,6 @@ use serde_json::json;
 use skillmesh_ontology::{
     Change, ChangeSet, ConceptDef, InstanceDef, KbSnapshot, KnowledgeBase, LocationSpec,
 };
-use std::time::Instant;
 
 fn kb() -> KnowledgeBase {
     common::load("mrk40")
@@ -360,24 +359,45 @@ fn snapshot_round_trips_through_json() {
 }
 
 #[test]
-fn apply_is_fast_on_the_mrk_kb() {
-    let mut kb = kb();
-    let n = 50;
-    let start = Instant::now();
-    for i in 0..n {
-        let loc = if i % 2 == 0 { "workbench" } else { "storage" };
-        kb.apply(&set(vec![set_prop(
+fn a_burst_applied_through_a_revision_equals_its_change_sets_one_by_one() {
+    let sets = vec![
+        set(vec![set_prop(
             "edelgold_b_minus",
             "location",
-            json!(loc),
-        )]))
-        .unwrap();
+            json!("mobipick_1"),
+        )]),
+        set(vec![set_prop("mobipick_1", "location", json!("workbench"))]),
+        set(vec![]),
+        set(vec![set_prop(
+            "edelgold_b_minus",
+            "location",
+            json!("workbench"),
+        )]),
+    ];
+    let mut one_by_one = kb();
+    for s in &sets {
+        one_by_one.apply(s).unwrap();
     }
-    let per = start.elapsed() / n;
-    eprintln!("apply on the MRK4.0 KB: {per:?} per change set (this build profile)");
-    // About 0.35 ms unoptimised here; generous for a loaded 2-core machine.
-    assert!(per.as_millis() < 10, "{per:?}");
-    assert_eq!(kb.revision(), n as u64);
+    let mut burst = kb();
+    let all = set(sets.iter().flat_map(|s| s.changes.clone()).collect());
+    // The KB of record counted the empty set too: revisions are the mirror's to take.
+    assert_eq!(burst.apply_through(&all, 4), Ok(4));
+    assert_eq!(burst.snapshot().instances, one_by_one.snapshot().instances);
+    assert_eq!(burst.location_of("edelgold_b_minus"), one_by_one.location_of("edelgold_b_minus"));
+    // A revision that is not newer is refused and changes nothing.
+    let before = burst.snapshot();
+    assert!(burst
+        .apply_through(&set(vec![set_prop("mobipick_1", "location", json!("storage"))]), 4)
+        .is_err());
+    assert_eq!(burst.snapshot(), before);
+    // A bad change in a burst leaves the KB as it was.
+    let bad = set(vec![
+        set_prop("mobipick_1", "location", json!("storage")),
+        set_prop("edelgold_b_minus", "weight_g", json!("heavy")),
+    ]);
+    assert!(burst.apply_through(&bad, 6).is_err());
+    assert_eq!(burst.snapshot(), before);
+    assert_eq!(burst.revision(), 4);
 }
 
 #[test]

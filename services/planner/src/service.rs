@@ -174,6 +174,14 @@ fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(|e| e.into_inner())
 }
 
+fn verdict(c: CheckReply) -> Result<(), String> {
+    if c.ok {
+        Ok(())
+    } else {
+        Err(c.reason.unwrap_or_else(|| "declined".into()))
+    }
+}
+
 /// The answers of an `assess` reply; a reply of the wrong shape answers nothing.
 fn assessed(r: usize, rq: &RobotQuestions, rep: AssessReply) -> Vec<Reply> {
     if rep.checks.len() != rq.checks.len() || rep.estimates.len() != rq.estimates.len() {
@@ -182,14 +190,7 @@ fn assessed(r: usize, rq: &RobotQuestions, rep: AssessReply) -> Vec<Reply> {
     }
     let mut out = Vec::with_capacity(rq.checks.len() + rq.estimates.len());
     for (&a, c) in rq.checks.iter().zip(rep.checks) {
-        out.push(Reply::Check(
-            (r, a),
-            if c.ok {
-                Ok(())
-            } else {
-                Err(c.reason.unwrap_or_else(|| "declined".into()))
-            },
-        ));
+        out.push(Reply::Check((r, a), verdict(c)));
     }
     for (&s, e) in rq.estimates.iter().zip(rep.estimates) {
         match e.seconds {
@@ -224,14 +225,7 @@ async fn one_by_one(
                 .query::<_, CheckReply>(&keys::robot_check(&robot), &req, deadline)
                 .await
             {
-                Ok(rep) => Some(Reply::Check(
-                    (r, a),
-                    if rep.ok {
-                        Ok(())
-                    } else {
-                        Err(rep.reason.unwrap_or_else(|| "declined".into()))
-                    },
-                )),
+                Ok(rep) => Some(Reply::Check((r, a), verdict(rep))),
                 Err(e) => {
                     tracing::debug!(robot = %robot, "no check answer: {e}");
                     None

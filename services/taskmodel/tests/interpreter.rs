@@ -51,6 +51,15 @@ fn start(id: &str, a: &[(&str, Value)], b: &[(&str, Value)]) -> Run {
     .unwrap()
 }
 
+/// The parallel task `together` on the ball and the cube, painted at the paint station.
+fn together() -> Run {
+    start(
+        "together",
+        &[("a", json!("ball")), ("b", json!("cube"))],
+        &[("spot", json!("paint_station"))],
+    )
+}
+
 /// Drives a run to its end, completing every action with `success` and applying effects.
 fn drive(run: &mut Run, world: &mut Overlay) -> (Vec<Step>, Step) {
     let mut seen = Vec::new();
@@ -227,11 +236,7 @@ fn unhandled_exception_stops_the_run() {
 #[test]
 fn selector_waits_for_a_choice_and_parallel_yields_both_actions() {
     let kb = kb();
-    let mut run = start(
-        "together",
-        &[("a", json!("ball")), ("b", json!("cube"))],
-        &[("spot", json!("paint_station"))],
-    );
+    let mut run = together();
     let w = Overlay::new(&kb);
     let Step::Choose {
         selector,
@@ -550,11 +555,7 @@ fn an_unknown_location_stops_the_run_with_the_node_named() {
 #[test]
 fn state_without_the_graph_restores_the_run_mid_parallel() {
     let kb = kb();
-    let mut run = start(
-        "together",
-        &[("a", json!("ball")), ("b", json!("cube"))],
-        &[("spot", json!("paint_station"))],
-    );
+    let mut run = together();
     let w = Overlay::new(&kb);
     assert!(matches!(run.step(&w), Step::Choose { .. }));
     run.choose("how", "both_at_once").unwrap();
