@@ -365,9 +365,11 @@ pub fn decide(
             });
         }
     }
+    // Part of the explanation: every combination's robot requirements in words.
     let requirements = p
         .combinations
         .iter()
+        .filter(|_| opts.explain)
         .map(|c| RequirementCombination {
             label: c.label.clone(),
             choices: c.choices.clone(),

@@ -393,6 +393,57 @@ pub fn number(n: f64) -> Value {
 }
 
 /// Parses one expression.
+/// Parsed expressions and texts by their source, per thread: a run evaluates the same few
+/// sources over and over (every simulated path, every step of a loop). Bounded: it forgets
+/// everything when full.
+struct ParseCache {
+    exprs: std::collections::HashMap<String, Result<std::sync::Arc<Expr>, ParseError>>,
+    texts: std::collections::HashMap<String, Result<std::sync::Arc<Vec<Piece>>, ParseError>>,
+}
+
+const PARSE_CACHE_ENTRIES: usize = 4096;
+
+thread_local! {
+    static PARSED: std::cell::RefCell<ParseCache> = std::cell::RefCell::new(ParseCache {
+        exprs: Default::default(),
+        texts: Default::default(),
+    });
+}
+
+fn remembered<T: Clone>(
+    map: &mut std::collections::HashMap<String, T>,
+    src: &str,
+    make: impl FnOnce() -> T,
+) -> T {
+    if let Some(hit) = map.get(src) {
+        return hit.clone();
+    }
+    if map.len() >= PARSE_CACHE_ENTRIES {
+        map.clear();
+    }
+    let made = make();
+    map.insert(src.to_string(), made.clone());
+    made
+}
+
+/// [`parse`], remembered per thread.
+pub fn parse_cached(src: &str) -> Result<std::sync::Arc<Expr>, ParseError> {
+    PARSED.with(|c| {
+        remembered(&mut c.borrow_mut().exprs, src, || {
+            parse(src).map(std::sync::Arc::new)
+        })
+    })
+}
+
+/// [`parse_interpolated`], remembered per thread.
+pub fn parse_interpolated_cached(text: &str) -> Result<std::sync::Arc<Vec<Piece>>, ParseError> {
+    PARSED.with(|c| {
+        remembered(&mut c.borrow_mut().texts, text, || {
+            parse_interpolated(text).map(std::sync::Arc::new)
+        })
+    })
+}
+
 pub fn parse(src: &str) -> Result<Expr, ParseError> {
     let toks = lex(src)?;
     let mut p = Parser {

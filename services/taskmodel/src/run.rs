@@ -574,7 +574,7 @@ impl Run {
         src: &str,
         kb: &dyn KbView,
     ) -> Result<(Value, Option<String>), String> {
-        let e = expr::parse(src).map_err(|e| format!("`{src}`: {e}"))?;
+        let e = expr::parse_cached(src).map_err(|e| format!("`{src}`: {e}"))?;
         self.eval_expr(scope, &e, kb)
     }
 
@@ -627,7 +627,7 @@ impl Run {
     }
 
     fn render_one(&self, scope: &str, t: &str, kb: &dyn KbView) -> Result<String, String> {
-        let pieces = expr::parse_interpolated(t).map_err(|e| e.to_string())?;
+        let pieces = expr::parse_interpolated_cached(t).map_err(|e| e.to_string())?;
         let get = |n: &str| self.lookup(scope, n).map(|s| s.value);
         let cx = Ctx {
             kb,
@@ -981,11 +981,9 @@ impl Run {
         let Kind::Robot(r) = &node.kind else {
             return Err("action of a non-robot node".into());
         };
-        let skill = self
-            .task
+        let skill = task
             .skills
             .get(&r.skill)
-            .cloned()
             .ok_or_else(|| format!("unknown skill `{}`", r.skill))?;
         if !skill.outcomes.contains(&c.outcome) {
             return Err(format!(
@@ -1033,7 +1031,7 @@ impl Run {
             context: &self.options.context,
         };
         let ev = |src: &str| -> Result<Value, String> {
-            let e = expr::parse(src).map_err(|e| format!("effect `{src}`: {e}"))?;
+            let e = expr::parse_cached(src).map_err(|e| format!("effect `{src}`: {e}"))?;
             eval::eval(&e, &cx).map_err(|e| format!("effect `{src}`: {e}"))
         };
         for d in skill.effects.get(&c.outcome).into_iter().flatten() {

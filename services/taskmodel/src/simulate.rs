@@ -214,7 +214,7 @@ pub fn simulate_shared(
                         }
                     }
                     if let Some(m) = failed {
-                        break Some(TraceEnd::Error { message: m });
+                        break Ok(TraceEnd::Error { message: m });
                     }
                 }
                 Step::Say { text, .. } => trace.said.push(text),
@@ -222,32 +222,42 @@ pub fn simulate_shared(
                 Step::Choose {
                     selector,
                     alternatives,
-                } => {
-                    for alt in alternatives.iter().rev() {
-                        let mut r = run.clone();
-                        r.choose(&selector, alt)?;
-                        let mut t = trace.clone();
-                        t.choices.insert(selector.clone(), alt.clone());
-                        stack.push((r, world.clone(), t));
-                    }
-                    break None; // forked: the alternatives continue on the stack
-                }
+                } => break Err((selector, alternatives)),
                 Step::Waiting { .. } => {
-                    break Some(TraceEnd::Error {
+                    break Ok(TraceEnd::Error {
                         message: "waiting with nothing pending".into(),
                     })
                 }
                 Step::Exception(c) => {
-                    break Some(TraceEnd::Exception {
+                    break Ok(TraceEnd::Exception {
                         node: c.node_id,
                         message: c.message,
                     })
                 }
-                Step::Done => break Some(TraceEnd::Done),
-                Step::Error { message } => break Some(TraceEnd::Error { message }),
+                Step::Done => break Ok(TraceEnd::Done),
+                Step::Error { message } => break Ok(TraceEnd::Error { message }),
             }
         };
-        let Some(end) = end else { continue };
+        let end = match end {
+            Ok(end) => end,
+            // Fork: each alternative continues on the stack, the first one on this very
+            // run (one copy fewer per selector), popped first.
+            Err((selector, alternatives)) => {
+                for alt in alternatives.iter().skip(1).rev() {
+                    let mut r = run.clone();
+                    r.choose(&selector, alt)?;
+                    let mut t = trace.clone();
+                    t.choices.insert(selector.clone(), alt.clone());
+                    stack.push((r, world.clone(), t));
+                }
+                if let Some(first) = alternatives.first() {
+                    run.choose(&selector, first)?;
+                    trace.choices.insert(selector, first.clone());
+                    stack.push((run, world, trace));
+                }
+                continue;
+            }
+        };
         trace.segments = run.segments().to_vec();
         trace.end = end;
         done.push(trace);
@@ -357,7 +367,7 @@ pub fn free_variable_uses(task: &TaskGraph) -> Vec<FreeVariableUse> {
                 let uses = std::iter::once(&r.location)
                     .chain(r.inputs.values())
                     .any(|src| {
-                        crate::expr::parse(src)
+                        crate::expr::parse_cached(src)
                             .map(|e| {
                                 e.vars()
                                     .iter()
