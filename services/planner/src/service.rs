@@ -403,6 +403,9 @@ pub async fn run(
         .validate()
         .map_err(|e| anyhow::anyhow!("cost model: {e}"))?;
     let kb = KbMirror::connect(&bus, Duration::from_secs(30)).await?;
+    // A robot whose adapter (re)joins is asked with `assess` again: it may be a new one.
+    let per_question: Arc<Mutex<BTreeSet<String>>> = Arc::default();
+    let rejoined = per_question.clone();
     let planner = Arc::new(Planner {
         bus: bus.clone(),
         kb,
@@ -414,7 +417,14 @@ pub async fn run(
         turn: tokio::sync::Mutex::new(()),
         alive: {
             let alive =
-                skillmesh_bus::AliveSet::follow(&bus, keys::ROBOT_ALIVE_ANY, |_, _| {}).await?;
+                skillmesh_bus::AliveSet::follow(&bus, keys::ROBOT_ALIVE_ANY, move |key, alive| {
+                    if alive {
+                        if let Some(robot) = keys::robot_id_of(key) {
+                            lock(&rejoined).remove(robot);
+                        }
+                    }
+                })
+                .await?;
             // The tokens already alive arrive as history; give them a moment before serving.
             let since = std::time::Instant::now();
             while alive.keys().is_empty() && since.elapsed() < Duration::from_secs(1) {
@@ -423,7 +433,7 @@ pub async fn run(
             alive
         },
         promised: Mutex::new(Vec::new()),
-        per_question: Arc::default(),
+        per_question,
     });
     let events = bus.subscribe::<JobEvent>(keys::EXECUTOR_EVENTS_ANY).await?;
     let p = planner.clone();
