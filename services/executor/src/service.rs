@@ -888,13 +888,16 @@ impl Exec {
         let span = tracing::info_span!("job", job = %id, session = job.plan.call.session.as_deref().unwrap_or(""), task = %job.plan.call.task);
         let job = Arc::new(Mutex::new(job));
         let wake = Arc::new(Notify::new());
-        self.jobs.lock().unwrap().insert(
+        let mut jobs = self.jobs.lock().unwrap();
+        forget_old_finished(&mut jobs, self.cfg.compaction.keep_finished);
+        jobs.insert(
             id,
             JobHandle {
                 job: job.clone(),
                 wake: wake.clone(),
             },
         );
+        drop(jobs);
         tokio::spawn(self.clone().drive(job, wake).instrument(span));
         id
     }
@@ -905,6 +908,27 @@ impl Exec {
             .unwrap()
             .get(id)
             .map(|h| h.job.lock().unwrap().view())
+    }
+}
+
+/// Keeps the newest `keep` finished jobs in memory (the journal keeps as many): a
+/// long-running executor must not grow with every job it ever ran.
+fn forget_old_finished(jobs: &mut HashMap<Uuid, JobHandle>, keep: usize) {
+    let mut finished: Vec<(u64, Uuid)> = jobs
+        .iter()
+        .filter_map(|(id, h)| {
+            let j = h.job.lock().unwrap();
+            j.state
+                .is_final()
+                .then(|| (j.finished_ms.unwrap_or(j.created_ms), *id))
+        })
+        .collect();
+    if finished.len() <= keep {
+        return;
+    }
+    finished.sort_unstable_by(|a, b| b.cmp(a));
+    for (_, id) in finished.into_iter().skip(keep) {
+        jobs.remove(&id);
     }
 }
 
