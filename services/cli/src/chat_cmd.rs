@@ -37,6 +37,10 @@ pub struct ChatArgs {
     /// Speak the system's lines with espeak-ng.
     #[arg(long)]
     pub speak: bool,
+    /// Push-to-talk (thesis §5.2.2): Enter opens the microphone, Enter closes it; each
+    /// recording is one utterance, recognized by the voice service. Needs `arecord`.
+    #[arg(long, conflicts_with_all = ["wav", "json"])]
+    pub voice: bool,
     #[command(flatten)]
     pub client: ClientArgs,
 }
@@ -199,6 +203,10 @@ fn print_human(s: &Seen) {
 }
 
 pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
+    if a.voice {
+        // Before anything else: no microphone, no push-to-talk.
+        skillmesh_voice::push_to_talk::check_recorder()?;
+    }
     let session = a
         .session
         .clone()
@@ -274,6 +282,66 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
         let key = keys::dialogue_user(&session);
         async move { bus.publish(&key, &u).await }
     };
+    if a.voice {
+        println!("Push-to-talk: press Enter to speak, Enter again when done; Ctrl-D to leave.");
+        // Recording reads the terminal itself (blocking); the system's lines print meanwhile.
+        let (turn_tx, mut turn_rx) = mpsc::unbounded_channel::<Result<std::path::PathBuf, String>>();
+        let dir = std::env::temp_dir().join(format!("skillmesh-ptt-{session}"));
+        std::fs::create_dir_all(&dir)?;
+        let rec_dir = dir.clone();
+        tokio::task::spawn_blocking(move || {
+            let stdin = std::io::stdin();
+            let mut input = stdin.lock();
+            for n in 0.. {
+                let out = rec_dir.join(format!("turn{n}.wav"));
+                match skillmesh_voice::push_to_talk::record_turn(&mut input, &out) {
+                    Ok(true) => {
+                        if turn_tx.send(Ok(out)).is_err() {
+                            break;
+                        }
+                    }
+                    Ok(false) => break,
+                    Err(e) => {
+                        let _ = turn_tx.send(Err(e.to_string()));
+                        break;
+                    }
+                }
+            }
+        });
+        let mut input_open = true;
+        loop {
+            tokio::select! {
+                turn = turn_rx.recv(), if input_open => match turn {
+                    Some(Ok(path)) => {
+                        let r = skillmesh_voice::client::recognize_file(
+                            &bus, &path, Some(&session), Duration::from_secs(30),
+                        ).await?;
+                        match skillmesh_voice::client::to_utterance(&r, a.lang.clone(), Some(a.at.clone())) {
+                            Some(u) => {
+                                println!("(heard: {} — confidence {:.2})", u.text, r.confidence);
+                                bus.publish(&keys::dialogue_user(&session), &u).await?;
+                            }
+                            None => println!("(not understood as a request; press Enter and say it again)"),
+                        }
+                        let _ = std::fs::remove_file(&path);
+                    }
+                    Some(Err(e)) => {
+                        bus.close().await;
+                        let _ = std::fs::remove_dir_all(&dir);
+                        anyhow::bail!("{e}");
+                    }
+                    None => input_open = false,
+                },
+                Some(s) = rx.recv() => { track.see(&s); speak(&s); print_human(&s); }
+                _ = tokio::time::sleep(Duration::from_millis(200)), if !input_open => {
+                    if track.running() == 0 { break; }
+                }
+            }
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+        bus.close().await;
+        return Ok(ExitCode::SUCCESS);
+    }
     if !a.json && a.wav.is_empty() {
         // Interactive: type whenever you like; the system answers as it goes.
         let mut input_open = true;

@@ -324,6 +324,7 @@ pub async fn up(a: UpArgs) -> anyhow::Result<ExitCode> {
             job_timeout: 600,
             wav: vec![],
             speak: false,
+            voice: false,
             client: crate::args::ClientArgs {
                 connect: a.listen.clone(),
                 zenoh_config: None,

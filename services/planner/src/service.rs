@@ -51,10 +51,13 @@ struct Planner {
     alive: skillmesh_bus::AliveSet,
     /// Work promised by recent plans that the executor's queue may not show yet (the
     /// dialogue submits right after planning): robot → seconds, with when it was planned.
-    promised: Mutex<Vec<(std::time::Instant, uuid::Uuid, BTreeMap<String, f64>)>>,
+    promised: Mutex<Vec<Promise>>,
     /// Robots whose adapters answer `check`/`estimate` but not `assess`.
     per_question: Arc<Mutex<BTreeSet<String>>>,
 }
+
+/// A plan's work per robot (seconds), with when it was planned and the plan's id.
+type Promise = (std::time::Instant, uuid::Uuid, BTreeMap<String, f64>);
 
 /// How long a plan's work counts as promised before the executor's queue must show it.
 const PROMISE_TTL: Duration = Duration::from_secs(5);

@@ -17,11 +17,13 @@ pub const COMMANDS: &[&str] = &[
     "please bring me the edelgold b minus",
     "i need a precise clock a3",
     "hand me the appropriate screws",
+    "i have screwed the clockwork in",
     "glue a crystalclear 45 mm cover glass to my current workpiece",
     "supply me with a set of brown leather band",
+    "the band is attached",
     "send the finished watch to the customer",
     "bring me the berger classic housing",
-    "i need the silverline housing",
+    "i need the silverline c2 housing",
     "move the edelgold b minus to the storage",
     "inspect the assembled watch for scratches",
     "ship the assembled watch",
@@ -315,9 +317,11 @@ pub fn run_clips(
     same_command: &dyn Fn(&str, &str) -> bool,
 ) -> Result<Vec<Outcome>, VoiceError> {
     let mut out = vec![];
-    // One speaker and channel at a time, as at a workplace (the decoder adapts to it).
+    // Each set on its own, one speaker at a time, as at a workplace: the decoder's front end
+    // adapts to the channel (its noise estimate carries over from one utterance to the
+    // next), so the clean set does not follow noisy clips.
     let mut order: Vec<&Clip> = clips.iter().collect();
-    order.sort_by_key(|c| (c.voice as u8, c.noisy));
+    order.sort_by_key(|c| (c.noisy, c.voice as u8));
     for c in order {
         let bytes = std::fs::read(&c.path)
             .map_err(|e| VoiceError::Audio(format!("{}: {e}", c.path.display())))?;
@@ -458,7 +462,8 @@ pub fn run_bench_with(
             "no synthesizer found (install the Debian packages `espeak-ng flite`)".into(),
         ));
     }
-    let net = crate::fsg::compile(&crate::grammar::Jsgf::parse(jsgf)?)?;
+    // The recognizer's grammar: the NLU's plus the reports of manual work.
+    let net = crate::fsg::compile(&crate::grammar::Jsgf::parse(jsgf)?.with_manual_reports())?;
     let gaps = outside_grammar(&net, COMMANDS);
     let clips = make_clips(dir, &voices, 10.0)?;
     let mut rec = Recognizer::new(&crate::ModelPaths::en_us())?;

@@ -3,12 +3,16 @@
 //! Why not let pocketsphinx compile the JSGF itself: it copies a referenced rule at every
 //! reference, and the NLU's grammar refers to the same ~300 product phrases from every
 //! template of every intent. The MRK4.0 grammar became a 35 000-state network that decodes at
-//! 0.5× real time, far from the 100 ms aim. Here each distinct slot rule (by body) is built
-//! once and shared by all references; its phrases form a word trie. The price is a little
-//! overgeneration — after a shared phrase list, the continuation of any template that uses
-//! it may follow — which the NLU, parsing the recognized text, absorbs.
+//! 0.5× real time, far from the 100 ms aim. Here the grammar is built as a word network and
+//! then made deterministic and minimal ([`Network::minimized`]): sentences that share a start
+//! share states (one branch per first word, not one per template), and phrase lists followed
+//! by the same rest of the sentence are one sub-network. The language stays exactly the
+//! grammar's. (An earlier version shared each slot list among all its references, which let
+//! any template's continuation follow any other's — "ship the assembled watch" was heard as
+//! "see if the assembled watch", a fragment of an inspection template. That shared form is
+//! still the fallback for a grammar whose exact network would be too large.)
 
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 use std::fmt::Write as _;
 
 use crate::grammar::Jsgf;
@@ -284,6 +288,8 @@ pub struct Compiler<'a> {
     shared: HashMap<String, (usize, usize)>,
     net: Network,
     depth: usize,
+    /// Build each slot list once for all its references (approximate, see the module doc).
+    share: bool,
 }
 
 /// Rules built once and shared: the NLU's slot value lists `<intent__slot>`.
@@ -303,7 +309,15 @@ impl<'a> Compiler<'a> {
             shared: HashMap::new(),
             net: Network::default(),
             depth: 0,
+            share: false,
         })
+    }
+
+    /// Builds each slot list once and shares it among its references: a small network that
+    /// accepts more than the grammar (any continuation may follow a shared list).
+    pub fn shared(mut self) -> Self {
+        self.share = true;
+        self
     }
 
     pub fn compile(mut self, top: Option<&str>) -> Result<Network, VoiceError> {
@@ -335,7 +349,7 @@ impl<'a> Compiler<'a> {
         if self.depth > 50 {
             return Err(VoiceError::Grammar(format!("rule <{name}> is recursive")));
         }
-        let out = if is_shared(name) {
+        let out = if self.share && is_shared(name) {
             let body = self
                 .grammar
                 .rule(name)
@@ -448,9 +462,161 @@ impl<'a> Compiler<'a> {
     }
 }
 
-/// The network of a grammar text's public rule.
+/// Largest exact network (deterministic states) before falling back to the shared form.
+pub const MAX_EXACT_STATES: usize = 200_000;
+
+/// The network of a grammar text's public rule: exact and minimal, or (for a grammar whose
+/// exact network would exceed [`MAX_EXACT_STATES`]) the smaller shared approximation.
 pub fn compile(jsgf: &Jsgf) -> Result<Network, VoiceError> {
-    Compiler::new(jsgf)?.compile(None)
+    let raw = Compiler::new(jsgf)?.compile(None)?;
+    match raw.minimized(MAX_EXACT_STATES) {
+        Ok(n) => Ok(n),
+        Err(e) => {
+            tracing::warn!(grammar = %jsgf.name, "{e}; using the shared (approximate) network");
+            Compiler::new(jsgf)?.shared().compile(None)
+        }
+    }
+}
+
+impl Network {
+    /// The same language as a deterministic, minimal network (ε-arcs removed, one arc per
+    /// word out of a state, states with the same rest of the sentence merged), with one final
+    /// state reached by ε-arcs. Weighted arcs (the garbage loop) must be added afterwards;
+    /// the language must be finite (JSGF without repeats is). Fails when determinization
+    /// exceeds `max_states`.
+    pub fn minimized(&self, max_states: usize) -> Result<Network, VoiceError> {
+        if !self.weighted.is_empty() {
+            return Err(VoiceError::Grammar(
+                "minimize the word network before adding weighted arcs".into(),
+            ));
+        }
+        // Words interned; adjacency by state.
+        let mut vocab: Vec<&str> = vec![];
+        let mut ids: HashMap<&str, u32> = HashMap::new();
+        let mut eps: Vec<Vec<usize>> = vec![vec![]; self.states];
+        let mut out: Vec<Vec<(u32, usize)>> = vec![vec![]; self.states];
+        for (a, b, w) in &self.arcs {
+            match w {
+                None => eps[*a].push(*b),
+                Some(w) => {
+                    let id = *ids.entry(w.as_str()).or_insert_with(|| {
+                        vocab.push(w.as_str());
+                        (vocab.len() - 1) as u32
+                    });
+                    out[*a].push((id, *b));
+                }
+            }
+        }
+        let closure = |seed: &mut Vec<usize>| {
+            let mut todo = seed.clone();
+            while let Some(s) = todo.pop() {
+                for &b in &eps[s] {
+                    if !seed.contains(&b) {
+                        seed.push(b);
+                        todo.push(b);
+                    }
+                }
+            }
+            seed.sort_unstable();
+            seed.dedup();
+        };
+        // Subset construction.
+        let mut start = vec![self.start];
+        closure(&mut start);
+        let mut index: HashMap<Vec<usize>, usize> = HashMap::new();
+        let mut sets: Vec<Vec<usize>> = vec![start.clone()];
+        index.insert(start, 0);
+        let mut delta: Vec<BTreeMap<u32, usize>> = vec![];
+        let mut fin: Vec<bool> = vec![];
+        let mut i = 0;
+        while i < sets.len() {
+            let set = sets[i].clone();
+            fin.push(set.contains(&self.end));
+            let mut by_word: BTreeMap<u32, Vec<usize>> = BTreeMap::new();
+            for &s in &set {
+                for &(w, b) in &out[s] {
+                    by_word.entry(w).or_default().push(b);
+                }
+            }
+            let mut row = BTreeMap::new();
+            for (w, mut next) in by_word {
+                closure(&mut next);
+                let id = match index.get(&next) {
+                    Some(id) => *id,
+                    None => {
+                        if sets.len() >= max_states {
+                            return Err(VoiceError::Grammar(format!(
+                                "the exact word network exceeds {max_states} states"
+                            )));
+                        }
+                        sets.push(next.clone());
+                        index.insert(next, sets.len() - 1);
+                        sets.len() - 1
+                    }
+                };
+                row.insert(w, id);
+            }
+            delta.push(row);
+            i += 1;
+        }
+        drop(sets);
+        // Minimization of the acyclic automaton: a state's class is its (final, arcs to
+        // classes) signature, computed children first.
+        const OPEN: usize = usize::MAX - 1;
+        const NONE: usize = usize::MAX;
+        let n = delta.len();
+        let mut class = vec![NONE; n];
+        let mut classes: HashMap<(bool, Vec<(u32, usize)>), usize> = HashMap::new();
+        let mut class_rows: Vec<(bool, Vec<(u32, usize)>)> = vec![];
+        let mut stack: Vec<(usize, bool)> = vec![(0, false)];
+        while let Some((s, children_done)) = stack.pop() {
+            if children_done {
+                let sig: Vec<(u32, usize)> = delta[s].iter().map(|(w, t)| (*w, class[*t])).collect();
+                let key = (fin[s], sig);
+                let c = match classes.get(&key) {
+                    Some(c) => *c,
+                    None => {
+                        class_rows.push(key.clone());
+                        classes.insert(key, class_rows.len() - 1);
+                        class_rows.len() - 1
+                    }
+                };
+                class[s] = c;
+                continue;
+            }
+            if class[s] != NONE {
+                continue;
+            }
+            class[s] = OPEN;
+            stack.push((s, true));
+            for t in delta[s].values() {
+                match class[*t] {
+                    OPEN => {
+                        return Err(VoiceError::Grammar(
+                            "the word network has a cycle (a repeat in the grammar)".into(),
+                        ))
+                    }
+                    NONE => stack.push((*t, false)),
+                    _ => {}
+                }
+            }
+        }
+        let mut net = Network {
+            states: class_rows.len() + 1,
+            start: class[0],
+            end: class_rows.len(),
+            ..Network::default()
+        };
+        for (c, (is_final, row)) in class_rows.iter().enumerate() {
+            for (w, t) in row {
+                net.arcs.push((c, *t, Some(vocab[*w as usize].to_string())));
+            }
+            if *is_final {
+                net.arcs.push((c, net.end, None));
+            }
+        }
+        Ok(net)
+    }
 }
 
 #[cfg(test)]
@@ -501,12 +667,40 @@ mod tests {
             .iter()
             .filter(|(_, _, w)| w.as_deref() == Some("edelgold"))
             .count();
-        assert_eq!(
-            edelgold, 1,
-            "one trie node for `edelgold` across both intents"
-        );
-        // The price of sharing: another template's continuation may follow a shared list.
-        assert!(n.accepts("i need edelgold b minus to the customer"));
+        // One `edelgold` arc after each of "bring me", "bring me the", "i need", "send the":
+        // the two `bring` arcs lead to the same (merged) rest of the sentence.
+        assert_eq!(edelgold, 4);
+        // Exact: no template's continuation follows another's slot.
+        assert!(!n.accepts("i need edelgold b minus to the customer"));
+        assert!(!n.accepts("send the edelgold b minus please"));
+        // The shared form is smaller and overgenerates.
+        let g = Jsgf::parse(G).unwrap();
+        let shared = Compiler::new(&g).unwrap().shared().compile(None).unwrap();
+        assert!(shared.accepts("i need edelgold b minus to the customer"));
+    }
+
+    #[test]
+    fn minimizing_keeps_the_language_and_merges_states() {
+        let g = Jsgf::parse(G).unwrap();
+        let raw = Compiler::new(&g).unwrap().compile(None).unwrap();
+        let min = raw.minimized(1000).unwrap();
+        let mut a = raw.sentences(10_000);
+        let mut b = min.sentences(10_000);
+        a.sort();
+        a.dedup();
+        b.sort();
+        b.dedup();
+        assert_eq!(a, b);
+        assert!(min.states < raw.states, "{} !< {}", min.states, raw.states);
+        // Deterministic: no state has two arcs with the same word, and no ε-arc but to the end.
+        let mut seen = std::collections::HashSet::new();
+        for (x, y, w) in &min.arcs {
+            match w {
+                Some(w) => assert!(seen.insert((*x, w.clone())), "two `{w}` arcs from {x}"),
+                None => assert_eq!(*y, min.end),
+            }
+        }
+        assert!(raw.minimized(3).unwrap_err().to_string().contains("exceeds 3"));
     }
 
     #[test]

@@ -9,6 +9,9 @@ use crate::VoiceError;
 /// Rules of the exported grammar that answer any question (`yes`, `no`, `cancel`).
 pub const ANSWER_RULES: [&str; 3] = ["affirm", "deny", "cancel"];
 
+/// The rule [`Jsgf::with_manual_reports`] adds (no `__`: it is not a parameter's value list).
+pub const MANUAL_RULE: &str = "manual_report";
+
 /// One rule definition `<name> = body;` (public or not).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Rule {
@@ -167,6 +170,50 @@ impl Jsgf {
         (!alts.is_empty()).then(|| self.with_public("answer", &alts.join(" | ")))
     }
 
+    /// The grammar plus the worker's reports of work done by hand (§7.5 steps 4 and 7: "i have
+    /// screwed the clockwork in", "the band is attached") as one more alternative of the public
+    /// rule. Why here: the NLU has no intent for them (the dialogue recognises such statements
+    /// itself, `skillmesh_dialogue::manual`), so its export lacks them, yet a worker says them;
+    /// the sentences are built to pass that recogniser (a test checks every one). The parts
+    /// are the grammar's own object list. Unchanged when the grammar has no object list or
+    /// already has the rule.
+    pub fn with_manual_reports(mut self) -> Jsgf {
+        if self.rule(MANUAL_RULE).is_some() {
+            return self;
+        }
+        let objects = self
+            .rules
+            .iter()
+            .map(|r| r.name.as_str())
+            .filter(|n| n.ends_with("__object"))
+            .min_by_key(|n| (!n.starts_with("bring_object"), n.len()))
+            .map(str::to_string);
+        let (Some(objects), Some(top)) = (objects, self.rules.iter().position(|r| r.public))
+        else {
+            return self;
+        };
+        let top_body = &mut self.rules[top].body;
+        *top_body = format!("{top_body} | <{MANUAL_RULE}>");
+        let o = format!("[the | my | a] <{objects}>");
+        self.rules.push(Rule {
+            name: MANUAL_RULE.into(),
+            public: false,
+            body: format!(
+                "((i have | i just | i already | i have just | i have now) <manual_done> {o} \
+                 [in | on | into the housing | onto the housing | to the housing]) \
+                 | ({o} is (attached | on | in | done)) \
+                 | ({o} (is now | has been) <manual_done> [in | on])"
+            ),
+        });
+        self.rules.push(Rule {
+            name: "manual_done".into(),
+            public: false,
+            body: "screwed | attached | mounted | fitted | fastened | installed | inserted | fixed"
+                .into(),
+        });
+        self
+    }
+
     /// JSGF text with a new public rule `<top>` and every old rule kept, made private.
     pub fn with_public(&self, top: &str, body: &str) -> String {
         let mut s = format!(
@@ -253,6 +300,30 @@ mod tests {
         assert!(e.contains("angle brackets"), "{e}");
         let e = Jsgf::parse("public <a> = b;").unwrap_err().to_string();
         assert!(e.contains("grammar NAME"), "{e}");
+    }
+
+    #[test]
+    fn manual_reports_join_the_public_rule_and_pass_the_dialogue() {
+        let g = Jsgf::parse(G).unwrap().with_manual_reports();
+        assert!(g.rules[0].body.ends_with("| <manual_report>"), "{}", g.rules[0].body);
+        assert!(g.parameter_rules("done").is_empty() && g.parameter_rules("report").is_empty());
+        let net = crate::fsg::compile(&g).unwrap();
+        for s in ["i have screwed the edelgold b minus in", "the precise clock a3 is attached"] {
+            assert!(net.accepts(s), "{s}");
+        }
+        let all = net.sentences(100_000);
+        let reports: Vec<&String> = all
+            .iter()
+            .filter(|s| s.starts_with("i ") && !s.starts_with("i need") || s.contains(" is ") || s.contains(" has been "))
+            .collect();
+        assert!(reports.len() > 50, "{}", reports.len());
+        for s in reports {
+            assert!(skillmesh_dialogue::manual::is_manual_report(s), "the dialogue misses {s:?}");
+        }
+        // Idempotent; a grammar without an object list is left alone.
+        assert_eq!(g.clone().with_manual_reports(), g);
+        let plain = Jsgf::parse("grammar x;\npublic <a> = b;").unwrap();
+        assert_eq!(plain.clone().with_manual_reports(), plain);
     }
 
     #[test]

@@ -19,6 +19,33 @@ pub fn recorder(out: &Path) -> Vec<String> {
     .collect()
 }
 
+/// Is there a recorder and a capture device? Checked before the console starts, so a worker
+/// without a microphone hears why at once rather than after the first Enter.
+pub fn check_recorder() -> Result<(), VoiceError> {
+    let o = Command::new("arecord")
+        .arg("-l")
+        .stdin(Stdio::null())
+        .output()
+        .map_err(|e| {
+            VoiceError::Audio(format!(
+                "push-to-talk needs `arecord` to record from the microphone: {e} (install the Debian package `alsa-utils`)"
+            ))
+        })?;
+    capture_devices(&String::from_utf8_lossy(&o.stdout))
+}
+
+/// The devices in `arecord -l` output, or an error when there is none.
+fn capture_devices(listing: &str) -> Result<(), VoiceError> {
+    if listing.lines().any(|l| l.starts_with("card ")) {
+        Ok(())
+    } else {
+        Err(VoiceError::Audio(
+            "no recording device: `arecord -l` lists no capture card (plug in a microphone, or use `chat --wav FILE...`)"
+                .into(),
+        ))
+    }
+}
+
 /// Waits for Enter, records until the next Enter, and leaves a WAV file at `out`. Returns
 /// false when the input closed before recording started (the worker left).
 pub fn record_turn(input: &mut impl BufRead, out: &Path) -> Result<bool, VoiceError> {
@@ -63,6 +90,14 @@ mod tests {
         assert_eq!(a[0], "arecord");
         assert!(a.windows(2).any(|w| w == ["-r", "16000"]));
         assert_eq!(a.last().unwrap(), "/tmp/x.wav");
+    }
+
+    #[test]
+    fn a_listing_without_capture_cards_is_a_clear_error() {
+        let none = capture_devices("").unwrap_err().to_string();
+        assert!(none.contains("no recording device"), "{none}");
+        let one = "**** List of CAPTURE Hardware Devices ****\ncard 0: PCH [HDA Intel PCH], device 0: ALC3246 Analog [ALC3246 Analog]\n";
+        assert!(capture_devices(one).is_ok());
     }
 
     #[test]

@@ -1,14 +1,19 @@
 //! The recognizer: one long-lived decoder, the NLU's grammar (whole, or narrowed to an awaited
 //! parameter) and the rejection of off-command speech.
 //!
-//! Rejection: a grammar decoder always finds *some* sentence of the grammar. So each grammar
-//! network gets a rival branch, a free loop of one-phone "words" with a penalty per phone
-//! (the garbage model). Speech the grammar covers is explained better by a grammar sentence;
-//! off-command speech ("what time is it") is explained better by the phone loop, and is
-//! rejected. The penalty is the calibrated knob ([`Calibration`]); `skillmesh bench voice`
-//! measures acceptance of commands and rejection of off-command clips for it. The confidence
-//! of an accepted sentence is a rough acoustic fit: its path score per 10 ms frame (relative to
-//! the best-scoring state of each frame) through a logistic curve; a garbage win gives 0.
+//! Rejection: a grammar decoder always finds *some* sentence of the grammar. So every
+//! utterance is decoded twice: with the grammar, and with a free loop of one-phone "words"
+//! (the garbage model, which explains any speech about as well as speech can be explained).
+//! Speech the grammar covers scores nearly as well with the grammar as with the phone loop;
+//! off-command speech ("what time is it"), forced into a grammar sentence, scores much worse.
+//! The score gap per 10 ms frame, through a logistic curve, is the confidence; below
+//! [`Calibration::min_confidence`] the utterance is rejected. `skillmesh bench voice` measures
+//! acceptance of commands and rejection of off-command clips for the calibration.
+//!
+//! Why two searches rather than the phone loop as a rival branch of the grammar network (an
+//! earlier version): inside one search the loop won on whole commands whenever one word was
+//! badly matched or the audio was noisy, and the decision was all or nothing. Two searches give
+//! the grammar's best sentence always and a graded score to decide on.
 
 use std::collections::{BTreeMap, HashMap};
 use std::path::PathBuf;
@@ -26,6 +31,22 @@ const ANSWER_KEY: &str = "answer";
 
 /// Search name of the whole command grammar.
 pub const COMMAND_SEARCH: &str = "command";
+
+/// Search name of the phone loop every utterance is also decoded with.
+pub const GARBAGE_SEARCH: &str = "garbage";
+
+/// The phone loop alone: any sequence of one or more phones.
+pub fn phone_loop(penalty: f64) -> Network {
+    with_garbage(
+        Network {
+            states: 2,
+            start: 0,
+            end: 1,
+            ..Network::default()
+        },
+        penalty,
+    )
+}
 
 /// The acoustic model's context-independent phones; each becomes a one-phone word `ph_xx` of
 /// the phone loop.
@@ -62,33 +83,45 @@ pub fn is_garbage(word: &str) -> bool {
 /// The rejection knobs.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Calibration {
-    /// Natural-log penalty per phone of the garbage loop (more negative: fewer rejections).
+    /// Natural-log penalty per phone of the garbage loop (more negative: the loop explains
+    /// speech less well, so fewer rejections).
     pub garbage_phone_log_penalty: f64,
     /// Least confidence of an accepted grammar sentence.
     pub min_confidence: f64,
-    /// Path score per frame (pocketsphinx units) at which the fit is 0.5, and the curve width.
+    /// Score gap per frame (grammar path minus phone-loop path, pocketsphinx units) at which
+    /// the confidence of clean audio is 0.5, and the curve's width.
     pub fit_midpoint: f64,
     pub fit_width: f64,
+    /// Below this signal-to-noise ratio (dB, [`crate::wav::snr_db`]) the midpoint moves down
+    /// by `noise_shift_per_db` per dB: the phone loop explains noise better than any sentence
+    /// does, so a noisy command lies further below the loop than a clean one.
+    pub clean_snr_db: f64,
+    pub noise_shift_per_db: f64,
 }
 
 impl Calibration {
-    /// Acoustic fit 0..1 of a path score per frame.
-    pub fn fit(&self, per_frame: f64) -> f64 {
-        1.0 / (1.0 + (-(per_frame - self.fit_midpoint) / self.fit_width).exp())
+    /// Confidence 0..1 of a score gap per frame in audio of `snr_db`.
+    pub fn fit(&self, gap_per_frame: f64, snr_db: f64) -> f64 {
+        let mid =
+            self.fit_midpoint - self.noise_shift_per_db * (self.clean_snr_db - snr_db).max(0.0);
+        1.0 / (1.0 + (-(gap_per_frame - mid) / self.fit_width).exp())
     }
 }
 
 impl Default for Calibration {
     /// Chosen with `skillmesh bench voice` on espeak-ng and flite clips of the MRK4.0 grammar
-    /// against off-command sentences (the README has the figures).
+    /// against off-command sentences: clean commands lie at -13..+8 per frame, clean
+    /// off-command clips at -27..-12; with 10 dB noise (estimated at 12-15 dB) commands at
+    /// -22..+2, off-command clips at -27..-16. Clean speech is separated; noisy speech is
+    /// not, and the noise shift trades noisy commands against noisy rejections.
     fn default() -> Self {
         Calibration {
-            garbage_phone_log_penalty: -2.0,
+            garbage_phone_log_penalty: 0.0,
             min_confidence: 0.5,
-            // Clean synthetic commands score -30..-61 per frame: fit 0.99 and more, so the
-            // NLU confidence (multiplied by this one in the dialogue) keeps its band.
-            fit_midpoint: -100.0,
-            fit_width: 8.0,
+            fit_midpoint: -12.0,
+            fit_width: 1.5,
+            clean_snr_db: 30.0,
+            noise_shift_per_db: 0.25,
         }
     }
 }
@@ -109,11 +142,11 @@ pub enum Listen {
 pub struct Recognition {
     /// Best grammar sentence (empty when nothing was found).
     pub text: String,
-    /// Acoustic fit of `text`, 0..1 (0 when rejected).
+    /// How well the grammar explains the audio, 0..1 (see the module doc).
     pub confidence: f64,
     /// A grammar sentence won against the garbage loop with enough confidence.
     pub accepted: bool,
-    /// Phones the garbage loop took (> 0: off-command speech, `text` is empty).
+    /// Phones of the garbage loop's path when rejected (0 when accepted).
     pub garbage_phones: usize,
     /// Which grammar: `command` or `parameter:NAME`.
     pub search: String,
@@ -122,9 +155,12 @@ pub struct Recognition {
     pub decode_ms: f64,
 }
 
-/// A decoder with the current grammar loaded.
+/// A decoder with the current grammar loaded, and one with the phone loop.
 pub struct Recognizer {
     decoder: Decoder,
+    /// The phone loop's own decoder, so both searches run at once (on two threads): the
+    /// utterance waits for the slower one only.
+    garbage: Decoder,
     lexicon: Lexicon,
     grammar: Option<Jsgf>,
     entries: BTreeMap<String, Entry>,
@@ -143,6 +179,10 @@ fn temp_dict_path() -> PathBuf {
     ))
 }
 
+fn phones_dict(dict: &std::path::Path) -> PathBuf {
+    dict.with_extension("phones.dict")
+}
+
 fn write_dict(path: &PathBuf, text: &str) -> Result<(), VoiceError> {
     std::fs::write(path, text)
         .map_err(|e| VoiceError::Engine(format!("cannot write dictionary {}: {e}", path.display())))
@@ -156,8 +196,15 @@ impl Recognizer {
         let dict_path = temp_dict_path();
         write_dict(&dict_path, "yes Y EH S\n")?;
         let decoder = Decoder::new(model, &dict_path)?;
+        let phones: String = PHONES
+            .iter()
+            .map(|p| format!("{} {p}\n", phone_word(p)))
+            .collect();
+        write_dict(&phones_dict(&dict_path), &phones)?;
+        let garbage = Decoder::new(model, &phones_dict(&dict_path))?;
         Ok(Recognizer {
             decoder,
+            garbage,
             lexicon,
             grammar: None,
             entries: BTreeMap::new(),
@@ -170,25 +217,27 @@ impl Recognizer {
     /// Loads a new grammar (the NLU's JSGF export): generates the dictionary for its words and
     /// compiles the command search. Narrowed searches are compiled on first use.
     pub fn set_grammar(&mut self, jsgf: &str) -> Result<(), VoiceError> {
-        let g = Jsgf::parse(jsgf)?;
+        let g = Jsgf::parse(jsgf)?.with_manual_reports();
         let fresh = pron::dictionary(&g.vocabulary(), &self.lexicon)?;
         // The dictionary only grows: pocketsphinx re-initialises every existing search on a
         // dictionary change and crashes on a search whose words vanished.
         let mut entries = std::mem::take(&mut self.entries);
         entries.extend(fresh);
-        let mut dict = pron::dictionary_text(&entries);
-        for p in PHONES {
-            dict.push_str(&format!("{} {p}\n", phone_word(p)));
-        }
+        let dict = pron::dictionary_text(&entries);
         write_dict(&self.dict_path, &dict)?;
         self.decoder.load_dict(&self.dict_path)?;
-        let net = with_garbage(
-            crate::fsg::compile(&g)?,
-            self.calibration.garbage_phone_log_penalty,
-        );
+        let net = crate::fsg::compile(&g)?;
         self.decoder.set_fsg(
             COMMAND_SEARCH,
             &net.to_fsg(COMMAND_SEARCH),
+            &self.fsg_path(),
+        )?;
+        // (pocketsphinx's own phone search, `-allphone`, decodes with triphones: 6 s per
+        // utterance here; a loop of one-phone words is fast enough.)
+        let garbage = phone_loop(self.calibration.garbage_phone_log_penalty);
+        self.garbage.set_fsg(
+            GARBAGE_SEARCH,
+            &garbage.to_fsg(GARBAGE_SEARCH),
             &self.fsg_path(),
         )?;
         self.entries = entries;
@@ -238,10 +287,7 @@ impl Recognizer {
                     self.narrowed.insert(ANSWER_KEY.to_string(), false);
                     return Ok(COMMAND_SEARCH.to_string());
                 };
-                let net = with_garbage(
-                    crate::fsg::compile(&Jsgf::parse(&text)?)?,
-                    self.calibration.garbage_phone_log_penalty,
-                );
+                let net = crate::fsg::compile(&Jsgf::parse(&text)?)?;
                 let scratch = self.fsg_path();
                 self.decoder
                     .set_fsg(ANSWER_KEY, &net.to_fsg("answer"), &scratch)?;
@@ -257,10 +303,7 @@ impl Recognizer {
                 }
                 match g.narrowed(p) {
                     Some(text) => {
-                        let net = with_garbage(
-                            crate::fsg::compile(&Jsgf::parse(&text)?)?,
-                            self.calibration.garbage_phone_log_penalty,
-                        );
+                        let net = crate::fsg::compile(&Jsgf::parse(&text)?)?;
                         let scratch = self.fsg_path();
                         self.decoder
                             .set_fsg(&name, &net.to_fsg("answer"), &scratch)?;
@@ -287,35 +330,46 @@ impl Recognizer {
         }
         let search = self.search_for(listen)?;
         let t0 = Instant::now();
+        let snr = crate::wav::snr_db(audio);
         // Whole-utterance first: its cepstral mean depends on this utterance only, so a short
         // "yes" after a long command is heard the same as on its own. When that search ends
         // outside the network (it happens on long utterances), decode again block-wise.
-        let mut h = self.decoder.decode(&search, &audio.samples, true)?;
+        let (decoder, garbage) = (&mut self.decoder, &mut self.garbage);
+        let samples = &audio.samples;
+        let (h, g) = std::thread::scope(|scope| {
+            let loop_pass = scope.spawn(|| garbage.decode(GARBAGE_SEARCH, samples, true));
+            let h = decoder.decode(&search, samples, true);
+            let g = loop_pass.join().unwrap_or_else(|_| {
+                Err(VoiceError::Engine("the phone-loop decoder panicked".into()))
+            });
+            (h, g)
+        });
+        let (mut h, mut g) = (h?, g?);
         if h.text.trim().is_empty() {
-            h = self.decoder.decode(&search, &audio.samples, false)?;
+            h = self.decoder.decode(&search, samples, false)?;
+            g = self.garbage.decode(GARBAGE_SEARCH, samples, false)?;
         }
         let decode_ms = t0.elapsed().as_secs_f64() * 1000.0;
-        tracing::debug!(search = %search, hyp = %h.text, score = h.score, frames = h.frames, "decoded");
-        let words: Vec<&str> = h.text.split_whitespace().collect();
-        let garbage = words.iter().filter(|w| is_garbage(w)).count();
-        let text = if garbage > 0 {
-            String::new()
-        } else {
-            words.join(" ")
-        };
         let frames = h.frames.max(1);
-        let per_frame = h.score as f64 / frames as f64;
-        let confidence = if text.is_empty() {
+        let gap = (h.score as f64 - g.score as f64) / frames as f64;
+        let words: Vec<&str> = h.text.split_whitespace().collect();
+        let garbage_phones = g.text.split_whitespace().filter(|w| is_garbage(w)).count();
+        let confidence = if words.is_empty() {
             0.0
         } else {
-            self.calibration.fit(per_frame)
+            self.calibration.fit(gap, snr)
         };
-        let accepted = !text.is_empty() && confidence >= self.calibration.min_confidence;
+        let accepted = !words.is_empty() && confidence >= self.calibration.min_confidence;
+        tracing::debug!(search = %search, hyp = %h.text, score = h.score, garbage = g.score,
+            gap, confidence, frames, accepted, snr, "decoded");
+        // A rejected utterance carries no text: nothing of it may reach the dialogue.
+        let text = if accepted { words.join(" ") } else { String::new() };
+        let garbage_phones = if accepted { 0 } else { garbage_phones };
         Ok(Recognition {
             text,
             confidence,
             accepted,
-            garbage_phones: garbage,
+            garbage_phones,
             search,
             frames,
             decode_ms,
@@ -326,6 +380,7 @@ impl Recognizer {
 impl Drop for Recognizer {
     fn drop(&mut self) {
         let _ = std::fs::remove_file(&self.dict_path);
+        let _ = std::fs::remove_file(phones_dict(&self.dict_path));
         let _ = std::fs::remove_file(self.fsg_path());
     }
 }
@@ -372,9 +427,26 @@ mod tests {
     #[test]
     fn fit_is_monotone_and_centred_on_its_midpoint() {
         let c = Calibration::default();
-        assert!((c.fit(c.fit_midpoint) - 0.5).abs() < 1e-12);
-        assert!(c.fit(-40.0) > c.fit(-60.0) && c.fit(-60.0) > c.fit(-120.0));
-        assert!(c.fit(-61.0) > 0.99, "clean commands keep the NLU's band");
+        assert!((c.fit(c.fit_midpoint, 60.0) - 0.5).abs() < 1e-12);
+        assert!(c.fit(0.0, 60.0) > c.fit(-5.0, 60.0) && c.fit(-5.0, 60.0) > c.fit(-20.0, 60.0));
+        assert!(c.fit(0.0, 60.0) > 0.95, "a grammar path as good as the phones is sure");
+        assert!(c.fit(-20.0, 60.0) < 0.01);
+    }
+
+    #[test]
+    fn noise_lowers_the_bar_in_proportion() {
+        let c = Calibration::default();
+        assert_eq!(c.fit(-14.0, 30.0), c.fit(-14.0, 60.0), "clean enough is clean");
+        assert!(c.fit(-14.0, 10.0) > 0.85 && c.fit(-14.0, 60.0) < 0.3);
+        let shifted = c.fit_midpoint - 20.0 * c.noise_shift_per_db;
+        assert!((c.fit(shifted, 10.0) - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_phone_loop_takes_any_phone_sequence() {
+        let n = phone_loop(0.0);
+        assert!(n.accepts("ph_w ph_ah ph_t") && n.accepts("ph_zh") && !n.accepts(""));
+        assert!(!n.accepts("gold"));
     }
 
     #[test]

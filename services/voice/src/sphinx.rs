@@ -210,6 +210,14 @@ impl Decoder {
             model.hmm.display().to_string(),
             "-dict".to_string(),
             dict.display().to_string(),
+            // The grammar's Viterbi path is the answer: no lattice pass (time), and its score
+            // is comparable with the phone loop's (rejection).
+            "-bestpath".to_string(),
+            "no".to_string(),
+            // Every senone scored in every frame: the grammar's and the phone loop's path
+            // scores are then normalised alike and can be compared (rejection).
+            "-compallsen".to_string(),
+            "yes".to_string(),
         ]
         .iter()
         .cloned()

@@ -150,6 +150,28 @@ pub fn resample(a: &Audio, to: u32) -> Audio {
     }
 }
 
+/// A rough signal-to-noise ratio in dB (0..=60): the mean power of the loudest fifth of
+/// 25 ms frames over that of the quietest tenth (the pauses before, between and after words).
+/// The recognizer's rejection threshold follows it: noise is explained better by a free phone
+/// loop than by any sentence, so noisy commands score further below the loop.
+pub fn snr_db(a: &Audio) -> f64 {
+    let n = (a.rate as usize * 25 / 1000).max(1);
+    let hop = (a.rate as usize / 100).max(1);
+    let mut e: Vec<f64> = (0..a.samples.len().saturating_sub(n))
+        .step_by(hop)
+        .map(|i| a.samples[i..i + n].iter().map(|s| (*s as f64).powi(2)).sum::<f64>() / n as f64)
+        .collect();
+    if e.len() < 10 {
+        return 0.0;
+    }
+    e.sort_by(|x, y| x.total_cmp(y));
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let quiet = mean(&e[..e.len() / 10]);
+    let loud = mean(&e[e.len() - e.len() / 5..]);
+    // A floor of 1 (in 16-bit units squared): digital silence is not infinitely quiet.
+    (10.0 * (loud / (quiet + 1.0)).log10()).clamp(0.0, 60.0)
+}
+
 /// Parses WAV bytes and brings them to the model's rate.
 pub fn for_model(bytes: &[u8], what: &str) -> Result<Audio, VoiceError> {
     let a = parse(bytes, what)?;
@@ -196,6 +218,28 @@ mod tests {
                 })
                 .collect(),
         }
+    }
+
+    #[test]
+    fn snr_tells_quiet_pauses_from_noise() {
+        let mut a = tone(16000, 440.0, 1.0);
+        for s in &mut a.samples[..4000] {
+            *s = 0;
+        }
+        assert!(snr_db(&a) > 50.0, "{}", snr_db(&a));
+        // Steady noise at a tenth of the tone's amplitude everywhere: about 20 dB.
+        let noisy = Audio {
+            rate: 16000,
+            samples: a
+                .samples
+                .iter()
+                .enumerate()
+                .map(|(i, s)| s + if i % 2 == 0 { 700 } else { -700 })
+                .collect(),
+        };
+        let snr = snr_db(&noisy);
+        assert!((15.0..25.0).contains(&snr), "{snr}");
+        assert_eq!(snr_db(&Audio { rate: 16000, samples: vec![] }), 0.0);
     }
 
     #[test]

@@ -105,7 +105,7 @@ fn off_command_speech_is_rejected_not_forced_into_a_command() {
             got.text
         );
         assert!(got.garbage_phones > 0, "{got:?}");
-        assert_eq!(got.confidence, 0.0);
+        assert!(got.confidence < r.calibration.min_confidence, "{got:?}");
     }
 }
 

@@ -1,0 +1,76 @@
+//! Development tool for tuning the recognizer on clips `skillmesh bench voice --clips DIR`
+//! kept: `cargo run --release -p skillmesh-voice --example tune -- DIR [clean]` prints the
+//! bench's figures and every clip's hypothesis (`synth` makes the clips first, `clean` skips
+//! the noisy set). Knobs: `SKILLMESH_SPHINX_ARGS` (decoder arguments), `GARBAGE` (phone-loop
+//! penalty), `MINCONF` / `MIDPOINT` (rejection), `RUST_LOG=skillmesh_voice=debug` (each
+//! decode's hypothesis, score gap, confidence and estimated SNR).
+use std::path::PathBuf;
+
+use skillmesh_voice::bench::{run_clips, summary, Clip, Voice, COMMANDS, OFF_COMMANDS};
+use skillmesh_voice::{ModelPaths, Recognizer};
+
+fn main() -> anyhow::Result<()> {
+    tracing_subscriber::fmt()
+        .with_env_filter(tracing_subscriber::EnvFilter::from_default_env())
+        .with_writer(std::io::stderr)
+        .init();
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let dir = PathBuf::from(&args[0]);
+    let clean_only = args.iter().any(|a| a == "clean");
+    if args.iter().any(|a| a == "synth") {
+        skillmesh_voice::bench::make_clips(&dir, &[Voice::EspeakUs, Voice::EspeakUsM3, Voice::Flite], 10.0)?;
+    }
+    let (jsgf, model) = skillmesh_voice::offline::nlu_for("kb/mrk40".as_ref(), "tasks/mrk40".as_ref())?;
+    if let Ok(p) = std::env::var("DUMP") {
+        std::fs::write(p, &jsgf)?;
+    }
+    let sentences: Vec<(&str, bool)> = COMMANDS
+        .iter()
+        .map(|s| (*s, true))
+        .chain(OFF_COMMANDS.iter().map(|s| (*s, false)))
+        .collect();
+    let mut clips = vec![];
+    for (i, (text, command)) in sentences.iter().enumerate() {
+        for v in [Voice::EspeakUs, Voice::EspeakUsM3, Voice::Flite] {
+            for noisy in [false, true] {
+                if noisy && clean_only {
+                    continue;
+                }
+                let base = format!("{i:02}-{:?}", v).to_lowercase();
+                let path = dir.join(if noisy { format!("{base}.noisy.wav") } else { format!("{base}.wav") });
+                clips.push(Clip { text: text.to_string(), command: *command, voice: v, noisy, path });
+            }
+        }
+    }
+    let mut rec = Recognizer::new(&ModelPaths::en_us())?;
+    if let Some(p) = std::env::var("GARBAGE").ok().and_then(|g| g.parse().ok()) {
+        rec.calibration.garbage_phone_log_penalty = p;
+    }
+    if let Some(p) = std::env::var("MINCONF").ok().and_then(|g| g.parse().ok()) {
+        rec.calibration.min_confidence = p;
+    }
+    if let Some(p) = std::env::var("MIDPOINT").ok().and_then(|g| g.parse().ok()) {
+        rec.calibration.fit_midpoint = p;
+    }
+    rec.set_grammar(&jsgf)?;
+    let outcomes = run_clips(&mut rec, &clips, &|a, b| skillmesh_voice::offline::same_command(&model, a, b))?;
+    for o in &outcomes {
+        let ok = if o.command { o.command_correct && o.word_errors == 0 } else { !o.accepted };
+        println!(
+            "{} {:<18} {:<5} acc={:<5} conf={:.2} {:>6.1}ms | {} | {}",
+            if ok { "  " } else { "XX" },
+            o.voice.name(),
+            o.noisy,
+            o.accepted,
+            o.confidence,
+            o.decode_ms,
+            o.reference,
+            o.hypothesis
+        );
+    }
+    let s = summary(&outcomes, &[]);
+    println!("clean {}", s["clean"]);
+    println!("noisy {}", s["noisy_10db"]);
+    println!("latency {}", s["latency"]);
+    Ok(())
+}
