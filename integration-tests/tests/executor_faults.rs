@@ -504,7 +504,10 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
             if let CommandState::Done { outcome, message } = r.state {
                 break (outcome, message, start.elapsed());
             }
-            assert!(start.elapsed() < Duration::from_secs(30), "{robot} never stopped");
+            assert!(
+                start.elapsed() < Duration::from_secs(30),
+                "{robot} never stopped"
+            );
             tokio::time::sleep(Duration::from_millis(20)).await;
         }
     };
@@ -515,7 +518,10 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
         .await
         .unwrap();
     assert!(!state.busy, "{state:?}");
-    assert!(ended.2 < Duration::from_secs(30), "stopped early: {ended:?}");
+    assert!(
+        ended.2 < Duration::from_secs(30),
+        "stopped early: {ended:?}"
+    );
     eprintln!("[7b'] {robot} stopped: {ended:?}");
     kb_update(
         &bus,

@@ -251,7 +251,12 @@ async fn worker_session(mesh: &Mesh, bus: &skillmesh_bus::Bus, session: &str) {
         .into_iter()
         .filter(|s| !screws_before.contains(s))
         .collect();
-    assert_eq!(new_screws.len(), 1, "{new_screws:?}: {:#?}", text_of(&lines));
+    assert_eq!(
+        new_screws.len(),
+        1,
+        "{new_screws:?}: {:#?}",
+        text_of(&lines)
+    );
 
     // 4. The worker screws the clockwork in and says so: the KB records the join.
     let (_, lines) = w.say("i have screwed the clockwork in", Until::Reply).await;
@@ -262,7 +267,10 @@ async fn worker_session(mesh: &Mesh, bus: &skillmesh_bus::Bus, session: &str) {
         text_of(&lines)
     );
     assert_eq!(mesh.kb_location("precise_clock_a3"), housing);
-    assert!(!is_a(mesh, housing, "FinishedWristwatch"), "not finished yet");
+    assert!(
+        !is_a(mesh, housing, "FinishedWristwatch"),
+        "not finished yet"
+    );
 
     // 5. YuMi glues the cover glass on; the housing comes back to the worker.
     w.job("glue a crystalclear 45 mm cover glass to my current workpiece")
@@ -292,7 +300,11 @@ async fn worker_session(mesh: &Mesh, bus: &skillmesh_bus::Bus, session: &str) {
     // 8. Shipping.
     w.job("send the finished watch to the customer").await;
     assert_eq!(mesh.kb_location(housing), "shipping");
-    for part in ["precise_clock_a3", "crystalclear_45mm", "brown_leather_band"] {
+    for part in [
+        "precise_clock_a3",
+        "crystalclear_45mm",
+        "brown_leather_band",
+    ] {
         assert_eq!(
             mesh.kb_location(part),
             housing,
@@ -382,10 +394,16 @@ async fn noisy_requests_questions_and_off_command_speech() {
         .subscribe::<SystemUtterance>(&keys::dialogue_system(session))
         .await
         .unwrap();
-    for (i, text) in ["what time is it", "the weather is nice today"].iter().enumerate() {
+    for (i, text) in ["what time is it", "the weather is nice today"]
+        .iter()
+        .enumerate()
+    {
         let p = clip(&dir, &format!("off{i}"), text, false);
         let (r, _) = turn(&bus, &sys, session, &p, Until::Reply).await;
-        assert!(!r.accepted && !r.dispatched && r.text.is_empty(), "{text:?}: {r:?}");
+        assert!(
+            !r.accepted && !r.dispatched && r.text.is_empty(),
+            "{text:?}: {r:?}"
+        );
     }
     let heard = tokio::time::timeout(Duration::from_secs(3), sys.recv()).await;
     assert!(
@@ -401,7 +419,10 @@ fn push_to_talk_says_clearly_when_it_cannot_record() {
         return;
     }
     // Checked before the console connects anywhere: no mesh needed.
-    let out = run_cli(BIN.as_ref(), &["chat", "--voice", "--connect", "tcp/127.0.0.1:9"]);
+    let out = run_cli(
+        BIN.as_ref(),
+        &["chat", "--voice", "--connect", "tcp/127.0.0.1:9"],
+    );
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(

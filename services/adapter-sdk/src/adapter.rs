@@ -8,8 +8,9 @@ use skillmesh_bus::zenoh::liveliness::LivelinessToken;
 use skillmesh_bus::{Bus, BusError, Served};
 use skillmesh_proto::keys;
 use skillmesh_proto::robot::{
-    AssessEstimate, AssessReply, AssessRequest, CancelRequest, CheckReply, CheckRequest, CommandEvent, CommandLog, CommandReply, CommandRequest, CommandState,
-    EstimateReply, EstimateRequest, InjectFailure, InjectReply, RobotAction, RobotState,
+    AssessEstimate, AssessReply, AssessRequest, CancelRequest, CheckReply, CheckRequest,
+    CommandEvent, CommandLog, CommandReply, CommandRequest, CommandState, EstimateReply,
+    EstimateRequest, InjectFailure, InjectReply, RobotAction, RobotState,
 };
 use skillmesh_proto::{Empty, ErrorCode, ErrorReply};
 use std::collections::{BTreeMap, HashMap};

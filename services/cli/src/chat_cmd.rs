@@ -285,7 +285,8 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
     if a.voice {
         println!("Push-to-talk: press Enter to speak, Enter again when done; Ctrl-D to leave.");
         // Recording reads the terminal itself (blocking); the system's lines print meanwhile.
-        let (turn_tx, mut turn_rx) = mpsc::unbounded_channel::<Result<std::path::PathBuf, String>>();
+        let (turn_tx, mut turn_rx) =
+            mpsc::unbounded_channel::<Result<std::path::PathBuf, String>>();
         let dir = std::env::temp_dir().join(format!("skillmesh-ptt-{session}"));
         std::fs::create_dir_all(&dir)?;
         let rec_dir = dir.clone();

@@ -151,9 +151,16 @@ impl GroupJournal {
                         match latest.compact(&mut journal, &compaction) {
                             Ok(()) => {
                                 compacted_at = journal.len_bytes().unwrap_or(0);
-                                tracing::info!(from_bytes = size, to_bytes = compacted_at, jobs = latest.jobs.len(), "executor journal compacted");
+                                tracing::info!(
+                                    from_bytes = size,
+                                    to_bytes = compacted_at,
+                                    jobs = latest.jobs.len(),
+                                    "executor journal compacted"
+                                );
                             }
-                            Err(e) => tracing::error!("compacting the executor journal failed (it keeps growing): {e}"),
+                            Err(e) => tracing::error!(
+                                "compacting the executor journal failed (it keeps growing): {e}"
+                            ),
                         }
                     }
                 }
@@ -270,11 +277,17 @@ mod tests {
             let i = i as u64 * 10;
             g.queue(record(*id, 10 + i, "running", true)).await.unwrap();
             for seq in 11..15 {
-                g.queue(record(*id, seq + i, "running", false)).await.unwrap();
+                g.queue(record(*id, seq + i, "running", false))
+                    .await
+                    .unwrap();
             }
-            g.queue(record(*id, 15 + i, "succeeded", false)).await.unwrap();
+            g.queue(record(*id, 15 + i, "succeeded", false))
+                .await
+                .unwrap();
         }
-        g.queue(record(running, 99, "running", false)).await.unwrap();
+        g.queue(record(running, 99, "running", false))
+            .await
+            .unwrap();
         drop(g);
         let read = || {
             let (j, rec) = Journal::open::<JournalLine>(&dir, "j").unwrap();

@@ -141,7 +141,6 @@ fn invalid_spec_is_an_error_not_a_panic() {
     assert!(e.contains("bring_object") && e.contains("column"), "{e}");
 }
 
-
 #[test]
 fn confidence_bands_order_correctness_on_generated_variants() {
     // Higher confidence must mean more often right: compare accuracy above/below 0.8 on

@@ -383,11 +383,17 @@ fn a_burst_applied_through_a_revision_equals_its_change_sets_one_by_one() {
     // The KB of record counted the empty set too: revisions are the mirror's to take.
     assert_eq!(burst.apply_through(&all, 4), Ok(4));
     assert_eq!(burst.snapshot().instances, one_by_one.snapshot().instances);
-    assert_eq!(burst.location_of("edelgold_b_minus"), one_by_one.location_of("edelgold_b_minus"));
+    assert_eq!(
+        burst.location_of("edelgold_b_minus"),
+        one_by_one.location_of("edelgold_b_minus")
+    );
     // A revision that is not newer is refused and changes nothing.
     let before = burst.snapshot();
     assert!(burst
-        .apply_through(&set(vec![set_prop("mobipick_1", "location", json!("storage"))]), 4)
+        .apply_through(
+            &set(vec![set_prop("mobipick_1", "location", json!("storage"))]),
+            4
+        )
         .is_err());
     assert_eq!(burst.snapshot(), before);
     // A bad change in a burst leaves the KB as it was.

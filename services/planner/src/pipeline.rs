@@ -182,7 +182,14 @@ pub fn prepare_cached(
             }
             None => {
                 cache.misses += 1;
-                let s = Arc::new(simulate_call(call, task.clone(), graph.clone(), &args, kb, domains)?);
+                let s = Arc::new(simulate_call(
+                    call,
+                    task.clone(),
+                    graph.clone(),
+                    &args,
+                    kb,
+                    domains,
+                )?);
                 if cache.entries.len() >= CACHE_ENTRIES {
                     cache.entries.clear();
                 }
@@ -190,7 +197,14 @@ pub fn prepare_cached(
                 s
             }
         },
-        None => Arc::new(simulate_call(call, task.clone(), graph.clone(), &args, kb, domains)?),
+        None => Arc::new(simulate_call(
+            call,
+            task.clone(),
+            graph.clone(),
+            &args,
+            kb,
+            domains,
+        )?),
     };
     let robot_ix = fleet
         .robots

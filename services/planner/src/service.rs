@@ -200,7 +200,9 @@ fn assessed(r: usize, rq: &RobotQuestions, rep: AssessReply) -> Vec<Reply> {
             Some(secs) if secs.is_finite() && secs >= 0.0 => {
                 out.push(Reply::Estimate((r, s), secs))
             }
-            _ => tracing::debug!(robot = %rep.robot, "no estimate: {}", e.error.unwrap_or_default()),
+            _ => {
+                tracing::debug!(robot = %rep.robot, "no estimate: {}", e.error.unwrap_or_default())
+            }
         }
     }
     out
@@ -334,9 +336,8 @@ impl Planner {
         let mut queued = queue.queued_s;
         {
             let mut promised = lock(&self.promised);
-            promised.retain(|(at, plan, _)| {
-                at.elapsed() < PROMISE_TTL && !queue.plans.contains(plan)
-            });
+            promised
+                .retain(|(at, plan, _)| at.elapsed() < PROMISE_TTL && !queue.plans.contains(plan));
             for (_, _, work) in promised.iter() {
                 for (robot, secs) in work {
                     *queued.entry(robot.clone()).or_default() += secs;

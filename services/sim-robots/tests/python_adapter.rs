@@ -194,7 +194,10 @@ async fn the_python_adapter_serves_a_robot_like_the_sdk() {
         .unwrap();
     assert_eq!(rep.robot, "conveyor_1");
     assert!(rep.checks[0].ok, "{rep:?}");
-    assert!(!rep.checks[1].ok && rep.checks[1].reason.is_some(), "{rep:?}");
+    assert!(
+        !rep.checks[1].ok && rep.checks[1].reason.is_some(),
+        "{rep:?}"
+    );
     assert_eq!(rep.estimates[0].seconds, Some(6.0));
     assert!(
         rep.estimates[1].seconds.is_none() && rep.estimates[1].error.is_some(),

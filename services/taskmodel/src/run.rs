@@ -215,7 +215,11 @@ pub struct Run {
 /// The node `id` in the graph nested at `path`. A free function so that callers holding
 /// `&mut Run` can borrow a node from their own `Arc` of the graph instead of cloning it
 /// (a selector's node holds whole subgraphs).
-fn node_in<'g>(task: &'g TaskGraph, path: &[(String, usize)], id: &str) -> Result<&'g Node, String> {
+fn node_in<'g>(
+    task: &'g TaskGraph,
+    path: &[(String, usize)],
+    id: &str,
+) -> Result<&'g Node, String> {
     task.root
         .nested(path)
         .and_then(|g| g.nodes.get(id))

@@ -18,9 +18,14 @@ fn main() -> anyhow::Result<()> {
     let dir = PathBuf::from(&args[0]);
     let clean_only = args.iter().any(|a| a == "clean");
     if args.iter().any(|a| a == "synth") {
-        skillmesh_voice::bench::make_clips(&dir, &[Voice::EspeakUs, Voice::EspeakUsM3, Voice::Flite], 10.0)?;
+        skillmesh_voice::bench::make_clips(
+            &dir,
+            &[Voice::EspeakUs, Voice::EspeakUsM3, Voice::Flite],
+            10.0,
+        )?;
     }
-    let (jsgf, model) = skillmesh_voice::offline::nlu_for("kb/mrk40".as_ref(), "tasks/mrk40".as_ref())?;
+    let (jsgf, model) =
+        skillmesh_voice::offline::nlu_for("kb/mrk40".as_ref(), "tasks/mrk40".as_ref())?;
     if let Ok(p) = std::env::var("DUMP") {
         std::fs::write(p, &jsgf)?;
     }
@@ -37,8 +42,18 @@ fn main() -> anyhow::Result<()> {
                     continue;
                 }
                 let base = format!("{i:02}-{:?}", v).to_lowercase();
-                let path = dir.join(if noisy { format!("{base}.noisy.wav") } else { format!("{base}.wav") });
-                clips.push(Clip { text: text.to_string(), command: *command, voice: v, noisy, path });
+                let path = dir.join(if noisy {
+                    format!("{base}.noisy.wav")
+                } else {
+                    format!("{base}.wav")
+                });
+                clips.push(Clip {
+                    text: text.to_string(),
+                    command: *command,
+                    voice: v,
+                    noisy,
+                    path,
+                });
             }
         }
     }
@@ -53,9 +68,15 @@ fn main() -> anyhow::Result<()> {
         rec.calibration.fit_midpoint = p;
     }
     rec.set_grammar(&jsgf)?;
-    let outcomes = run_clips(&mut rec, &clips, &|a, b| skillmesh_voice::offline::same_command(&model, a, b))?;
+    let outcomes = run_clips(&mut rec, &clips, &|a, b| {
+        skillmesh_voice::offline::same_command(&model, a, b)
+    })?;
     for o in &outcomes {
-        let ok = if o.command { o.command_correct && o.word_errors == 0 } else { !o.accepted };
+        let ok = if o.command {
+            o.command_correct && o.word_errors == 0
+        } else {
+            !o.accepted
+        };
         println!(
             "{} {:<18} {:<5} acc={:<5} conf={:.2} {:>6.1}ms | {} | {}",
             if ok { "  " } else { "XX" },

@@ -571,7 +571,8 @@ impl Network {
         let mut stack: Vec<(usize, bool)> = vec![(0, false)];
         while let Some((s, children_done)) = stack.pop() {
             if children_done {
-                let sig: Vec<(u32, usize)> = delta[s].iter().map(|(w, t)| (*w, class[*t])).collect();
+                let sig: Vec<(u32, usize)> =
+                    delta[s].iter().map(|(w, t)| (*w, class[*t])).collect();
                 let key = (fin[s], sig);
                 let c = match classes.get(&key) {
                     Some(c) => *c,
@@ -700,7 +701,11 @@ mod tests {
                 None => assert_eq!(*y, min.end),
             }
         }
-        assert!(raw.minimized(3).unwrap_err().to_string().contains("exceeds 3"));
+        assert!(raw
+            .minimized(3)
+            .unwrap_err()
+            .to_string()
+            .contains("exceeds 3"));
     }
 
     #[test]

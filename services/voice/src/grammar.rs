@@ -188,8 +188,7 @@ impl Jsgf {
             .filter(|n| n.ends_with("__object"))
             .min_by_key(|n| (!n.starts_with("bring_object"), n.len()))
             .map(str::to_string);
-        let (Some(objects), Some(top)) = (objects, self.rules.iter().position(|r| r.public))
-        else {
+        let (Some(objects), Some(top)) = (objects, self.rules.iter().position(|r| r.public)) else {
             return self;
         };
         let top_body = &mut self.rules[top].body;
@@ -305,20 +304,34 @@ mod tests {
     #[test]
     fn manual_reports_join_the_public_rule_and_pass_the_dialogue() {
         let g = Jsgf::parse(G).unwrap().with_manual_reports();
-        assert!(g.rules[0].body.ends_with("| <manual_report>"), "{}", g.rules[0].body);
+        assert!(
+            g.rules[0].body.ends_with("| <manual_report>"),
+            "{}",
+            g.rules[0].body
+        );
         assert!(g.parameter_rules("done").is_empty() && g.parameter_rules("report").is_empty());
         let net = crate::fsg::compile(&g).unwrap();
-        for s in ["i have screwed the edelgold b minus in", "the precise clock a3 is attached"] {
+        for s in [
+            "i have screwed the edelgold b minus in",
+            "the precise clock a3 is attached",
+        ] {
             assert!(net.accepts(s), "{s}");
         }
         let all = net.sentences(100_000);
         let reports: Vec<&String> = all
             .iter()
-            .filter(|s| s.starts_with("i ") && !s.starts_with("i need") || s.contains(" is ") || s.contains(" has been "))
+            .filter(|s| {
+                s.starts_with("i ") && !s.starts_with("i need")
+                    || s.contains(" is ")
+                    || s.contains(" has been ")
+            })
             .collect();
         assert!(reports.len() > 50, "{}", reports.len());
         for s in reports {
-            assert!(skillmesh_dialogue::manual::is_manual_report(s), "the dialogue misses {s:?}");
+            assert!(
+                skillmesh_dialogue::manual::is_manual_report(s),
+                "the dialogue misses {s:?}"
+            );
         }
         // Idempotent; a grammar without an object list is left alone.
         assert_eq!(g.clone().with_manual_reports(), g);

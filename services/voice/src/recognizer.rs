@@ -363,7 +363,11 @@ impl Recognizer {
         tracing::debug!(search = %search, hyp = %h.text, score = h.score, garbage = g.score,
             gap, confidence, frames, accepted, snr, "decoded");
         // A rejected utterance carries no text: nothing of it may reach the dialogue.
-        let text = if accepted { words.join(" ") } else { String::new() };
+        let text = if accepted {
+            words.join(" ")
+        } else {
+            String::new()
+        };
         let garbage_phones = if accepted { 0 } else { garbage_phones };
         Ok(Recognition {
             text,
@@ -429,14 +433,21 @@ mod tests {
         let c = Calibration::default();
         assert!((c.fit(c.fit_midpoint, 60.0) - 0.5).abs() < 1e-12);
         assert!(c.fit(0.0, 60.0) > c.fit(-5.0, 60.0) && c.fit(-5.0, 60.0) > c.fit(-20.0, 60.0));
-        assert!(c.fit(0.0, 60.0) > 0.95, "a grammar path as good as the phones is sure");
+        assert!(
+            c.fit(0.0, 60.0) > 0.95,
+            "a grammar path as good as the phones is sure"
+        );
         assert!(c.fit(-20.0, 60.0) < 0.01);
     }
 
     #[test]
     fn noise_lowers_the_bar_in_proportion() {
         let c = Calibration::default();
-        assert_eq!(c.fit(-14.0, 30.0), c.fit(-14.0, 60.0), "clean enough is clean");
+        assert_eq!(
+            c.fit(-14.0, 30.0),
+            c.fit(-14.0, 60.0),
+            "clean enough is clean"
+        );
         assert!(c.fit(-14.0, 10.0) > 0.85 && c.fit(-14.0, 60.0) < 0.3);
         let shifted = c.fit_midpoint - 20.0 * c.noise_shift_per_db;
         assert!((c.fit(shifted, 10.0) - 0.5).abs() < 1e-12);

@@ -159,7 +159,13 @@ pub fn snr_db(a: &Audio) -> f64 {
     let hop = (a.rate as usize / 100).max(1);
     let mut e: Vec<f64> = (0..a.samples.len().saturating_sub(n))
         .step_by(hop)
-        .map(|i| a.samples[i..i + n].iter().map(|s| (*s as f64).powi(2)).sum::<f64>() / n as f64)
+        .map(|i| {
+            a.samples[i..i + n]
+                .iter()
+                .map(|s| (*s as f64).powi(2))
+                .sum::<f64>()
+                / n as f64
+        })
         .collect();
     if e.len() < 10 {
         return 0.0;
@@ -239,7 +245,13 @@ mod tests {
         };
         let snr = snr_db(&noisy);
         assert!((15.0..25.0).contains(&snr), "{snr}");
-        assert_eq!(snr_db(&Audio { rate: 16000, samples: vec![] }), 0.0);
+        assert_eq!(
+            snr_db(&Audio {
+                rate: 16000,
+                samples: vec![]
+            }),
+            0.0
+        );
     }
 
     #[test]
