@@ -254,7 +254,20 @@ async fn apply_event<D: RobotDriver>(
         adapter.set_site(kb.site().await?);
     }
     let before: BTreeSet<String> = adapter.robot_ids().into_iter().collect();
-    resync_members(adapter, kb, concept).await?;
+    // Only these change which instances are robots of the concept; most events (a job's
+    // effects) set properties, and every adapter would otherwise ask the KB per event.
+    if ev.changes.iter().any(|c| {
+        matches!(
+            c,
+            Change::AddConcept { .. }
+                | Change::AddInstance { .. }
+                | Change::RemoveInstance { .. }
+                | Change::AddConcepts { .. }
+                | Change::RemoveConcepts { .. }
+        )
+    }) {
+        resync_members(adapter, kb, concept).await?;
+    }
     let mut touched: BTreeMap<&str, bool> = BTreeMap::new();
     for c in &ev.changes {
         if before.contains(c.target()) {

@@ -141,13 +141,12 @@ async fn follow(
             continue;
         }
         let applied = in_step && {
-            let mut next = (*current).clone();
             let set = ChangeSet {
                 expected_revision: None,
                 changes,
             };
-            match next.apply_through(&set, revision) {
-                Ok(_) => {
+            match current.applied_through(&set, revision) {
+                Ok(next) => {
                     *shared.write().unwrap() = Arc::new(next);
                     true
                 }

@@ -35,7 +35,7 @@ pub fn concept_value_id(concept: &str) -> String {
 
 /// Words the task templates use as phrasing ("screws" in "hand me the right screws"): a kind
 /// named only by such words would mask the very words that tell the intents apart.
-fn template_words(lib: &TaskLibrary) -> BTreeSet<String> {
+pub fn template_words(lib: &TaskLibrary) -> BTreeSet<String> {
     let mut out = BTreeSet::new();
     for task in lib.tasks.values().filter(|t| t.callable) {
         for ts in task.templates.values() {
@@ -229,7 +229,16 @@ fn values(kb: &KnowledgeBase, p: &ParameterDef, words: &BTreeSet<String>) -> Vec
 
 /// The corpus spec of every callable task of `lib`, with values from `kb`.
 pub fn corpus_spec(lib: &TaskLibrary, kb: &KnowledgeBase) -> CorpusSpec {
-    let words = template_words(lib);
+    corpus_spec_with(lib, &template_words(lib), kb)
+}
+
+/// [`corpus_spec`] with the library's [`template_words`] computed beforehand (they follow
+/// from the library alone; a service that re-derives the spec on every KB change keeps them).
+pub fn corpus_spec_with(
+    lib: &TaskLibrary,
+    words: &BTreeSet<String>,
+    kb: &KnowledgeBase,
+) -> CorpusSpec {
     let mut intents = Vec::new();
     for task in lib.tasks.values().filter(|t| t.callable) {
         let mut templates = BTreeMap::new();
@@ -248,7 +257,7 @@ pub fn corpus_spec(lib: &TaskLibrary, kb: &KnowledgeBase) -> CorpusSpec {
             .map(|p| SlotSpec {
                 name: p.name.clone(),
                 entity: entity_type(p),
-                values: values(kb, p, &words),
+                values: values(kb, p, words),
                 references: matches!(p.kind, ParamKind::Instance),
             })
             .filter(|s| s.entity == NUMBER_ENTITY || !s.values.is_empty())

@@ -1,7 +1,7 @@
 //! Bus wiring of the NLU gateway: parse and export queries, a model version published on
 //! every (re)training, retraining in the running service when the KB changes.
 
-use crate::corpus::corpus_spec;
+use crate::corpus::corpus_spec_with;
 use skillmesh_bus::{announce, Bus, QueryCtx};
 use skillmesh_kb_client::KbMirror;
 use skillmesh_nlu_engine::generate::GenerateOptions;
@@ -113,7 +113,8 @@ pub async fn run(
         .map_err(|p| anyhow::anyhow!("tasks {} do not load:\n{p}", cfg.tasks_dir.display()))?;
     let kb = KbMirror::connect(&bus, Duration::from_secs(30)).await?;
     let current = kb.current();
-    let spec = corpus_spec(&lib, &current);
+    let words = crate::corpus::template_words(&lib);
+    let spec = corpus_spec_with(&lib, &words, &current);
     let (model, ms) = train(spec.clone()).await?;
     let state = Arc::new(RwLock::new(Trained {
         model: Arc::new(model),
@@ -203,7 +204,7 @@ pub async fn run(
             }
             seen = rev;
             let snapshot = kb.current();
-            let spec = corpus_spec(&lib, &snapshot);
+            let spec = corpus_spec_with(&lib, &words, &snapshot);
             let unchanged = { s.read().unwrap().spec == spec };
             if unchanged {
                 s.write().unwrap().kb_revision = rev;

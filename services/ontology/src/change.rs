@@ -3,7 +3,7 @@
 
 use crate::builtin;
 use crate::error::{EntityKind, Problem};
-use crate::index::Index;
+use crate::index::{Index, Model};
 use crate::kb::KnowledgeBase;
 use skillmesh_proto::kb::{Change, ChangeError, ChangeSet};
 use std::collections::{HashMap, HashSet};
@@ -19,14 +19,15 @@ fn error(index: usize, id: &str, field: Option<&str>, message: impl Into<String>
 }
 
 impl KnowledgeBase {
-    /// Applies `set`, the changes of every change set a KB of record applied up to its
-    /// `revision`, in order, and takes that revision: a mirror catching up on several
-    /// events at once copies and re-indexes the KB once instead of once per event.
-    pub fn apply_through(
-        &mut self,
+    /// The KB after `set`, the changes of every change set a KB of record applied up to
+    /// its `revision`, in order, at that revision: a mirror catching up on several events
+    /// at once copies and re-indexes the KB once instead of once per event (and leaves the
+    /// copy readers hold untouched).
+    pub fn applied_through(
+        &self,
         set: &ChangeSet,
         revision: u64,
-    ) -> Result<u64, Vec<ChangeError>> {
+    ) -> Result<KnowledgeBase, Vec<ChangeError>> {
         if revision <= self.revision {
             return Err(vec![ChangeError {
                 index: None,
@@ -38,9 +39,15 @@ impl KnowledgeBase {
                 ),
             }]);
         }
-        self.apply(set)?;
-        self.revision = revision;
-        Ok(revision)
+        let (model, index) = match self.changed(set)? {
+            Some((model, index)) => (model, Arc::new(index)),
+            None => (self.model.clone(), self.index.clone()),
+        };
+        Ok(KnowledgeBase {
+            model,
+            index,
+            revision,
+        })
     }
 
     /// Applies all changes or none. Returns the new revision (unchanged for an
@@ -59,8 +66,19 @@ impl KnowledgeBase {
                 }]);
             }
         }
+        if let Some((model, index)) = self.changed(set)? {
+            self.model = model;
+            self.index = Arc::new(index);
+            self.revision += 1;
+        }
+        Ok(self.revision)
+    }
+
+    /// The model and index after `set` (all changes or an error naming each bad one);
+    /// `None` for an empty set.
+    fn changed(&self, set: &ChangeSet) -> Result<Option<(Model, Index)>, Vec<ChangeError>> {
         if set.changes.is_empty() {
-            return Ok(self.revision);
+            return Ok(None);
         }
         let mut model = self.model.clone();
         let mut errors = Vec::new();
@@ -192,10 +210,7 @@ impl KnowledgeBase {
                 .map(|p| change_error(p, &touched, last))
                 .collect());
         }
-        self.model = model;
-        self.index = Arc::new(index);
-        self.revision += 1;
-        Ok(self.revision)
+        Ok(Some((model, index)))
     }
 }
 

@@ -378,32 +378,34 @@ fn a_burst_applied_through_a_revision_equals_its_change_sets_one_by_one() {
     for s in &sets {
         one_by_one.apply(s).unwrap();
     }
-    let mut burst = kb();
+    let start = kb();
     let all = set(sets.iter().flat_map(|s| s.changes.clone()).collect());
     // The KB of record counted the empty set too: revisions are the mirror's to take.
-    assert_eq!(burst.apply_through(&all, 4), Ok(4));
+    let burst = start.applied_through(&all, 4).unwrap();
+    assert_eq!(burst.revision(), 4);
     assert_eq!(burst.snapshot().instances, one_by_one.snapshot().instances);
     assert_eq!(
         burst.location_of("edelgold_b_minus"),
         one_by_one.location_of("edelgold_b_minus")
     );
-    // A revision that is not newer is refused and changes nothing.
-    let before = burst.snapshot();
-    assert!(burst
-        .apply_through(
-            &set(vec![set_prop("mobipick_1", "location", json!("storage"))]),
-            4
-        )
-        .is_err());
-    assert_eq!(burst.snapshot(), before);
-    // A bad change in a burst leaves the KB as it was.
+    assert_eq!(start.revision(), 0, "the KB it started from is untouched");
+    assert_eq!(
+        start.value("edelgold_b_minus", "location").unwrap(),
+        &json!("storage")
+    );
+    // A revision that is not newer is refused.
+    let one = set(vec![set_prop("mobipick_1", "location", json!("storage"))]);
+    assert!(burst.applied_through(&one, 4).is_err());
+    // A bad change in a burst is refused as a whole.
     let bad = set(vec![
         set_prop("mobipick_1", "location", json!("storage")),
         set_prop("edelgold_b_minus", "weight_g", json!("heavy")),
     ]);
-    assert!(burst.apply_through(&bad, 6).is_err());
-    assert_eq!(burst.snapshot(), before);
-    assert_eq!(burst.revision(), 4);
+    assert!(burst.applied_through(&bad, 6).is_err());
+    // An empty burst only moves the revision.
+    let empty = burst.applied_through(&set(vec![]), 5).unwrap();
+    assert_eq!(empty.revision(), 5);
+    assert_eq!(empty.snapshot().instances, burst.snapshot().instances);
 }
 
 #[test]
