@@ -336,7 +336,7 @@ impl Job {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use serde_json::json;
     use skillmesh_proto::kb::{Change, ChangeSet};
@@ -365,7 +365,7 @@ nodes:
   - {id: done, type: end}
 "#;
 
-    fn plan() -> Plan {
+    pub(crate) fn plan() -> Plan {
         let lib = TaskLibrary::from_sources(Some(("skills.yaml", SKILLS)), &[("t.yaml", TASK)]);
         assert!(lib.load_problems.is_empty(), "{:?}", lib.load_problems);
         let graph = skillmesh_taskmodel::unfold(&lib, "t").unwrap();

@@ -1164,3 +1164,38 @@ pub async fn run(
     tracing::info!("executor stopping");
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_the_newest_finished_jobs_stay_in_memory() {
+        let mut jobs: HashMap<Uuid, JobHandle> = HashMap::new();
+        let mut ids = vec![];
+        for i in 0..5u64 {
+            let mut job = Job::new(crate::job::tests::plan()).unwrap();
+            job.id = Uuid::new_v4();
+            if i > 0 {
+                job.state = JobState::Succeeded;
+                job.finished_ms = Some(1000 + i);
+            }
+            ids.push(job.id);
+            jobs.insert(
+                job.id,
+                JobHandle {
+                    job: Arc::new(Mutex::new(job)),
+                    wake: Arc::new(Notify::new()),
+                },
+            );
+        }
+        forget_old_finished(&mut jobs, 2);
+        let mut kept: Vec<Uuid> = jobs.keys().copied().collect();
+        kept.sort();
+        let mut want = vec![ids[0], ids[3], ids[4]];
+        want.sort();
+        assert_eq!(kept, want, "the running job and the two newest finished");
+        forget_old_finished(&mut jobs, 2);
+        assert_eq!(jobs.len(), 3, "nothing more to forget");
+    }
+}
