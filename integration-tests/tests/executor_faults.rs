@@ -170,6 +170,20 @@ impl Events {
     }
 
     /// (seq, node, state, robot, outcome, command) of every node event.
+    /// The job's first re-planning or failure (how it reacts to losing a robot).
+    async fn reaction(&self, job: Uuid) -> (Instant, JobEvent) {
+        self.wait(job, "re-planning or failing", |e| {
+            matches!(
+                e.kind,
+                JobEventKind::Job {
+                    state: JobState::Replanning | JobState::Failed,
+                    ..
+                }
+            )
+        })
+        .await
+    }
+
     fn nodes(&self, job: Uuid) -> Vec<NodeEv> {
         self.of(job)
             .into_iter()
@@ -718,17 +732,7 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
         .await;
     py.kill9();
     let killed = Instant::now();
-    let (at, reaction) = events
-        .wait(job, "re-planning or failing", |e| {
-            matches!(
-                e.kind,
-                JobEventKind::Job {
-                    state: JobState::Replanning | JobState::Failed,
-                    ..
-                }
-            )
-        })
-        .await;
+    let (at, reaction) = events.reaction(job).await;
     let took = at.duration_since(killed);
     eprintln!(
         "[4'] inspector_py killed; reaction after {took:?}: {:?}",
@@ -834,17 +838,7 @@ async fn a_killed_executor_resumes_and_a_killed_adapter_is_replanned_around() {
     let pid = mesh_pid(&mesh, &["sim-robot", &st.robot_type]).expect("the robot's adapter");
     kill9(pid);
     let killed = Instant::now();
-    let (at, reaction) = events
-        .wait(job, "re-planning or failing", |e| {
-            matches!(
-                e.kind,
-                JobEventKind::Job {
-                    state: JobState::Replanning | JobState::Failed,
-                    ..
-                }
-            )
-        })
-        .await;
+    let (at, reaction) = events.reaction(job).await;
     let took = at.duration_since(killed);
     eprintln!(
         "[4] {robot} ({}) killed; reaction after {took:?}: {:?}",

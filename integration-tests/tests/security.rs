@@ -518,14 +518,18 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
     // The same request with the executor's credentials is answered and executed.
     let as_executor = open_as(&cfg.client("executor")).await.unwrap();
     let permitted = uuid::Uuid::new_v4();
-    let reply: CommandReply = as_executor
-        .query(
-            &keys::robot_command("yumi_1"),
-            &inspect_command(permitted),
-            Duration::from_secs(5),
-        )
-        .await
-        .unwrap();
+    // Idempotent by id: sending it again answers the command's state.
+    let send_permitted = || async {
+        as_executor
+            .query::<_, CommandReply>(
+                &keys::robot_command("yumi_1"),
+                &inspect_command(permitted),
+                Duration::from_secs(5),
+            )
+            .await
+            .unwrap()
+    };
+    let reply = send_permitted().await;
     assert_eq!(reply.command_id, permitted);
     assert!(
         !matches!(
@@ -562,14 +566,7 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
         tokio::time::sleep(Duration::from_millis(100)).await;
     }
     // It ran to its end (asking again with its id answers how it ended).
-    let again: CommandReply = as_executor
-        .query(
-            &keys::robot_command("yumi_1"),
-            &inspect_command(permitted),
-            Duration::from_secs(5),
-        )
-        .await
-        .unwrap();
+    let again = send_permitted().await;
     assert!(
         matches!(&again.state, skillmesh_proto::robot::CommandState::Done { outcome, .. } if outcome == "success"),
         "{again:?}"

@@ -153,6 +153,22 @@ impl RobotPool {
             .await
     }
 
+    /// [`RobotPool::cancel`] in the background, logging how it went (the command's end
+    /// arrives as its outcome either way).
+    pub fn stop(&self, robot: &str, command_id: uuid::Uuid, reason: &'static str) {
+        let (pool, robot) = (self.clone(), robot.to_string());
+        tokio::spawn(async move {
+            match pool.cancel(&robot, command_id, reason).await {
+                Ok(r) => {
+                    tracing::info!(robot = %robot, command = %command_id, state = ?r.state, "asked the robot to stop: {reason}")
+                }
+                Err(e) => {
+                    tracing::warn!(robot = %robot, command = %command_id, "could not stop the command ({reason}): {e}")
+                }
+            }
+        });
+    }
+
     /// Runs one command to its end: waits for the robot's turn, sends it, waits for the
     /// outcome. A command id already known to the adapter is never executed again — this
     /// is also how in-flight commands are recovered after an executor restart.
@@ -263,12 +279,7 @@ impl RobotPool {
             if start.elapsed() > deadline {
                 cleanup(self);
                 // Nobody waits for this command any more: stop the robot doing it.
-                let (pool, id, r) = (self.clone(), req.command_id, robot.to_string());
-                tokio::spawn(async move {
-                    if let Err(e) = pool.cancel(&r, id, "it missed its deadline").await {
-                        tracing::warn!(robot = %r, command = %id, "could not stop a late command: {e}");
-                    }
-                });
+                self.stop(robot, req.command_id, "it missed its deadline");
                 return Outcome::new(
                     DEADLINE_MISSED,
                     format!(

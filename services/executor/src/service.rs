@@ -1102,13 +1102,7 @@ pub async fn run(
                             .map(|f| (f.robot.clone(), f.command_id))
                             .collect();
                         for (robot, command) in running {
-                            let pool = e.robots.clone();
-                            tokio::spawn(async move {
-                                match pool.cancel(&robot, command, "its job was cancelled").await {
-                                    Ok(r) => tracing::info!(robot = %robot, command = %command, state = ?r.state, "asked the robot to stop"),
-                                    Err(err) => tracing::warn!(robot = %robot, command = %command, "could not stop the command: {err}"),
-                                }
-                            });
+                            e.robots.stop(&robot, command, "its job was cancelled");
                         }
                     }
                 }

@@ -93,7 +93,8 @@ pub fn slice_chars(text: &str, start: usize, end: usize) -> String {
         .collect()
 }
 
-const EN_NUMBERS: [&str; 21] = [
+/// English number words, zero to twenty (the speech side spells numbers with them too).
+pub const EN_NUMBERS: [&str; 21] = [
     "zero",
     "one",
     "two",

@@ -174,6 +174,7 @@ pub fn prepare_cached(
         kb.revision(),
         serde_json::to_string(&domains).unwrap_or_default()
     );
+    let simulate = || simulate_call(call, task.clone(), graph.clone(), &args, kb, domains);
     let sim = match cache {
         Some(cache) => match cache.entries.get(&key) {
             Some(s) => {
@@ -182,14 +183,7 @@ pub fn prepare_cached(
             }
             None => {
                 cache.misses += 1;
-                let s = Arc::new(simulate_call(
-                    call,
-                    task.clone(),
-                    graph.clone(),
-                    &args,
-                    kb,
-                    domains,
-                )?);
+                let s = Arc::new(simulate()?);
                 if cache.entries.len() >= CACHE_ENTRIES {
                     cache.entries.clear();
                 }
@@ -197,14 +191,7 @@ pub fn prepare_cached(
                 s
             }
         },
-        None => Arc::new(simulate_call(
-            call,
-            task.clone(),
-            graph.clone(),
-            &args,
-            kb,
-            domains,
-        )?),
+        None => Arc::new(simulate()?),
     };
     let robot_ix = fleet
         .robots

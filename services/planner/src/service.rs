@@ -112,14 +112,16 @@ pub async fn ask_robots(
         let bus = bus.clone();
         let legacy = per_question.clone();
         let span = tracing::debug_span!("assess", robot = %robot);
-        set.spawn(tracing::Instrument::instrument(async move {
-            let known_legacy = lock(&legacy).contains(&robot);
-            if !known_legacy {
+        set.spawn(tracing::Instrument::instrument(
+            async move {
                 let req = AssessRequest {
                     robot: robot.clone(),
                     checks,
                     estimates,
                 };
+                if lock(&legacy).contains(&robot) {
+                    return one_by_one(&bus, r, &robot, &rq, req, deadline).await;
+                }
                 match bus
                     .query::<_, AssessReply>(
                         &keys::robot_assess(&robot),
@@ -142,15 +144,10 @@ pub async fn ask_robots(
                     tracing::info!(robot = %robot, "the adapter does not serve `assess`; asking it one question at a time");
                     lock(&legacy).insert(robot);
                 }
-                return replies;
-            }
-            let req = AssessRequest {
-                robot: robot.clone(),
-                checks,
-                estimates,
-            };
-            one_by_one(&bus, r, &robot, &rq, req, deadline).await
-        }, span));
+                replies
+            },
+            span,
+        ));
     }
     let mut answers = Answers::default();
     while let Some(done) = set.join_next().await {

@@ -72,28 +72,8 @@ pub struct Entry {
     pub source: Source,
 }
 
-const ONES: [&str; 20] = [
-    "zero",
-    "one",
-    "two",
-    "three",
-    "four",
-    "five",
-    "six",
-    "seven",
-    "eight",
-    "nine",
-    "ten",
-    "eleven",
-    "twelve",
-    "thirteen",
-    "fourteen",
-    "fifteen",
-    "sixteen",
-    "seventeen",
-    "eighteen",
-    "nineteen",
-];
+/// Zero to nineteen: the NLU's own number words, so both sides spell numbers alike.
+const ONES: &[&str] = skillmesh_nlu_engine::text::EN_NUMBERS.split_at(20).0;
 const TENS: [&str; 10] = [
     "", "", "twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety",
 ];
