@@ -138,8 +138,9 @@ pub struct Plan {
     /// The arguments after initialization (defaults filled in, references resolved).
     pub args: BTreeMap<String, serde_json::Value>,
     /// The unfolded execution graph (a `skillmesh-taskmodel` TaskGraph, skills included);
-    /// robots are attached through `chosen.assignment`.
-    pub graph: serde_json::Value,
+    /// robots are attached through `chosen.assignment`. Shared: every plan of one task
+    /// holds the same graph, and the planner makes many.
+    pub graph: std::sync::Arc<serde_json::Value>,
     pub kb_revision: u64,
     /// iTax class of the task, subtasks included (ID, XD, CD).
     pub itax: String,

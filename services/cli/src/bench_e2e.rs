@@ -219,7 +219,58 @@ async fn direct_hops(bus: &Bus, bring: &str) -> serde_json::Value {
             plan.push(t.elapsed().as_secs_f64() * 1000.0);
         }
     }
-    json!({"nlu_parse_query": summary(nlu), "planner_plan_query": summary(plan)})
+    let (one, all) = robot_state_floor(bus).await;
+    json!({
+        "nlu_parse_query": summary(nlu),
+        "planner_plan_query": summary(plan),
+        "robot_state_query_one": summary(one),
+        "robot_state_query_all_concurrently": summary(all),
+    })
+}
+
+/// The bus floor under the planner's `assess` round trip: a `state` query (answered from
+/// the adapter's memory) to one robot, and to every robot at once the way the planner asks.
+async fn robot_state_floor(bus: &Bus) -> (Vec<f64>, Vec<f64>) {
+    use skillmesh_proto::robot::RobotState;
+    use skillmesh_proto::Empty;
+    let robots: Vec<String> = match bus
+        .query_n::<_, RobotState>(keys::ROBOT_STATE_ANY, &Empty {}, Duration::from_secs(5), 1)
+        .await
+    {
+        Ok(r) => r.into_iter().filter_map(|(_, s)| s.ok().map(|s| s.robot)).collect(),
+        Err(_) => vec![],
+    };
+    let (mut one, mut all) = (vec![], vec![]);
+    let Some(first) = robots.first() else {
+        return (one, all);
+    };
+    let ask = |id: String| {
+        let bus = bus.clone();
+        async move {
+            bus.query::<_, RobotState>(&keys::robot_state(&id), &Empty {}, Duration::from_secs(5))
+                .await
+                .is_ok()
+        }
+    };
+    for _ in 0..30 {
+        let t = Instant::now();
+        if ask(first.clone()).await {
+            one.push(t.elapsed().as_secs_f64() * 1000.0);
+        }
+        let t = Instant::now();
+        let mut set = tokio::task::JoinSet::new();
+        for id in &robots {
+            set.spawn(ask(id.clone()));
+        }
+        let mut ok = true;
+        while let Some(r) = set.join_next().await {
+            ok &= r.unwrap_or(false);
+        }
+        if ok {
+            all.push(t.elapsed().as_secs_f64() * 1000.0);
+        }
+    }
+    (one, all)
 }
 
 /// Times of one sample, in ms after the utterance was published.

@@ -100,7 +100,7 @@ fn plan_for(graph: &serde_json::Value, n: usize, robot: &str) -> Plan {
             lang: None,
         },
         args: BTreeMap::new(),
-        graph: graph.clone(),
+        graph: std::sync::Arc::new(graph.clone()),
         kb_revision: 0,
         itax: "ID".into(),
         chosen: Chosen {

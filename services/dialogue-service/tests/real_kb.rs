@@ -68,7 +68,7 @@ fn plan(actions: &[Action]) -> Event {
             plan_id: Uuid::new_v4(),
             call: call.clone(),
             args: call.args.clone(),
-            graph: serde_json::Value::Null,
+            graph: Default::default(),
             kb_revision: 0,
             itax: "ID".into(),
             chosen: Chosen {

@@ -87,7 +87,8 @@ pub fn now_ms() -> u64 {
 
 /// Starts the interpreter on a plan.
 pub fn start_run(plan: &Plan) -> Result<Run, String> {
-    let graph: TaskGraph = serde_json::from_value(plan.graph.clone())
+    use serde::Deserialize;
+    let graph = TaskGraph::deserialize(&*plan.graph)
         .map_err(|e| format!("plan graph is not a task graph: {e}"))?;
     let bindings = plan
         .chosen
@@ -111,7 +112,7 @@ pub fn run_state(run: &Run) -> serde_json::Value {
 pub fn restore_run(plan: &Plan, state: &serde_json::Value) -> Result<Run, String> {
     let mut v = state.clone();
     let o = v.as_object_mut().ok_or("journaled run is not an object")?;
-    o.insert("task".into(), plan.graph.clone());
+    o.insert("task".into(), (*plan.graph).clone());
     serde_json::from_value(v).map_err(|e| format!("journaled run does not restore: {e}"))
 }
 
@@ -381,7 +382,7 @@ nodes:
             plan_id: Uuid::new_v4(),
             call: TaskCall::parse("t()").unwrap(),
             args: Default::default(),
-            graph: serde_json::to_value(graph).unwrap(),
+            graph: serde_json::to_value(graph).unwrap().into(),
             kb_revision: 0,
             itax: "ID".into(),
             chosen: Chosen {

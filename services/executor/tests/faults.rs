@@ -61,7 +61,7 @@ fn plan(id: &str, models_fault: bool, robot: &str) -> Plan {
         plan_id: Uuid::new_v4(),
         call: TaskCall::parse(&format!("{id}()")).unwrap(),
         args: Default::default(),
-        graph: serde_json::to_value(graph).unwrap(),
+        graph: serde_json::to_value(graph).unwrap().into(),
         kb_revision: 0,
         itax: "ID".into(),
         chosen: Chosen {

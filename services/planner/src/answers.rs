@@ -16,7 +16,8 @@ use crate::paths::Combination;
 use serde_json::Value;
 use skillmesh_proto::robot::RobotAction as WireAction;
 use skillmesh_skills::{ActionCheck, Query, Robot, RobotRequirement, RuntimeEstimator};
-use std::collections::{BTreeMap, BTreeSet, HashMap};
+use foldhash::HashMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 /// Interned actions and segments of all combinations.
 #[derive(Clone, Debug, Default)]
@@ -114,7 +115,7 @@ pub struct Oracle<'a> {
     pub answers: &'a Answers,
     pub robot_ix: &'a HashMap<String, usize>,
     /// Per robot requirement: the requirements with equal content (itself included).
-    pub same: Vec<Vec<usize>>,
+    pub same: &'a [Vec<usize>],
 }
 
 impl<'a> Oracle<'a> {
@@ -125,18 +126,13 @@ impl<'a> Oracle<'a> {
         answers: &'a Answers,
         robot_ix: &'a HashMap<String, usize>,
     ) -> Self {
-        let rrs: &[RobotRequirement] = combination.requirement.requirements();
-        let same = rrs
-            .iter()
-            .map(|a| (0..rrs.len()).filter(|&j| &rrs[j] == a).collect())
-            .collect();
         Oracle {
             combination,
             segments,
             table,
             answers,
             robot_ix,
-            same,
+            same: &combination.same_content,
         }
     }
 

@@ -491,7 +491,7 @@ pub fn decide(
         plan_id: uuid::Uuid::new_v4(),
         call: p.call.clone(),
         args: p.args.clone(),
-        graph: (*p.graph).clone(),
+        graph: p.graph.clone(),
         kb_revision: p.kb_revision,
         itax: p.itax.clone(),
         chosen: Chosen {

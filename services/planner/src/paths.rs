@@ -42,6 +42,8 @@ pub struct Combination {
     pub starts: Vec<String>,
     /// The simulated traces, one per binding.
     pub traces: Vec<(Binding, Trace)>,
+    /// Per robot requirement: the requirements with equal content (itself included).
+    pub same_content: Vec<Vec<usize>>,
 }
 
 impl Combination {
@@ -170,10 +172,16 @@ fn combination(group: Vec<(Binding, Trace)>, requirement: TaskRequirement) -> Co
         .iter()
         .map(|(s, _)| start_text(&s.start))
         .collect();
+    let rrs = requirement.requirements();
+    let same_content = rrs
+        .iter()
+        .map(|a| (0..rrs.len()).filter(|&j| &rrs[j] == a).collect())
+        .collect();
     Combination {
         id: String::new(),
         label: String::new(),
         choices: group[0].1.choices.clone(),
+        same_content,
         requirement,
         domains,
         starts,

@@ -93,7 +93,7 @@ pub struct Prepared {
     pub args: BTreeMap<String, Value>,
     pub kb_revision: u64,
     pub robots: Vec<Robot>,
-    pub robot_ix: HashMap<String, usize>,
+    pub robot_ix: foldhash::HashMap<String, usize>,
     pub unavailable: BTreeMap<String, String>,
     pub sim: Arc<Simulated>,
 }

@@ -319,7 +319,7 @@ pub fn plan_for(call: &TaskCall, actions: Vec<PlannedAction>) -> PlanReply {
             plan_id: Uuid::new_v4(),
             call: call.clone(),
             args: call.args.clone(),
-            graph: Value::Null,
+            graph: Default::default(),
             kb_revision: 0,
             itax: "ID".into(),
             chosen: Chosen {

@@ -1,12 +1,12 @@
 //! The default search: depth-first branch and bound (see the module documentation of
 //! `search`).
 
-use super::memo::{candidate, Memo, Oracle};
+use super::memo::{candidate, price_total, Memo, Oracle};
 use super::{Candidate, Matcher, SearchOptions, SearchOutcome};
 use crate::index::{prepare, Prepared};
 use crate::requirement::TaskRequirement;
-use crate::term::Binding;
-use std::collections::HashMap;
+use crate::term::{Binding, LocationTerm};
+use foldhash::HashMap;
 use std::rc::Rc;
 
 /// One way to serve a requirement: a robot and values for the requirement's variables.
@@ -20,6 +20,29 @@ struct Opt {
     est: f64,
     robot: u32,
     values: Rc<[u32]>,
+}
+
+/// The values of a requirement's variables (`None`: open), packed into one number when
+/// they fit (mixed radix, 0 for open), so memo lookups do not allocate.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+enum BindKey {
+    Packed(u128),
+    Long(Vec<Option<u32>>),
+}
+
+impl BindKey {
+    fn of(values: impl Iterator<Item = Option<u32>> + Clone, locations: usize) -> BindKey {
+        let radix = locations as u128 + 1;
+        let mut packed: u128 = 1;
+        for v in values.clone() {
+            let digit = v.map_or(0, |l| l as u128 + 1);
+            match packed.checked_mul(radix).and_then(|p| p.checked_add(digit)) {
+                Some(p) => packed = p,
+                None => return BindKey::Long(values.collect()),
+            }
+        }
+        BindKey::Packed(packed)
+    }
 }
 
 /// Options sorted by `share`.
@@ -46,8 +69,8 @@ struct Dfs<'m> {
     g_share: f64,
     best: f64,
     best_candidate: Option<Candidate>,
-    lists: HashMap<(usize, Vec<Option<u32>>), Rc<OptList>>,
-    counts: HashMap<(usize, Vec<Option<u32>>), usize>,
+    lists: HashMap<(usize, BindKey), Rc<OptList>>,
+    counts: HashMap<(usize, BindKey), usize>,
     /// Per fleet robot: fixed charge / number of requirements it could serve.
     share: Vec<f64>,
     /// Per requirement, before its variables are bound: the estimator's lower bounds.
@@ -57,8 +80,13 @@ struct Dfs<'m> {
 }
 
 impl<'m> Dfs<'m> {
-    fn key(&self, j: usize) -> Vec<Option<u32>> {
-        self.p.rrs[j].vars.iter().map(|&v| self.bind[v]).collect()
+    /// Requirement `j`'s variables as they are bound now.
+    fn values(&self, j: usize) -> impl Iterator<Item = Option<u32>> + Clone + '_ {
+        self.p.rrs[j].vars.iter().map(|&v| self.bind[v])
+    }
+
+    fn key(&self, j: usize) -> BindKey {
+        BindKey::of(self.values(j), self.o.m.fleet.locs.len())
     }
 
     fn has_list(&self, j: usize) -> bool {
@@ -70,10 +98,11 @@ impl<'m> Dfs<'m> {
     }
 
     fn count(&mut self, j: usize) -> usize {
-        let key = self.key(j);
-        if let Some(&c) = self.counts.get(&(j, key.clone())) {
+        let map_key = (j, self.key(j));
+        if let Some(&c) = self.counts.get(&map_key) {
             return c;
         }
+        let key: Vec<Option<u32>> = self.values(j).collect();
         let c = self.p.rrs[j]
             .feasible
             .iter()
@@ -89,15 +118,16 @@ impl<'m> Dfs<'m> {
                 n
             })
             .fold(0usize, |a, b| a.saturating_add(b));
-        self.counts.insert((j, key), c);
+        self.counts.insert(map_key, c);
         c
     }
 
     fn list(&mut self, j: usize) -> Rc<OptList> {
-        let key = self.key(j);
-        if let Some(l) = self.lists.get(&(j, key.clone())) {
+        let map_key = (j, self.key(j));
+        if let Some(l) = self.lists.get(&map_key) {
             return l.clone();
         }
+        let key: Vec<Option<u32>> = self.values(j).collect();
         let mut opts = Vec::new();
         let p = self.p;
         if key.iter().all(Option::is_some) {
@@ -192,7 +222,7 @@ impl<'m> Dfs<'m> {
             min_cost,
             min_share,
         });
-        self.lists.insert((j, key), l.clone());
+        self.lists.insert(map_key, l.clone());
         l
     }
 
@@ -353,6 +383,20 @@ impl<'m> Dfs<'m> {
         self.o.stats.satisfying += 1;
         let assign: Vec<u32> = self.assign.iter().map(|a| a.expect("complete").0).collect();
         let est: Vec<f64> = self.assign.iter().map(|a| a.expect("complete").1).collect();
+        let (p, locs) = (self.p, &self.o.m.fleet.locs);
+        let bind = &self.bind;
+        let total = price_total(self.o.m.fleet, self.o.tr, &assign, &est, |t| match t {
+            LocationTerm::Location(l) => Some(l.as_str()),
+            LocationTerm::Variable(v) => p
+                .vars
+                .binary_search(v)
+                .ok()
+                .and_then(|i| bind[i])
+                .map(|l| locs[l as usize].as_str()),
+        });
+        if total >= self.best {
+            return;
+        }
         let binding: Binding = self
             .p
             .vars
@@ -444,13 +488,13 @@ pub(super) fn search_memo(
         o,
         bind: vec![None; p.vars.len()],
         assign: vec![None; rrs.len()],
-        uses: HashMap::new(),
+        uses: HashMap::default(),
         g: 0.0,
         g_share: 0.0,
         best: opts.upper_bound,
         best_candidate: None,
-        lists: HashMap::new(),
-        counts: HashMap::new(),
+        lists: HashMap::default(),
+        counts: HashMap::default(),
         share,
         cheap_cost,
         cheap_share,

@@ -1,12 +1,12 @@
 //! Memoised questions to the estimator and the checks, and the exact price of a candidate.
 
 use super::{Candidate, Matcher, Rejection, SearchStats};
-use crate::cost::{CostBreakdown, RobotCost};
+use crate::cost::{CostBreakdown, RobotCost, ValueBreakdown};
 use crate::index::Fleet;
 use crate::oracle::Query;
 use crate::requirement::{RobotRequirement, TaskRequirement};
-use crate::term::Binding;
-use std::collections::HashMap;
+use crate::term::{Binding, LocationTerm};
+use foldhash::HashMap;
 
 /// (robot, requirement content id, packed values of the requirement's variables).
 type Key = (u32, u32, u64);
@@ -207,6 +207,62 @@ impl<'m> Oracle<'m> {
     }
 }
 
+/// One robot of a candidate: seconds estimated for its requirements and the location part
+/// of its value (0 when it works where it stands). Both [`price_total`] and [`price`] go
+/// through here, in the same order, so a candidate's total is bit for bit the same.
+fn robot_share<'t>(
+    fleet: &Fleet<'_>,
+    tr: &'t TaskRequirement,
+    assign: &[u32],
+    est: &[f64],
+    r: u32,
+    resolve: &impl Fn(&'t LocationTerm) -> Option<&'t str>,
+) -> (f64, ValueBreakdown, f64, f64) {
+    let robot = &fleet.robots[r as usize];
+    let mut estimated_s = 0.0;
+    let mut at_a_used_location = false;
+    for (j, _) in assign.iter().enumerate().filter(|(_, &a)| a == r) {
+        estimated_s += est[j];
+        at_a_used_location = at_a_used_location
+            || tr.requirements()[j]
+                .entries()
+                .flat_map(|(_, ls)| ls.iter())
+                .any(|t| resolve(t) == Some(robot.location.as_str()));
+    }
+    let location = if at_a_used_location {
+        0.0
+    } else {
+        fleet.location_weight
+    };
+    let value = fleet.values[r as usize].with_location(location);
+    let runtime_s = estimated_s + robot.queued_work_s;
+    let cost = runtime_s * value.total;
+    (estimated_s, value, runtime_s, cost)
+}
+
+/// The robots of an assignment, each once, in order of first use.
+fn distinct(assign: &[u32]) -> impl Iterator<Item = u32> + '_ {
+    assign
+        .iter()
+        .enumerate()
+        .filter(|(i, r)| !assign[..*i].contains(r))
+        .map(|(_, &r)| r)
+}
+
+/// The total of [`price`] without building the breakdown: the search compares it with
+/// the best so far at every leaf.
+pub(crate) fn price_total<'t>(
+    fleet: &Fleet<'_>,
+    tr: &'t TaskRequirement,
+    assign: &[u32],
+    est: &[f64],
+    resolve: impl Fn(&'t LocationTerm) -> Option<&'t str>,
+) -> f64 {
+    distinct(assign)
+        .map(|r| robot_share(fleet, tr, assign, est, r, &resolve).3)
+        .fold(0.0, |a, c| a + c)
+}
+
 /// The exact cost of a candidate (shared by both searches so equal candidates cost equal).
 pub(crate) fn price(
     fleet: &Fleet<'_>,
@@ -215,36 +271,16 @@ pub(crate) fn price(
     est: &[f64],
     binding: &Binding,
 ) -> CostBreakdown {
-    let mut order: Vec<u32> = Vec::new();
-    for &r in assign {
-        if !order.contains(&r) {
-            order.push(r);
-        }
-    }
-    let mut robots = Vec::with_capacity(order.len());
+    let mut robots = Vec::new();
     let mut total = 0.0;
-    for r in order {
-        let robot = &fleet.robots[r as usize];
-        let requirements: Vec<usize> = (0..assign.len()).filter(|&j| assign[j] == r).collect();
-        let estimated_s: f64 = requirements.iter().map(|&j| est[j]).sum();
-        let at_a_used_location = requirements.iter().any(|&j| {
-            tr.requirements()[j]
-                .entries()
-                .flat_map(|(_, ls)| ls.iter())
-                .any(|t| t.resolve(binding) == Some(robot.location.as_str()))
-        });
-        let location = if at_a_used_location {
-            0.0
-        } else {
-            fleet.location_weight
-        };
-        let value = fleet.values[r as usize].with_location(location);
-        let runtime_s = estimated_s + robot.queued_work_s;
-        let cost = runtime_s * value.total;
+    for r in distinct(assign) {
+        let (estimated_s, value, runtime_s, cost) =
+            robot_share(fleet, tr, assign, est, r, &|t| t.resolve(binding));
         total += cost;
+        let robot = &fleet.robots[r as usize];
         robots.push(RobotCost {
             robot: robot.id.clone(),
-            requirements,
+            requirements: (0..assign.len()).filter(|&j| assign[j] == r).collect(),
             value,
             estimated_s,
             queued_s: robot.queued_work_s,
