@@ -56,7 +56,7 @@ async fn plan(bus: &Bus, call: &str) -> Plan {
         .await
         .unwrap()
     {
-        PlanReply::Planned { plan } => *plan,
+        PlanReply::Planned { plan, .. } => *plan,
         PlanReply::Refused { refusal } => panic!("{call} refused: {refusal:?}"),
     }
 }
@@ -325,19 +325,40 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
     eprintln!("[1] bring_object done at {:?}", t0.elapsed());
 
     // 2. The cooperative plan (mobipick_1 out of service): its parallel branches overlap.
+    // Planned and submitted in one request (`planner/submit`, the dialogue's way): the
+    // reply names the job, whose robots are the plan's, and leaves the graph out.
     mesh.cli_json(&["kb", "set", "mobipick_1", "in_service", "false", "--json"]);
-    let p = plan(
-        &bus,
-        "move_object(object=crystalclear_45mm, destination=workbench)",
-    )
-    .await;
+    let req = PlanRequest {
+        call: TaskCall::parse("move_object(object=crystalclear_45mm, destination=workbench)")
+            .unwrap(),
+        exclude_robots: vec![],
+        exhaustive: false,
+        reserve: true,
+        explain: false,
+    };
+    let (p, job) = match bus
+        .query::<_, PlanReply>(keys::PLANNER_SUBMIT, &req, LONG)
+        .await
+        .unwrap()
+    {
+        PlanReply::Planned {
+            plan,
+            job_id: Some(job),
+        } => (*plan, job),
+        other => panic!("planner/submit did not submit: {other:?}"),
+    };
     assert_eq!(
         p.selector_choices.get("how").map(String::as_str),
         Some("cooperative"),
         "{:?}",
         p.selector_choices
     );
-    let job = submit(&bus, p).await;
+    assert!(p.graph.is_null(), "the submitted plan's graph came back");
+    let view: JobView = bus
+        .query(&keys::executor_job(&job.to_string()), &Empty {}, LONG)
+        .await
+        .unwrap();
+    assert_eq!(view.robots, p.chosen.robots, "{view:?}");
     let (state, reason) = events.end(job).await;
     assert_eq!(state, JobState::Succeeded, "{reason:?}");
     let nodes = events.nodes(job);

@@ -552,6 +552,16 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
     )
     .await;
     assert_eq!(answered, 0, "the worker's cancel reached yumi_1's adapter");
+    // Planning is open to a worker, planning *and submitting* is not.
+    let submit = skillmesh_proto::planner::PlanRequest {
+        call: skillmesh_proto::TaskCall::parse("bring_object(object=edelgold_a_plus)").unwrap(),
+        exclude_robots: vec![],
+        exhaustive: false,
+        reserve: true,
+        explain: false,
+    };
+    let answered = raw_query(&worker, keys::PLANNER_SUBMIT, &submit, Duration::from_secs(2)).await;
+    assert_eq!(answered, 0, "the worker's plan-and-submit reached the planner");
     let watch = Instant::now();
     loop {
         let log = command_log(&operator).await;
@@ -665,6 +675,28 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
         ],
     );
     assert_eq!(location_of(&housing), "workbench", "{housing}");
+    // The planner's own submit passes the ACL (the dialogue would fall back silently).
+    let reply: skillmesh_proto::planner::PlanReply = operator
+        .query(
+            keys::PLANNER_SUBMIT,
+            &skillmesh_proto::planner::PlanRequest {
+                call: skillmesh_proto::TaskCall::parse(
+                    "move_object(object=edelgold_b_minus, destination=storage)",
+                )
+                .unwrap(),
+                exclude_robots: vec![],
+                exhaustive: false,
+                reserve: true,
+                explain: false,
+            },
+            Duration::from_secs(30),
+        )
+        .await
+        .unwrap();
+    assert!(
+        matches!(reply, skillmesh_proto::planner::PlanReply::Planned { job_id: Some(_), .. }),
+        "the planner could not submit on the secured mesh: {reply:?}"
+    );
     operator.close().await;
     eprintln!("security test done in {:?}", t0.elapsed());
 }

@@ -97,6 +97,9 @@ pub const DIALOGUE_USER_ANY: &str = "skillmesh/dialogue/*/user";
 /// Speech recognition: `RecognizeRequest` → `RecognizeReply`.
 pub const VOICE_RECOGNIZE: &str = "skillmesh/voice/recognize";
 pub const PLANNER_PLAN: &str = "skillmesh/planner/plan";
+/// Plan and hand the plan to the executor in one request (what the dialogue does after
+/// every plan); its own key so that ACLs grant it like `executor/submit`.
+pub const PLANNER_SUBMIT: &str = "skillmesh/planner/submit";
 pub const EXECUTOR_SUBMIT: &str = "skillmesh/executor/submit";
 pub const EXECUTOR_JOBS: &str = "skillmesh/executor/jobs";
 pub const EXECUTOR_CONTROL: &str = "skillmesh/executor/control";

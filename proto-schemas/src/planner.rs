@@ -164,6 +164,13 @@ pub struct Plan {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case", tag = "result")]
 pub enum PlanReply {
-    Planned { plan: Box<Plan> },
+    Planned {
+        plan: Box<Plan>,
+        /// Set when the request went to `skillmesh/planner/submit` and the executor accepted
+        /// the plan: the job it runs as. The plan's `graph` is then left out (null): the
+        /// executor has it. Without it the caller submits the plan itself.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        job_id: Option<Uuid>,
+    },
     Refused { refusal: Refusal },
 }

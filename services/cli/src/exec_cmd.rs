@@ -219,7 +219,7 @@ pub async fn plan(a: PlanArgs) -> anyhow::Result<ExitCode> {
     let reply = request_plan(&bus, call, a.exhaustive, false).await;
     bus.close().await;
     match reply? {
-        PlanReply::Planned { plan } => {
+        PlanReply::Planned { plan, .. } => {
             if a.json {
                 println!("{}", plan_json(&plan, a.graph)?);
             } else {
@@ -322,7 +322,7 @@ pub async fn run(a: RunArgs) -> anyhow::Result<ExitCode> {
     let call = parse_call(&a.call)?;
     let bus = a.client.open().await?;
     let plan = match request_plan(&bus, call, false, true).await? {
-        PlanReply::Planned { plan } => *plan,
+        PlanReply::Planned { plan, .. } => *plan,
         PlanReply::Refused { refusal } => {
             emit(
                 a.json,

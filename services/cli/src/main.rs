@@ -2,6 +2,10 @@
 //! (`skillmesh service kb ...`) and give the worker and the operator their tools.
 //! Keeping one binary keeps builds and deployment cheap on small machines.
 
+/// mimalloc for every service and tool of the binary (see Cargo.toml for why).
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 mod args;
 mod bench_cmd;
 mod bench_e2e;

@@ -87,6 +87,9 @@ impl Shared {
         lines: &mpsc::UnboundedSender<SystemUtterance>,
     ) {
         let mut queue: VecDeque<Action> = actions.into();
+        // Plans the planner already handed to the executor (plan id → job id): the
+        // session's `Submit` of such a plan is answered with its job, without a second submit.
+        let mut submitted: HashMap<uuid::Uuid, uuid::Uuid> = HashMap::new();
         while let Some(action) = queue.pop_front() {
             let follow_up = match action {
                 Action::Say(say) => {
@@ -111,7 +114,9 @@ impl Shared {
                     let t = std::time::Instant::now();
                     let reply = self
                         .bus
-                        .query::<_, PlanReply>(keys::PLANNER_PLAN, &req, Duration::from_secs(30))
+                        // Announcing and submitting follow every plan (§5.2: no needless
+                        // confirmation), so the planner submits it on its way back.
+                        .query::<_, PlanReply>(keys::PLANNER_SUBMIT, &req, Duration::from_secs(30))
                         .await;
                     tracing::debug!(us = t.elapsed().as_micros() as u64, "timing: planner query");
                     let reply = match reply {
@@ -127,7 +132,18 @@ impl Shared {
                             },
                         },
                     };
+                    if let PlanReply::Planned {
+                        plan,
+                        job_id: Some(job),
+                    } = &reply
+                    {
+                        submitted.insert(plan.plan_id, *job);
+                    }
                     Some(Event::PlanResult(reply))
+                }
+                Action::Submit(plan) if submitted.contains_key(&plan.plan_id) => {
+                    let job_id = submitted.remove(&plan.plan_id).expect("checked");
+                    Some(Event::Submitted { job_id })
                 }
                 Action::Submit(plan) => {
                     let t = std::time::Instant::now();
@@ -151,17 +167,7 @@ impl Shared {
                     }
                 }
                 Action::CancelJob(job_id) => {
-                    let c = JobControl {
-                        job_id,
-                        action: ControlAction::Cancel,
-                    };
-                    if let Err(e) = self
-                        .bus
-                        .query::<_, JobView>(keys::EXECUTOR_CONTROL, &c, Duration::from_secs(5))
-                        .await
-                    {
-                        tracing::warn!(job = %job_id, "cancel failed: {e}");
-                    }
+                    self.cancel(job_id).await;
                     None
                 }
                 Action::ReportKb(cs) => {
@@ -180,6 +186,26 @@ impl Shared {
                     "timing: session handles an answer"
                 );
             }
+        }
+        // A submitted plan the session did not take (it was no longer what the worker
+        // wanted) must not run.
+        for (plan, job_id) in submitted {
+            tracing::warn!(job = %job_id, plan = %plan, "the session dropped a submitted plan; cancelling its job");
+            self.cancel(job_id).await;
+        }
+    }
+
+    async fn cancel(&self, job_id: uuid::Uuid) {
+        let c = JobControl {
+            job_id,
+            action: ControlAction::Cancel,
+        };
+        if let Err(e) = self
+            .bus
+            .query::<_, JobView>(keys::EXECUTOR_CONTROL, &c, Duration::from_secs(5))
+            .await
+        {
+            tracing::warn!(job = %job_id, "cancel failed: {e}");
         }
     }
 }

@@ -64,6 +64,7 @@ fn plan(actions: &[Action]) -> Event {
         })
         .expect("a plan request");
     Event::PlanResult(PlanReply::Planned {
+        job_id: None,
         plan: Box::new(Plan {
             plan_id: Uuid::new_v4(),
             call: call.clone(),
@@ -364,7 +365,7 @@ fn act(
 #[test]
 fn a_cooperative_transport_is_announced_briefly() {
     let ctx = world("mrk40");
-    let Event::PlanResult(PlanReply::Planned { mut plan }) =
+    let Event::PlanResult(PlanReply::Planned { mut plan, .. }) =
         plan(&[Action::RequestPlan(skillmesh_proto::TaskCall {
             task: "bring_object".into(),
             args: BTreeMap::new(),

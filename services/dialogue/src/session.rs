@@ -683,7 +683,7 @@ impl Session {
             return vec![];
         }
         match reply {
-            PlanReply::Planned { plan } => self.on_planned(*draft, plan, ctx),
+            PlanReply::Planned { plan, .. } => self.on_planned(*draft, plan, ctx),
             PlanReply::Refused { refusal } => self.on_refused(*draft, &refusal, ctx),
         }
     }

@@ -809,7 +809,7 @@ impl Exec {
             return; // cancelled while the planner thought
         }
         match reply {
-            Ok(PlanReply::Planned { plan }) => {
+            Ok(PlanReply::Planned { plan, .. }) => {
                 let started = crate::job::start_run(&plan);
                 let saved = {
                     let mut j = job.lock().unwrap();

@@ -11,7 +11,9 @@ use crate::decide::{decide, DecideOptions};
 use crate::pipeline::{fleet_from_kb, prepare_cached, set_queued, PathCache, Prepared};
 use skillmesh_bus::{announce, Bus, BusError};
 use skillmesh_kb_client::KbMirror;
-use skillmesh_proto::executor::{JobEvent, JobEventKind, NodeState, QueueReply};
+use skillmesh_proto::executor::{
+    JobEvent, JobEventKind, NodeState, QueueReply, SubmitReply, SubmitRequest,
+};
 use skillmesh_proto::planner::{PlanReply, PlanRequest};
 use skillmesh_proto::robot::{
     AssessReply, AssessRequest, CheckReply, CheckRequest, EstimateReply, EstimateRequest,
@@ -26,6 +28,10 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 use tokio::task::JoinSet;
+
+/// How long the executor may take to accept a plan the planner submits (as the dialogue
+/// would give it).
+const SUBMIT_DEADLINE: Duration = Duration::from_secs(10);
 
 #[derive(Clone, Debug)]
 pub struct PlannerConfig {
@@ -271,6 +277,44 @@ async fn one_by_one(
 }
 
 impl Planner {
+    /// [`Planner::plan`], then, when asked, hands the plan to the executor (outside the
+    /// planning turn: the next plan need not wait for this submit).
+    async fn plan_and_submit(&self, req: PlanRequest, submit: bool) -> PlanReply {
+        let reply = self.plan(req).await;
+        let PlanReply::Planned { mut plan, .. } = reply else {
+            return reply;
+        };
+        if !submit {
+            return PlanReply::Planned { plan, job_id: None };
+        }
+        let t = std::time::Instant::now();
+        let submitted = self
+            .bus
+            .query::<_, SubmitReply>(
+                keys::EXECUTOR_SUBMIT,
+                &SubmitRequest {
+                    plan: (*plan).clone(),
+                },
+                SUBMIT_DEADLINE,
+            )
+            .await;
+        match submitted {
+            Ok(r) => {
+                tracing::info!(job = %r.job_id, plan = %plan.plan_id, submit_ms = t.elapsed().as_secs_f64() * 1e3, "submitted");
+                plan.graph = Arc::new(serde_json::Value::Null);
+                PlanReply::Planned {
+                    plan,
+                    job_id: Some(r.job_id),
+                }
+            }
+            Err(e) => {
+                // The caller submits itself (and hears the executor's reason there).
+                tracing::warn!(plan = %plan.plan_id, "could not submit the plan: {e}");
+                PlanReply::Planned { plan, job_id: None }
+            }
+        }
+    }
+
     async fn plan(&self, req: PlanRequest) -> PlanReply {
         let _turn = self.turn.lock().await;
         let t0 = std::time::Instant::now();
@@ -364,6 +408,7 @@ impl Planner {
                 }
                 tracing::info!(task = %req.call.task, robots = ?plan.chosen.robots, cost = plan.chosen.cost.total, queue_ms, prepare_ms, ask_ms, questions = answers.checks.len() + answers.estimates.len(), total_ms = ms(t0), "planned");
                 PlanReply::Planned {
+                    job_id: None,
                     plan: Box::new(plan),
                 }
             }
@@ -445,17 +490,21 @@ pub async fn run(
             }
         }
     });
-    let p = planner.clone();
-    let _plan = bus
-        .serve(keys::PLANNER_PLAN, move |_ctx, req: PlanRequest| {
-            let p = p.clone();
-            let span = tracing::info_span!("plan", task = %req.call.task, session = req.call.session.as_deref().unwrap_or(""));
-            async move {
-                let _e = span.enter();
-                Ok::<_, ErrorReply>(p.plan(req).await)
-            }
-        })
-        .await?;
+    let mut served = Vec::new();
+    for (key, submit) in [(keys::PLANNER_PLAN, false), (keys::PLANNER_SUBMIT, true)] {
+        let p = planner.clone();
+        served.push(
+            bus.serve(key, move |_ctx, req: PlanRequest| {
+                let p = p.clone();
+                let span = tracing::info_span!("plan", task = %req.call.task, session = req.call.session.as_deref().unwrap_or(""), submit);
+                tracing::Instrument::instrument(
+                    async move { Ok::<_, ErrorReply>(p.plan_and_submit(req, submit).await) },
+                    span,
+                )
+            })
+            .await?,
+        );
+    }
     let p = planner.clone();
     let _presence = announce(&bus, "planner", move || {
         let mut m = serde_json::Map::new();

@@ -315,6 +315,7 @@ pub fn plan_for(call: &TaskCall, actions: Vec<PlannedAction>) -> PlanReply {
         }
     }
     PlanReply::Planned {
+        job_id: None,
         plan: Box::new(Plan {
             plan_id: Uuid::new_v4(),
             call: call.clone(),
