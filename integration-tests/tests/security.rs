@@ -560,8 +560,17 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
         reserve: true,
         explain: false,
     };
-    let answered = raw_query(&worker, keys::PLANNER_SUBMIT, &submit, Duration::from_secs(2)).await;
-    assert_eq!(answered, 0, "the worker's plan-and-submit reached the planner");
+    let answered = raw_query(
+        &worker,
+        keys::PLANNER_SUBMIT,
+        &submit,
+        Duration::from_secs(2),
+    )
+    .await;
+    assert_eq!(
+        answered, 0,
+        "the worker's plan-and-submit reached the planner"
+    );
     let watch = Instant::now();
     loop {
         let log = command_log(&operator).await;
@@ -694,7 +703,13 @@ async fn secured_mesh_works_for_its_users_and_refuses_everyone_else() {
         .await
         .unwrap();
     assert!(
-        matches!(reply, skillmesh_proto::planner::PlanReply::Planned { job_id: Some(_), .. }),
+        matches!(
+            reply,
+            skillmesh_proto::planner::PlanReply::Planned {
+                job_id: Some(_),
+                ..
+            }
+        ),
         "the planner could not submit on the secured mesh: {reply:?}"
     );
     operator.close().await;

@@ -172,5 +172,7 @@ pub enum PlanReply {
         #[serde(default, skip_serializing_if = "Option::is_none")]
         job_id: Option<Uuid>,
     },
-    Refused { refusal: Refusal },
+    Refused {
+        refusal: Refusal,
+    },
 }

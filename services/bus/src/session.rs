@@ -245,17 +245,24 @@ impl Bus {
         F: Fn(QueryCtx, Req) -> Fut + Send + Sync + 'static,
         Fut: Future<Output = Result<Rep, ErrorReply>> + Send + 'static,
     {
-        let queryable = self.session.declare_queryable(key).await.map_err(zerr)?;
         let handler = Arc::new(handler);
         let served_key = key.to_string();
-        let task = tokio::spawn(async move {
-            while let Ok(query) = queryable.recv_async().await {
+        // Each query is spawned straight from Zenoh's callback onto this runtime: one task
+        // hand-off per request instead of two (a receiving task, then the answer's task).
+        let runtime = tokio::runtime::Handle::current();
+        let queryable = self
+            .session
+            .declare_queryable(key)
+            .callback(move |query| {
                 let handler = handler.clone();
                 let served_key = served_key.clone();
-                tokio::spawn(async move { answer(query, &served_key, handler).await });
-            }
-        });
-        Ok(Served { task })
+                runtime.spawn(async move { answer(query, &served_key, handler).await });
+            })
+            .await
+            .map_err(zerr)?;
+        Ok(Served {
+            _queryable: queryable,
+        })
     }
 
     /// Declares a liveliness token (presence); it disappears when dropped or when the
@@ -407,13 +414,8 @@ impl QueryCtx {
 
 /// A running queryable; dropping it stops serving.
 pub struct Served {
-    task: tokio::task::JoinHandle<()>,
-}
-
-impl Drop for Served {
-    fn drop(&mut self) {
-        self.task.abort();
-    }
+    /// Undeclared when dropped.
+    _queryable: zenoh::query::Queryable<()>,
 }
 
 /// One decoded sample of a subscription.

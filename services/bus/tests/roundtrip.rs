@@ -83,6 +83,13 @@ async fn query_reaches_a_queryable_declared_later_and_errors_are_structured() {
             .unwrap(),
         Ping { n: 4 }
     );
+    // Dropping the handle stops serving: the key has nobody behind it any more.
+    drop(_served);
+    let err = client
+        .query::<_, Ping>("test/double", &Ping { n: 2 }, Duration::from_millis(500))
+        .await
+        .unwrap_err();
+    assert!(matches!(err, BusError::NoReply { .. }), "{err}");
 
     for b in [client, server, router] {
         b.close().await;

@@ -237,7 +237,10 @@ async fn robot_state_floor(bus: &Bus) -> (Vec<f64>, Vec<f64>) {
         .query_n::<_, RobotState>(keys::ROBOT_STATE_ANY, &Empty {}, Duration::from_secs(5), 1)
         .await
     {
-        Ok(r) => r.into_iter().filter_map(|(_, s)| s.ok().map(|s| s.robot)).collect(),
+        Ok(r) => r
+            .into_iter()
+            .filter_map(|(_, s)| s.ok().map(|s| s.robot))
+            .collect(),
         Err(_) => vec![],
     };
     let (mut one, mut all) = (vec![], vec![]);

@@ -13,6 +13,7 @@ use skillmesh_proto::planner::Plan;
 use skillmesh_proto::robot::RobotAction as WireAction;
 use skillmesh_taskmodel::{RobotAction, Run, TaskGraph};
 use std::collections::BTreeMap;
+use std::sync::Arc;
 use uuid::Uuid;
 
 /// The KB concept of places; an object whose `location` is one lies there (rather than
@@ -85,11 +86,42 @@ pub fn now_ms() -> u64 {
         .unwrap_or(0)
 }
 
+/// Task graphs already read from plans, by their JSON: the plans of one task carry the
+/// same graph, and reading it was most of a submit's work before the journal write.
+#[derive(Default)]
+pub struct GraphCache(std::sync::Mutex<Vec<(Arc<serde_json::Value>, Arc<TaskGraph>)>>);
+
+const GRAPHS_KEPT: usize = 16;
+
+impl GraphCache {
+    pub fn graph(&self, json: &Arc<serde_json::Value>) -> Result<Arc<TaskGraph>, String> {
+        let mut kept = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((_, g)) = kept
+            .iter()
+            .find(|(v, _)| Arc::ptr_eq(v, json) || **v == **json)
+        {
+            return Ok(g.clone());
+        }
+        let g = Arc::new(
+            TaskGraph::deserialize(&**json)
+                .map_err(|e| format!("plan graph is not a task graph: {e}"))?,
+        );
+        if kept.len() >= GRAPHS_KEPT {
+            kept.remove(0);
+        }
+        kept.push((json.clone(), g.clone()));
+        Ok(g)
+    }
+}
+
 /// Starts the interpreter on a plan.
 pub fn start_run(plan: &Plan) -> Result<Run, String> {
-    use serde::Deserialize;
-    let graph = TaskGraph::deserialize(&*plan.graph)
-        .map_err(|e| format!("plan graph is not a task graph: {e}"))?;
+    start_run_with(plan, &GraphCache::default())
+}
+
+/// [`start_run`], reading the graph through `graphs`.
+pub fn start_run_with(plan: &Plan, graphs: &GraphCache) -> Result<Run, String> {
+    let graph = graphs.graph(&plan.graph)?;
     let bindings = plan
         .chosen
         .bindings
@@ -137,7 +169,12 @@ pub struct Job {
 
 impl Job {
     pub fn new(plan: Plan) -> Result<Job, String> {
-        let run = start_run(&plan)?;
+        Self::new_with(plan, &GraphCache::default())
+    }
+
+    /// [`Job::new`], reading the plan's graph through `graphs`.
+    pub fn new_with(plan: Plan, graphs: &GraphCache) -> Result<Job, String> {
+        let run = start_run_with(&plan, graphs)?;
         let mut nodes = BTreeMap::new();
         for a in &plan.actions {
             nodes.insert(
@@ -414,6 +451,27 @@ nodes:
             outcome: o.into(),
             message: None,
         }
+    }
+
+    #[test]
+    fn plans_of_one_graph_share_it_and_a_bad_graph_is_refused_not_kept() {
+        let graphs = GraphCache::default();
+        let a = plan();
+        // A second plan with an equal graph in its own allocation (as from the wire).
+        let mut b = plan();
+        b.graph = Arc::new((*a.graph).clone());
+        assert!(!Arc::ptr_eq(&a.graph, &b.graph));
+        let ga = graphs.graph(&a.graph).unwrap();
+        let gb = graphs.graph(&b.graph).unwrap();
+        assert!(Arc::ptr_eq(&ga, &gb), "an equal graph was read twice");
+        assert!(Job::new_with(b, &graphs).is_ok());
+        let mut bad = plan();
+        bad.graph = Arc::new(json!({"id": "t", "nodes": "not a list"}));
+        let err = Job::new_with(bad, &graphs)
+            .err()
+            .expect("a bad graph is refused");
+        assert!(err.contains("plan graph is not a task graph"), "{err}");
+        assert_eq!(graphs.0.lock().unwrap().len(), 1, "the bad graph was kept");
     }
 
     #[test]

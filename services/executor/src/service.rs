@@ -97,6 +97,7 @@ struct Exec {
     robots: RobotPool,
     journal: GroupJournal,
     jobs: Mutex<HashMap<Uuid, JobHandle>>,
+    graphs: crate::job::GraphCache,
     cfg: ExecutorConfig,
 }
 
@@ -810,7 +811,7 @@ impl Exec {
         }
         match reply {
             Ok(PlanReply::Planned { plan, .. }) => {
-                let started = crate::job::start_run(&plan);
+                let started = crate::job::start_run_with(&plan, &self.graphs);
                 let saved = {
                     let mut j = job.lock().unwrap();
                     match started {
@@ -973,6 +974,7 @@ pub async fn run(
             GroupJournal::start(journal, current, cfg.compaction)?
         },
         jobs: Mutex::new(HashMap::new()),
+        graphs: Default::default(),
         cfg,
     });
     // Give adapters' liveliness tokens a moment to arrive before resuming jobs.
@@ -1001,7 +1003,7 @@ pub async fn run(
             let e = e.clone();
             async move {
                 let t = std::time::Instant::now();
-                let mut job = Job::new(req.plan).map_err(|m| {
+                let mut job = Job::new_with(req.plan, &e.graphs).map_err(|m| {
                     ErrorReply::invalid(format!("plan refused: {m}")).with_field("plan")
                 })?;
                 let built = t.elapsed();

@@ -13,10 +13,10 @@
 //! check of the segments sharing its content. That keeps the search's memo exact.
 
 use crate::paths::Combination;
+use foldhash::HashMap;
 use serde_json::Value;
 use skillmesh_proto::robot::RobotAction as WireAction;
 use skillmesh_skills::{ActionCheck, Query, Robot, RobotRequirement, RuntimeEstimator};
-use foldhash::HashMap;
 use std::collections::{BTreeMap, BTreeSet};
 
 /// Interned actions and segments of all combinations.
