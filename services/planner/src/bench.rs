@@ -48,6 +48,9 @@ pub struct CallReport {
     pub prepare_cached: Timing,
     /// prepare (cached) + decide.
     pub plan_cached: Timing,
+    /// prepare with the unfolded task reused but the simulation not (what the service does
+    /// after the KB changed) + decide.
+    pub plan_new_kb_revision: Timing,
     /// Match, check, cost, assign without listing every combination's candidates.
     pub decide: Timing,
     /// prepare + decide: the plan.
@@ -123,6 +126,15 @@ pub fn run_plan_bench(
             warm_total.push(prepared_ms + decided_ms);
         }
     }
+    let mut revised = vec![];
+    for _ in 0..runs {
+        cache.forget_simulations();
+        let f = fleet();
+        let t = Instant::now();
+        let p = prepare_cached(&tc, kb, lib, f, Some(&mut cache)).map_err(|r| r.message)?;
+        decide(&p, &answers, &model, &quiet).map_err(|r| r.message)?;
+        revised.push(ms(t));
+    }
     for _ in 0..runs.clamp(1, 20) {
         let t = Instant::now();
         decide(&first, &answers, &model, &DecideOptions::default()).map_err(|r| r.message)?;
@@ -153,6 +165,7 @@ pub fn run_plan_bench(
         prepare: timing(prep),
         prepare_cached: timing(warm),
         plan_cached: timing(warm_total),
+        plan_new_kb_revision: timing(revised),
         decide: timing(dec),
         plan: timing(total),
         decide_explained: timing(explained),

@@ -120,6 +120,14 @@ pub struct PathCache {
 
 const CACHE_ENTRIES: usize = 64;
 
+impl PathCache {
+    /// Forgets every simulation but keeps the unfolded tasks: the state after the KB
+    /// changed (the benchmark's "new KB revision" case).
+    pub fn forget_simulations(&mut self) {
+        self.entries.clear();
+    }
+}
+
 fn location_of(a: &skillmesh_taskmodel::RobotAction) -> String {
     match &a.location.value {
         Value::String(s) => s.clone(),

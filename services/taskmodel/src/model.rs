@@ -293,6 +293,16 @@ impl Graph {
         }
     }
 
+    /// The node `id` in this graph or any nested one (ids are unique in an unfolded task).
+    pub fn find(&self, id: &str) -> Option<&Node> {
+        self.nodes.get(id).or_else(|| {
+            self.nodes
+                .values()
+                .flat_map(|n| n.kind.branches())
+                .find_map(|b| b.graph.find(id))
+        })
+    }
+
     /// The graph reached by following `(container node id, branch index)` steps.
     pub fn nested(&self, path: &[(String, usize)]) -> Option<&Graph> {
         let mut g = self;
@@ -328,12 +338,6 @@ impl Graph {
 impl TaskGraph {
     /// Finds a node anywhere in the graph (branches included).
     pub fn find(&self, id: &str) -> Option<&Node> {
-        let mut found = None;
-        self.root.walk(&mut |n| {
-            if n.id == id {
-                found = Some(n);
-            }
-        });
-        found
+        self.root.find(id)
     }
 }
