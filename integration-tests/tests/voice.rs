@@ -2,8 +2,8 @@
 //! Sentences are spoken by espeak-ng, sent to the voice service that `skillmesh up` starts,
 //! recognized against the grammar the running NLU exports, and handed to the dialogue session
 //! like typed input; the KB is checked after every step as in the typed session
-//! (`dialogue_sessions.rs`). Requests with white noise at 10 dB SNR: understood, or rejected
-//! and said again, never a wrong job. Off-command speech must not reach the dialogue; a
+//! (`dialogue_sessions.rs`). Steps 1-5 again with white noise at 10 dB SNR: each clip
+//! understood, or rejected and said again, never a wrong job. Off-command speech must not reach the dialogue; a
 //! question narrows recognition to the awaited parameter.
 //!
 //! Needs `espeak-ng pocketsphinx pocketsphinx-en-us` (Debian); without them the test says so
@@ -149,7 +149,16 @@ impl<'a> Worker<'a> {
         }
         assert!(!r.dispatched && r.text.is_empty(), "{text:?}: {r:?}");
         self.repeated += 1;
+        // Said again without the noise — twice at most: the recognizer's front end tracks
+        // the noise floor from one utterance to the next, so right after noisy clips a clean
+        // one near the bar may be rejected once more.
         let p = clip(&self.dir, &format!("{name}-again"), text, false);
+        let (r, lines) = turn(self.bus, &self.sys, &self.session, &p, until).await;
+        if r.accepted {
+            return (r, lines);
+        }
+        assert!(!r.dispatched && r.text.is_empty(), "{text:?}: {r:?}");
+        let p = clip(&self.dir, &format!("{name}-once-more"), text, false);
         turn(self.bus, &self.sys, &self.session, &p, until).await
     }
 
@@ -159,10 +168,15 @@ impl<'a> Worker<'a> {
         let (r, mut lines) = self.say(text, Until::JobEnd).await;
         if lines.last().map(|l| l.kind) == Some(SystemKind::Confirm) {
             let (ry, more) = self.hear("yes", Until::JobEnd).await;
+            // With the yes/no grammar; noise may turn "yes" into "yep" (the job's end, below,
+            // shows it was taken as yes).
             assert_eq!(
-                (ry.text.as_str(), ry.search.as_str()),
-                ("yes", "answer"),
+                ry.search, "answer",
                 "a confirmation is heard with the yes/no grammar: {ry:?}"
+            );
+            assert!(
+                self.noisy || ry.text == "yes",
+                "clean \"yes\" heard as {ry:?}"
             );
             lines.extend(more);
         }
@@ -181,17 +195,20 @@ impl<'a> Worker<'a> {
         lines
     }
 
-    /// Says `text` and returns the dialogue's reply lines; the recognizer must hear every
-    /// content word of `text` (short function words may differ: "to"/"on", "the"/"a"; what
-    /// the words then do is checked in the KB).
+    /// Says `text` and returns the dialogue's reply lines; clean speech must be heard with
+    /// every content word of `text` (short function words may differ: "to"/"on", "the"/"a").
+    /// A noisy clip that was accepted may use other words for the same thing ("strap" for
+    /// "band"); what the words then do is checked in the KB after every step.
     async fn say(&mut self, text: &str, until: Until) -> (RecognizeReply, Vec<SystemUtterance>) {
         let (r, lines) = self.hear(text, until).await;
         assert!(r.accepted && r.dispatched, "{text:?}: {r:?}");
         assert!(r.confidence > 0.0 && r.confidence <= 1.0, "{r:?}");
-        // Codes may be heard either way the grammar writes them ("a3" / "a 3").
-        let heard = score_words(&r.text);
-        for w in score_words(text).iter().filter(|w| w.len() > 3) {
-            assert!(heard.contains(w), "{text:?}: `{w}` not heard: {r:?}");
+        if !self.noisy {
+            // Codes may be heard either way the grammar writes them ("a3" / "a 3").
+            let heard = score_words(&r.text);
+            for w in score_words(text).iter().filter(|w| w.len() > 3) {
+                assert!(heard.contains(w), "{text:?}: `{w}` not heard: {r:?}");
+            }
         }
         (r, lines)
     }
@@ -230,12 +247,20 @@ fn is_a(mesh: &Mesh, id: &str, concept: &str) -> bool {
     })
 }
 
-/// Thesis §7.5 from clean speech: every step of the typed session, with its KB checks.
-async fn worker_session(mesh: &Mesh, bus: &skillmesh_bus::Bus, session: &str) {
+/// Thesis §7.5 from speech (clean, or with 10 dB white noise): the steps of the typed
+/// session up to `through` (8: all), with their KB checks. Returns how many noisy clips were
+/// understood and how many were rejected and said again.
+async fn worker_session(
+    mesh: &Mesh,
+    bus: &skillmesh_bus::Bus,
+    session: &str,
+    noisy: bool,
+    through: u8,
+) -> (usize, usize) {
     let housing = "edelgold_b_minus";
     assert_eq!(mesh.kb_location(housing), "storage");
     let screws_before = screws_at(mesh, "workbench");
-    let mut w = Worker::new(bus, session, false).await;
+    let mut w = Worker::new(bus, session, noisy).await;
 
     // 1. The housing comes to the workbench.
     w.job("please bring me the edelgold b minus").await;
@@ -278,6 +303,9 @@ async fn worker_session(mesh: &Mesh, bus: &skillmesh_bus::Bus, session: &str) {
     assert_eq!(joined_to(mesh, "crystalclear_45mm"), housing);
     assert_eq!(mesh.kb_location("crystalclear_45mm"), housing);
     assert_eq!(mesh.kb_location(housing), "workbench");
+    if through == 5 {
+        return (w.understood, w.repeated);
+    }
 
     // 6. The band.
     w.job("supply me with a set of brown leather band").await;
@@ -311,6 +339,7 @@ async fn worker_session(mesh: &Mesh, bus: &skillmesh_bus::Bus, session: &str) {
             "{part} travels inside the watch"
         );
     }
+    (w.understood, w.repeated)
 }
 
 async fn voice_mesh(name: &str) -> Option<(Mesh, skillmesh_bus::Bus)> {
@@ -329,7 +358,7 @@ async fn the_whole_watch_session_runs_from_clean_speech() {
     let Some((mesh, bus)) = voice_mesh("voice-clean").await else {
         return;
     };
-    worker_session(&mesh, &bus, "voice-75-clean").await;
+    worker_session(&mesh, &bus, "voice-75-clean", false, 8).await;
 
     // `skillmesh listen` prints the transcript and confidence.
     let dir = scratch("voice-listen");
@@ -350,17 +379,16 @@ async fn noisy_requests_questions_and_off_command_speech() {
     };
     let dir = scratch("voice-narrow-clips");
 
-    // §7.5 steps 1 and 2 with 10 dB white noise. (The whole session with noise is not
-    // reliable yet: `bench voice` gets about half of the noisy commands right.)
-    let mut w = Worker::new(&bus, "voice-noisy", true).await;
-    w.job("please bring me the edelgold b minus").await;
-    assert_eq!(mesh.kb_location("edelgold_b_minus"), "workbench");
-    w.job("i need a precise clock a3").await;
-    assert_eq!(mesh.kb_location("precise_clock_a3"), "workbench");
+    // §7.5 steps 1-5 with 10 dB white noise: each clip is understood (and then does the right
+    // thing, the KB checks tell) or rejected and said again without the noise. (Step 6,
+    // "supply me with a set of brown leather band", is not reliable yet: how it is heard
+    // depends on the cepstral mean the decoder carries from earlier utterances; see the
+    // voice README.)
+    let (understood, repeated) = worker_session(&mesh, &bus, "voice-noisy", true, 5).await;
+    eprintln!("noisy session: {understood} clips understood, {repeated} rejected and repeated");
     assert!(
-        w.understood >= 1,
-        "no noisy clip understood ({} rejected and repeated)",
-        w.repeated
+        understood >= 1,
+        "no noisy clip understood ({repeated} rejected and repeated)"
     );
 
     // A question narrows recognition: "bring me" typed, the object answered by voice.

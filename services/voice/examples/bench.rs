@@ -7,10 +7,13 @@ fn main() -> anyhow::Result<()> {
     let tasks = args.get(1).map(String::as_str).unwrap_or("tasks/mrk40");
     let (jsgf, model) = skillmesh_voice::offline::nlu_for(kb.as_ref(), tasks.as_ref())?;
     let dir = std::env::temp_dir().join(format!("skillmesh-voice-bench-{}", std::process::id()));
-    // GARBAGE=-3 tries another garbage penalty (calibration).
-    let penalty = std::env::var("GARBAGE").ok().and_then(|g| g.parse().ok());
+    // CALIBRATION='{"min_confidence":0.5,...}' tries another rejection calibration.
+    let calibration = std::env::var("CALIBRATION")
+        .ok()
+        .map(|c| serde_json::from_str(&c))
+        .transpose()?;
     let v = run_bench_with(
-        penalty,
+        calibration,
         &jsgf,
         &dir,
         &[Voice::EspeakUs, Voice::EspeakUsM3, Voice::Flite],

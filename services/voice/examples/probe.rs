@@ -1,7 +1,6 @@
 //! Development probe for calibration:
 //! `cargo run -p skillmesh-voice --example probe -- GRAMMAR.jsgf [command|answer|param:NAME] A.wav ...`
-//! prints per file: garbage phones, confidence, decoding time, transcript. `GARBAGE=-3` tries
-//! another garbage penalty; `accept:SENTENCE` says whether the compiled network holds it.
+//! prints per file: loop phones, confidence, decoding time, transcript; `accept:SENTENCE` says whether the compiled network holds it.
 use skillmesh_voice::{wav, Listen, ModelPaths, Recognizer};
 
 fn main() -> anyhow::Result<()> {
@@ -9,9 +8,6 @@ fn main() -> anyhow::Result<()> {
     let g = std::fs::read_to_string(args.next().expect("grammar"))?;
     let t = std::time::Instant::now();
     let mut r = Recognizer::new(&ModelPaths::en_us())?;
-    if let Ok(p) = std::env::var("GARBAGE") {
-        r.calibration.garbage_phone_log_penalty = p.parse()?;
-    }
     r.set_grammar(&g)?;
     eprintln!("loaded in {:?}", t.elapsed());
     let mut listen = Listen::Command;

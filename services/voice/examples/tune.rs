@@ -1,12 +1,12 @@
 //! Development tool for tuning the recognizer on clips `skillmesh bench voice --clips DIR`
 //! kept: `cargo run --release -p skillmesh-voice --example tune -- DIR [clean]` prints the
 //! bench's figures and every clip's hypothesis (`synth` makes the clips first, `clean` skips
-//! the noisy set). Knobs: `SKILLMESH_SPHINX_ARGS` (decoder arguments), `GARBAGE` (phone-loop
-//! penalty), `MINCONF` / `MIDPOINT` (rejection), `RUST_LOG=skillmesh_voice=debug` (each
+//! the noisy set). Knobs: `SKILLMESH_SPHINX_ARGS` (decoder arguments), `MINCONF` /
+//! `MIDPOINT` / `NOISE_RAISE` (rejection), `RUST_LOG=skillmesh_voice=debug` (each
 //! decode's hypothesis, score gap, confidence and estimated SNR).
 use std::path::PathBuf;
 
-use skillmesh_voice::bench::{run_clips, summary, Clip, Voice, COMMANDS, OFF_COMMANDS};
+use skillmesh_voice::bench::{run_clips, sentences, summary, Clip, Voice};
 use skillmesh_voice::{ModelPaths, Recognizer};
 
 fn main() -> anyhow::Result<()> {
@@ -29,13 +29,8 @@ fn main() -> anyhow::Result<()> {
     if let Ok(p) = std::env::var("DUMP") {
         std::fs::write(p, &jsgf)?;
     }
-    let sentences: Vec<(&str, bool)> = COMMANDS
-        .iter()
-        .map(|s| (*s, true))
-        .chain(OFF_COMMANDS.iter().map(|s| (*s, false)))
-        .collect();
     let mut clips = vec![];
-    for (i, (text, command)) in sentences.iter().enumerate() {
+    for (i, (text, command, held_out)) in sentences().into_iter().enumerate() {
         for v in [Voice::EspeakUs, Voice::EspeakUsM3, Voice::Flite] {
             for noisy in [false, true] {
                 if noisy && clean_only {
@@ -49,17 +44,21 @@ fn main() -> anyhow::Result<()> {
                 });
                 clips.push(Clip {
                     text: text.to_string(),
-                    command: *command,
+                    command,
                     voice: v,
                     noisy,
+                    held_out,
                     path,
                 });
             }
         }
     }
     let mut rec = Recognizer::new(&ModelPaths::en_us())?;
-    if let Some(p) = std::env::var("GARBAGE").ok().and_then(|g| g.parse().ok()) {
-        rec.calibration.garbage_phone_log_penalty = p;
+    if let Some(p) = std::env::var("NOISE_RAISE")
+        .ok()
+        .and_then(|g| g.parse().ok())
+    {
+        rec.calibration.noise_raise_per_db = p;
     }
     if let Some(p) = std::env::var("MINCONF").ok().and_then(|g| g.parse().ok()) {
         rec.calibration.min_confidence = p;
@@ -92,6 +91,7 @@ fn main() -> anyhow::Result<()> {
     let s = summary(&outcomes, &[]);
     println!("clean {}", s["clean"]);
     println!("noisy {}", s["noisy_10db"]);
+    println!("held_out {}", s["held_out"]);
     println!("latency {}", s["latency"]);
     Ok(())
 }

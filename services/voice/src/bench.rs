@@ -48,6 +48,35 @@ pub const OFF_COMMANDS: &[&str] = &[
     "the printer on the second floor is broken again",
 ];
 
+/// Held-out commands: not used to tune the recognizer or its rejection calibration (the sets
+/// above were), so their figures say how far that tuning carries over.
+pub const HELD_OUT_COMMANDS: &[&str] = &[
+    "could you bring me the silverline c2 housing",
+    "i need a crystalclear 40 mm cover glass",
+    "fetch the black leather band for me",
+    "move the berger classic housing to the storage",
+    "give me the b2 clockwork",
+    "i have mounted the clockwork",
+    "i would like the brown leather strap",
+    "check the assembled watch for scratches",
+    "send the assembled watch to the customer",
+    "yes please",
+    "no thanks",
+    "never mind",
+];
+
+/// Held-out off-command sentences (not used for tuning either).
+pub const HELD_OUT_OFF_COMMANDS: &[&str] = &[
+    "how was your weekend",
+    "i think it will rain later",
+    "pass me the salt please",
+    "who won the match yesterday",
+    "let us take a short break",
+    "my phone battery is almost empty",
+    "see you tomorrow morning",
+    "the train was late again",
+];
+
 /// A synthetic voice.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub enum Voice {
@@ -212,7 +241,22 @@ pub struct Clip {
     pub command: bool,
     pub voice: Voice,
     pub noisy: bool,
+    /// From the held-out sentences ([`HELD_OUT_COMMANDS`], [`HELD_OUT_OFF_COMMANDS`]).
+    pub held_out: bool,
     pub path: PathBuf,
+}
+
+/// Every sentence of the bench: (text, is a command, is held out), tuning sets first.
+pub fn sentences() -> Vec<(&'static str, bool, bool)> {
+    let tuning = COMMANDS
+        .iter()
+        .map(|s| (*s, true, false))
+        .chain(OFF_COMMANDS.iter().map(|s| (*s, false, false)));
+    let held = HELD_OUT_COMMANDS
+        .iter()
+        .map(|s| (*s, true, true))
+        .chain(HELD_OUT_OFF_COMMANDS.iter().map(|s| (*s, false, true)));
+    tuning.chain(held).collect()
 }
 
 /// Synthesizes every sentence with every available voice into `dir`, clean and noisy.
@@ -220,11 +264,7 @@ pub fn make_clips(dir: &Path, voices: &[Voice], snr_db: f64) -> Result<Vec<Clip>
     std::fs::create_dir_all(dir)
         .map_err(|e| VoiceError::Output(format!("cannot create {}: {e}", dir.display())))?;
     let mut out = vec![];
-    let sentences = COMMANDS
-        .iter()
-        .map(|s| (s, true))
-        .chain(OFF_COMMANDS.iter().map(|s| (s, false)));
-    for (i, (text, command)) in sentences.enumerate() {
+    for (i, (text, command, held_out)) in sentences().into_iter().enumerate() {
         for v in voices {
             let clean = dir.join(format!("{i:02}-{:?}.wav", v).to_lowercase());
             v.synthesize(text, &clean)?;
@@ -233,6 +273,7 @@ pub fn make_clips(dir: &Path, voices: &[Voice], snr_db: f64) -> Result<Vec<Clip>
                 command,
                 voice: *v,
                 noisy: false,
+                held_out,
                 path: clean.clone(),
             });
             let bytes = std::fs::read(&clean)
@@ -250,6 +291,7 @@ pub fn make_clips(dir: &Path, voices: &[Voice], snr_db: f64) -> Result<Vec<Clip>
                 command,
                 voice: *v,
                 noisy: true,
+                held_out,
                 path: np,
             });
         }
@@ -265,6 +307,7 @@ pub struct Outcome {
     pub command: bool,
     pub voice: Voice,
     pub noisy: bool,
+    pub held_out: bool,
     pub accepted: bool,
     pub confidence: f64,
     pub word_errors: usize,
@@ -321,7 +364,7 @@ pub fn run_clips(
     // adapts to the channel (its noise estimate carries over from one utterance to the
     // next), so the clean set does not follow noisy clips.
     let mut order: Vec<&Clip> = clips.iter().collect();
-    order.sort_by_key(|c| (c.noisy, c.voice as u8));
+    order.sort_by_key(|c| (c.noisy, c.voice as u8, c.held_out));
     for c in order {
         let bytes = std::fs::read(&c.path)
             .map_err(|e| VoiceError::Audio(format!("{}: {e}", c.path.display())))?;
@@ -340,6 +383,7 @@ pub fn run_clips(
             command: c.command,
             voice: c.voice,
             noisy: c.noisy,
+            held_out: c.held_out,
             accepted: r.accepted,
             confidence: r.confidence,
             word_errors: word_errors(&reference, &hyp),
@@ -394,12 +438,16 @@ pub fn outside_grammar<'a>(net: &Network, sentences: &[&'a str]) -> Vec<&'a str>
 
 /// The report: clean and noisy figures (all voices, and per voice), latency, the misses.
 pub fn summary(outcomes: &[Outcome], grammar_gaps: &[&str]) -> serde_json::Value {
-    let pick = |noisy: bool, voice: Option<Voice>| -> Vec<&Outcome> {
+    // The tuning sets (the bench's figures since the start), and the held-out ones apart.
+    let pick_from = |held_out: bool, noisy: bool, voice: Option<Voice>| -> Vec<&Outcome> {
         outcomes
             .iter()
-            .filter(|o| o.noisy == noisy && voice.is_none_or(|v| o.voice == v))
+            .filter(|o| {
+                o.held_out == held_out && o.noisy == noisy && voice.is_none_or(|v| o.voice == v)
+            })
             .collect()
     };
+    let pick = |noisy: bool, voice: Option<Voice>| pick_from(false, noisy, voice);
     let mut voices: Vec<Voice> = outcomes.iter().map(|o| o.voice).collect();
     voices.dedup();
     let per_voice: serde_json::Map<String, serde_json::Value> = voices
@@ -422,7 +470,8 @@ pub fn summary(outcomes: &[Outcome], grammar_gaps: &[&str]) -> serde_json::Value
         })
         .map(|o| {
             serde_json::json!({
-                "voice": o.voice.name(), "noisy": o.noisy, "reference": o.reference,
+                "voice": o.voice.name(), "noisy": o.noisy, "held_out": o.held_out,
+                "reference": o.reference,
                 "hypothesis": o.hypothesis, "accepted": o.accepted, "command": o.command,
             })
         })
@@ -430,6 +479,10 @@ pub fn summary(outcomes: &[Outcome], grammar_gaps: &[&str]) -> serde_json::Value
     serde_json::json!({
         "clean": figures(&pick(false, None)),
         "noisy_10db": figures(&pick(true, None)),
+        "held_out": {
+            "clean": figures(&pick_from(true, false, None)),
+            "noisy_10db": figures(&pick_from(true, true, None)),
+        },
         "per_voice": per_voice,
         "latency": latency(outcomes),
         "commands_outside_grammar": grammar_gaps,
@@ -448,9 +501,9 @@ pub fn run_bench(
     run_bench_with(None, jsgf, dir, voices, same_command)
 }
 
-/// [`run_bench`] with another garbage penalty (to calibrate it).
+/// [`run_bench`] with another rejection calibration (to tune it).
 pub fn run_bench_with(
-    garbage_phone_log_penalty: Option<f64>,
+    calibration: Option<crate::Calibration>,
     jsgf: &str,
     dir: &Path,
     voices: &[Voice],
@@ -465,19 +518,28 @@ pub fn run_bench_with(
     // The recognizer's grammar: the NLU's plus the reports of manual work.
     let net = crate::fsg::compile(&crate::grammar::Jsgf::parse(jsgf)?.with_manual_reports())?;
     let gaps = outside_grammar(&net, COMMANDS);
+    let held_out_gaps = outside_grammar(&net, HELD_OUT_COMMANDS);
     let clips = make_clips(dir, &voices, 10.0)?;
     let mut rec = Recognizer::new(&crate::ModelPaths::en_us())?;
-    if let Some(p) = garbage_phone_log_penalty {
-        rec.calibration.garbage_phone_log_penalty = p;
+    if let Some(c) = calibration {
+        rec.calibration = c;
     }
     let t = std::time::Instant::now();
     rec.set_grammar(jsgf)?;
     let grammar_ms = t.elapsed().as_secs_f64() * 1000.0;
     let outcomes = run_clips(&mut rec, &clips, same_command)?;
     let mut v = summary(&outcomes, &gaps);
+    v["held_out_outside_grammar"] = serde_json::json!(held_out_gaps);
     v["grammar_load_ms"] = serde_json::json!(grammar_ms);
     v["grammar_words"] = serde_json::json!(rec.entries().len());
-    v["network_states"] = serde_json::json!(net.states);
+    // The network the recognizer decodes with: value phrases as single words.
+    let decoded = crate::fsg::compile(
+        &crate::grammar::Jsgf::parse(jsgf)?
+            .with_manual_reports()
+            .with_phrases_as_words(),
+    )?;
+    v["network_states"] = serde_json::json!(decoded.states);
+    v["network_arcs"] = serde_json::json!(decoded.arcs.len());
     v["calibration"] = serde_json::json!(rec.calibration);
     v["generated_pronunciations"] = serde_json::json!(rec
         .entries()
@@ -553,6 +615,7 @@ mod tests {
             command,
             voice: Voice::EspeakUs,
             noisy: false,
+            held_out: false,
             accepted,
             confidence: 0.9,
             word_errors: errs,

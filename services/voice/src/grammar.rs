@@ -12,6 +12,10 @@ pub const ANSWER_RULES: [&str; 3] = ["affirm", "deny", "cancel"];
 /// The rule [`Jsgf::with_manual_reports`] adds (no `__`: it is not a parameter's value list).
 pub const MANUAL_RULE: &str = "manual_report";
 
+/// Joins the words of a value phrase into one recognizer word (see
+/// [`Jsgf::with_phrases_as_words`]); the recognizer's transcript splits them again.
+pub const PHRASE_JOINER: char = '_';
+
 /// One rule definition `<name> = body;` (public or not).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Rule {
@@ -213,6 +217,33 @@ impl Jsgf {
         self
     }
 
+    /// The grammar with every multi-word value of a parameter's list ("berger classic
+    /// housing") turned into one word joined by [`PHRASE_JOINER`] ("berger_classic_housing").
+    /// Why: pocketsphinx's word-network search spends, in every 10 ms frame, time in
+    /// proportion to the network's states (times the phone set), and the value lists, copied
+    /// into every template that uses them, are most of the states; as single words, a list is
+    /// one state pair with parallel arcs. The language is the same (a phrase's words are its
+    /// pronunciation, [`crate::pron`]); only a pause inside a phrase is no longer modelled.
+    /// Lists with brackets or references are left as they are.
+    pub fn with_phrases_as_words(mut self) -> Jsgf {
+        for r in self.rules.iter_mut().filter(|r| r.name.contains("__")) {
+            if r.body.contains(|c: char| "()[]<>{}/*+".contains(c)) {
+                continue;
+            }
+            r.body = r
+                .body
+                .split('|')
+                .map(|alt| {
+                    alt.split_whitespace()
+                        .collect::<Vec<_>>()
+                        .join(&PHRASE_JOINER.to_string())
+                })
+                .collect::<Vec<_>>()
+                .join(" | ");
+        }
+        self
+    }
+
     /// JSGF text with a new public rule `<top>` and every old rule kept, made private.
     pub fn with_public(&self, top: &str, body: &str) -> String {
         let mut s = format!(
@@ -337,6 +368,35 @@ mod tests {
         assert_eq!(g.clone().with_manual_reports(), g);
         let plain = Jsgf::parse("grammar x;\npublic <a> = b;").unwrap();
         assert_eq!(plain.clone().with_manual_reports(), plain);
+    }
+
+    #[test]
+    fn value_phrases_become_single_words_and_templates_stay() {
+        let plain = Jsgf::parse(G).unwrap();
+        let g = plain.clone().with_phrases_as_words();
+        assert_eq!(
+            g.rule("bring_object__object").unwrap().body,
+            "edelgold_b_minus | precise_clock_a3"
+        );
+        assert_eq!(
+            g.rule("move_object__object").unwrap().body,
+            "crystalclear_45_mm"
+        );
+        assert_eq!(g.rule("bring_object"), plain.rule("bring_object"));
+        let structured = Jsgf::parse(
+            "grammar g;\npublic <a> = <a__x>;\n<a__x> = (big | small) box | red box;\n",
+        )
+        .unwrap()
+        .with_phrases_as_words();
+        assert_eq!(
+            structured.rule("a__x").unwrap().body,
+            "(big | small) box | red box",
+            "a list with brackets is left alone"
+        );
+        let net = crate::fsg::compile(&g).unwrap();
+        assert!(net.accepts("bring me edelgold_b_minus"));
+        assert!(!net.accepts("bring me edelgold b minus"));
+        assert!(g.vocabulary().contains("precise_clock_a3"));
     }
 
     #[test]

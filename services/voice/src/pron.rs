@@ -19,6 +19,9 @@ pub enum Source {
     Spelled,
     Compound,
     LetterToSound,
+    /// A value phrase made one word ([`crate::grammar::Jsgf::with_phrases_as_words`]): its
+    /// words' pronunciations in a row.
+    Phrase,
 }
 
 /// The CMU pronunciation dictionary: word → pronunciations (ARPAbet, space-separated).
@@ -139,6 +142,9 @@ const LETTERS: [&str; 26] = [
     "Z IY",
 ];
 
+/// Most pronunciations of one joined phrase (each word's alternates multiply).
+pub const MAX_PHRASE_VARIANTS: usize = 8;
+
 /// Generates pronunciations for the words of a grammar.
 pub struct Pronouncer<'a> {
     lex: &'a Lexicon,
@@ -152,6 +158,9 @@ impl<'a> Pronouncer<'a> {
     /// The pronunciations of `word` (lowercase), never empty for a word of letters/digits.
     pub fn entry(&self, word: &str) -> Option<Entry> {
         let w = word.to_lowercase();
+        if w.contains(crate::grammar::PHRASE_JOINER) {
+            return self.phrase(&w);
+        }
         let mk = |phones: Vec<String>, source| {
             Some(Entry {
                 word: w.clone(),
@@ -178,6 +187,32 @@ impl<'a> Pronouncer<'a> {
         }
         let p = letter_to_sound(&w)?;
         mk(vec![p], Source::LetterToSound)
+    }
+
+    /// A joined phrase: every combination of its words' pronunciations, at most
+    /// [`MAX_PHRASE_VARIANTS`] (the first pronunciation of each word is always among them).
+    fn phrase(&self, w: &str) -> Option<Entry> {
+        let mut variants = vec![String::new()];
+        for part in w
+            .split(crate::grammar::PHRASE_JOINER)
+            .filter(|p| !p.is_empty())
+        {
+            let e = self.entry(part)?;
+            let mut next = vec![];
+            for v in &variants {
+                for p in &e.phones {
+                    next.push(format!("{v} {p}").trim().to_string());
+                }
+            }
+            // Variants with first pronunciations come first, so truncation keeps them.
+            next.truncate(MAX_PHRASE_VARIANTS);
+            variants = next;
+        }
+        (!variants[0].is_empty()).then(|| Entry {
+            word: w.to_string(),
+            phones: variants,
+            source: Source::Phrase,
+        })
     }
 
     fn first(&self, w: &str) -> Option<String> {
@@ -478,6 +513,33 @@ mod tests {
              three TH R IY\nfour F AO R\nmm M\nmm(2) EH M EH M\nwork W ER K\npiece P IY S\n\
              hundred HH AH N D R AH D\ntwo T UW\n",
         )
+    }
+
+    #[test]
+    fn phrases_are_their_words_in_a_row_with_alternates_multiplied() {
+        let l = lex();
+        let p = Pronouncer::new(&l);
+        let e = p.entry("forty_five_mm").unwrap();
+        assert_eq!(e.source, Source::Phrase);
+        assert_eq!(
+            e.phones,
+            [
+                "F AO R T IY F AY V EH M EH M",
+                "F AO R T IY F AY V M IH L AH M IY T ER"
+            ]
+        );
+        let many = p.entry("mm_mm_mm_mm").unwrap();
+        assert_eq!(
+            many.phones.len(),
+            MAX_PHRASE_VARIANTS,
+            "16 combinations, capped"
+        );
+        assert_eq!(
+            many.phones[0],
+            ["EH M EH M"; 4].join(" "),
+            "first readings first"
+        );
+        assert!(p.entry("gold_#").is_none(), "a part without pronunciation");
     }
 
     #[test]

@@ -2,8 +2,9 @@
 //! parameter) and the rejection of off-command speech.
 //!
 //! Rejection: a grammar decoder always finds *some* sentence of the grammar. So every
-//! utterance is decoded twice: with the grammar, and with a free loop of one-phone "words"
-//! (the garbage model, which explains any speech about as well as speech can be explained).
+//! utterance is decoded twice: with the grammar, and with a free loop of context-independent
+//! phones (pocketsphinx's `-allphone` search with `-allphone_ci`, no phone language model: the
+//! garbage model, which explains any speech about as well as speech can be explained).
 //! Speech the grammar covers scores nearly as well with the grammar as with the phone loop;
 //! off-command speech ("what time is it"), forced into a grammar sentence, scores much worse.
 //! The score gap per 10 ms frame, through a logistic curve, is the confidence; below
@@ -13,16 +14,20 @@
 //! Why two searches rather than the phone loop as a rival branch of the grammar network (an
 //! earlier version): inside one search the loop won on whole commands whenever one word was
 //! badly matched or the audio was noisy, and the decision was all or nothing. Two searches give
-//! the grammar's best sentence always and a graded score to decide on.
+//! the grammar's best sentence always and a graded score to decide on. Both decoders score
+//! every senone in every frame (`-compallsen`), so both paths are measured against the same
+//! per-frame best and their gap means the same in every utterance; the loop's decoder looks at
+//! every second frame only (`-ds 2`), which halves its cost and keeps the gap as sharp on the
+//! bench. (A loop of one-phone words in a word network, the version before, cost twice as much:
+//! the network search keeps a history per state and left phone in every frame.)
 
 use std::collections::{BTreeMap, HashMap};
 use std::path::PathBuf;
 use std::time::Instant;
 
-use crate::fsg::Network;
 use crate::grammar::Jsgf;
 use crate::pron::{self, Entry, Lexicon};
-use crate::sphinx::{Decoder, ModelPaths};
+use crate::sphinx::{Decoder, ModelPaths, Segment};
 use crate::wav::Audio;
 use crate::VoiceError;
 
@@ -35,93 +40,106 @@ pub const COMMAND_SEARCH: &str = "command";
 /// Search name of the phone loop every utterance is also decoded with.
 pub const GARBAGE_SEARCH: &str = "garbage";
 
-/// The phone loop alone: any sequence of one or more phones.
-pub fn phone_loop(penalty: f64) -> Network {
-    with_garbage(
-        Network {
-            states: 2,
-            start: 0,
-            end: 1,
-            ..Network::default()
-        },
-        penalty,
-    )
+/// A jump of the estimated signal-to-noise ratio (dB) between two utterances larger than this
+/// counts as a new channel: the front end forgets the noise floor it tracked.
+pub const NEW_CHANNEL_DB: f64 = 15.0;
+
+/// Settings of the phone loop's decoder (see the module doc).
+const LOOP_ARGS: [&str; 4] = ["-allphone_ci", "yes", "-ds", "2"];
+
+/// The silence and noise "phones" of the acoustic model, which are not speech.
+fn is_filler_phone(p: &str) -> bool {
+    p == "SIL" || p.starts_with('+') || p.starts_with('[')
 }
 
-/// The acoustic model's context-independent phones; each becomes a one-phone word `ph_xx` of
-/// the phone loop.
-pub const PHONES: [&str; 39] = [
-    "AA", "AE", "AH", "AO", "AW", "AY", "B", "CH", "D", "DH", "EH", "ER", "EY", "F", "G", "HH",
-    "IH", "IY", "JH", "K", "L", "M", "N", "NG", "OW", "OY", "P", "R", "S", "SH", "T", "TH", "UH",
-    "UW", "V", "W", "Y", "Z", "ZH",
-];
-
-fn phone_word(p: &str) -> String {
-    format!("ph_{}", p.to_lowercase())
+/// Is this segment of a grammar path silence, noise or a null transition (not a word)?
+fn is_filler_word(w: &str) -> bool {
+    w.starts_with('<') || w.starts_with('(') || w.starts_with('[') || w.starts_with('+')
 }
 
-/// Adds the garbage branch to a network: from its start, one or more phone words, each with
-/// probability `exp(penalty)`, to its end.
-pub fn with_garbage(mut net: Network, penalty: f64) -> Network {
-    let a = net.states;
-    let b = a + 1;
-    net.states += 2;
-    net.arcs.push((net.start, a, None));
-    for p in PHONES {
-        net.weighted.push((a, b, phone_word(p), penalty.exp()));
+/// The phone loop's acoustic score over frames `start..=end`, each loop segment counted in
+/// proportion to its overlap.
+fn loop_score_over(segments: &[Segment], start: i32, end: i32) -> f64 {
+    segments
+        .iter()
+        .map(|s| {
+            let overlap = (end.min(s.end) - start.max(s.start) + 1).max(0);
+            f64::from(s.acoustic) * f64::from(overlap) / f64::from((s.end - s.start + 1).max(1))
+        })
+        .sum()
+}
+
+/// The score gap per frame over the frames the grammar path spends in words (not in
+/// silence): None without words. Why besides the whole gap: silence scores alike in both
+/// searches, so an utterance the grammar explains as a short sentence in a lot of silence
+/// ("did you see the game last night" as "the workpiece is on") has a good whole gap and a
+/// bad speech gap.
+pub fn speech_gap(grammar: &[Segment], phone_loop: &[Segment]) -> Option<f64> {
+    let (mut acoustic, mut reference, mut frames) = (0.0, 0.0, 0);
+    for w in grammar
+        .iter()
+        .filter(|s| !is_filler_word(&s.word) && s.end >= s.start)
+    {
+        acoustic += f64::from(w.acoustic);
+        reference += loop_score_over(phone_loop, w.start, w.end);
+        frames += w.end - w.start + 1;
     }
-    net.arcs.push((b, a, None));
-    net.arcs.push((b, net.end, None));
-    net
-}
-
-/// Is this hypothesis word from the garbage branch?
-pub fn is_garbage(word: &str) -> bool {
-    word.starts_with("ph_")
+    (frames > 0).then(|| (acoustic - reference) / f64::from(frames))
 }
 
 /// The rejection knobs.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Calibration {
-    /// Natural-log penalty per phone of the garbage loop (more negative: the loop explains
-    /// speech less well, so fewer rejections).
-    pub garbage_phone_log_penalty: f64,
-    /// Least confidence of an accepted grammar sentence.
+    /// Least confidence of an accepted grammar sentence. Why 0.8 rather than 0.5: the
+    /// dialogue multiplies this confidence with the NLU's and asks the worker to rephrase
+    /// below 0.5 (thesis §5.2.3), so an accepted sentence must carry enough confidence to be
+    /// at least confirmed ("You want me to ...?") rather than silently thrown away there.
     pub min_confidence: f64,
     /// Score gap per frame (grammar path minus phone-loop path, pocketsphinx units) at which
     /// the confidence of clean audio is 0.5, and the curve's width.
     pub fit_midpoint: f64,
     pub fit_width: f64,
-    /// Below this signal-to-noise ratio (dB, [`crate::wav::snr_db`]) the midpoint moves down
-    /// by `noise_shift_per_db` per dB: the phone loop explains noise better than any sentence
-    /// does, so a noisy command lies further below the loop than a clean one.
+    /// Below this signal-to-noise ratio (dB, [`crate::wav::snr_db`]) the midpoint rises by
+    /// `noise_raise_per_db` per dB: in noise, short grammar words ("it", "that one") absorb
+    /// the noise about as well as the phone loop does, so off-command speech comes closer to
+    /// the loop, and the bar must rise to keep it out.
     pub clean_snr_db: f64,
-    pub noise_shift_per_db: f64,
+    pub noise_raise_per_db: f64,
+    /// The score decided on is the lesser of the whole gap and the speech gap
+    /// ([`speech_gap`]) plus this margin (speech alone lies lower than speech with silence).
+    pub speech_margin: f64,
 }
 
 impl Calibration {
+    /// The score to decide on: the whole gap, or the speech gap plus the margin if lower.
+    pub fn score(&self, gap: f64, speech_gap: Option<f64>) -> f64 {
+        speech_gap.map_or(gap, |s| gap.min(s + self.speech_margin))
+    }
+
     /// Confidence 0..1 of a score gap per frame in audio of `snr_db`.
     pub fn fit(&self, gap_per_frame: f64, snr_db: f64) -> f64 {
         let mid =
-            self.fit_midpoint - self.noise_shift_per_db * (self.clean_snr_db - snr_db).max(0.0);
+            self.fit_midpoint + self.noise_raise_per_db * (self.clean_snr_db - snr_db).max(0.0);
         1.0 / (1.0 + (-(gap_per_frame - mid) / self.fit_width).exp())
     }
 }
 
 impl Default for Calibration {
-    /// Chosen with `skillmesh bench voice` on espeak-ng and flite clips of the MRK4.0 grammar
-    /// against off-command sentences: clean commands lie at -13..+8 per frame, clean
-    /// off-command clips at -27..-12; with 10 dB noise (estimated at 12-15 dB) commands at
-    /// -22..+2, off-command clips at -27..-16. Clean speech is separated; noisy speech is
-    /// not, and the noise shift trades noisy commands against noisy rejections.
+    /// Tuned on the sets of `skillmesh bench voice` (espeak-ng en-us, en-us+m3 and flite
+    /// reading the MRK4.0 commands and off-command sentences, clean and with 10 dB white
+    /// noise); the bench's held-out sentences were not used. Clean: commands score -15.8..+10,
+    /// off-command clips -34..-16.2 (the bar, -16.1, sits in that thin gap). Noisy (estimated
+    /// 13-15 dB SNR): off-command clips up to -4.8, correctly heard commands from -22; the bar
+    /// there (about -4.5) gives up most noisy commands to keep every noisy off-command out.
     fn default() -> Self {
+        // Accepted from a score of -16.1 (clean): the midpoint plus ln 4 widths.
         Calibration {
-            garbage_phone_log_penalty: 0.0,
-            min_confidence: 0.5,
-            fit_midpoint: -12.0,
-            fit_width: 1.5,
-            clean_snr_db: 30.0,
-            noise_shift_per_db: 0.25,
+            min_confidence: 0.8,
+            fit_midpoint: -17.5,
+            fit_width: 1.0,
+            clean_snr_db: 35.0,
+            noise_raise_per_db: 0.47,
+            speech_margin: 4.0,
         }
     }
 }
@@ -146,7 +164,7 @@ pub struct Recognition {
     pub confidence: f64,
     /// A grammar sentence won against the garbage loop with enough confidence.
     pub accepted: bool,
-    /// Phones of the garbage loop's path when rejected (0 when accepted).
+    /// Speech phones of the phone loop's path when rejected (0 when accepted).
     pub garbage_phones: usize,
     /// Which grammar: `command` or `parameter:NAME`.
     pub search: String,
@@ -167,6 +185,8 @@ pub struct Recognizer {
     narrowed: HashMap<String, bool>,
     dict_path: PathBuf,
     pub calibration: Calibration,
+    /// Estimated signal-to-noise ratio of the last utterance (see [`Self::recognize`]).
+    last_snr: Option<f64>,
 }
 
 fn temp_dict_path() -> PathBuf {
@@ -195,13 +215,11 @@ impl Recognizer {
         let lexicon = Lexicon::load(&model.dict)?;
         let dict_path = temp_dict_path();
         write_dict(&dict_path, "yes Y EH S\n")?;
-        let decoder = Decoder::new(model, &dict_path)?;
-        let phones: String = PHONES
-            .iter()
-            .map(|p| format!("{} {p}\n", phone_word(p)))
-            .collect();
-        write_dict(&phones_dict(&dict_path), &phones)?;
-        let garbage = Decoder::new(model, &phones_dict(&dict_path))?;
+        let decoder = Decoder::new(model, &dict_path, &[])?;
+        // The phone loop needs no words, but the library loads a dictionary for every decoder.
+        write_dict(&phones_dict(&dict_path), "yes Y EH S\n")?;
+        let mut garbage = Decoder::new(model, &phones_dict(&dict_path), &LOOP_ARGS)?;
+        garbage.set_phone_loop(GARBAGE_SEARCH)?;
         Ok(Recognizer {
             decoder,
             garbage,
@@ -211,13 +229,16 @@ impl Recognizer {
             narrowed: HashMap::new(),
             dict_path,
             calibration: Calibration::default(),
+            last_snr: None,
         })
     }
 
     /// Loads a new grammar (the NLU's JSGF export): generates the dictionary for its words and
     /// compiles the command search. Narrowed searches are compiled on first use.
     pub fn set_grammar(&mut self, jsgf: &str) -> Result<(), VoiceError> {
-        let g = Jsgf::parse(jsgf)?.with_manual_reports();
+        let g = Jsgf::parse(jsgf)?
+            .with_manual_reports()
+            .with_phrases_as_words();
         let fresh = pron::dictionary(&g.vocabulary(), &self.lexicon)?;
         // The dictionary only grows: pocketsphinx re-initialises every existing search on a
         // dictionary change and crashes on a search whose words vanished.
@@ -227,17 +248,14 @@ impl Recognizer {
         write_dict(&self.dict_path, &dict)?;
         self.decoder.load_dict(&self.dict_path)?;
         let net = crate::fsg::compile(&g)?;
+        tracing::debug!(
+            states = net.states,
+            arcs = net.arcs.len(),
+            "command network"
+        );
         self.decoder.set_fsg(
             COMMAND_SEARCH,
             &net.to_fsg(COMMAND_SEARCH),
-            &self.fsg_path(),
-        )?;
-        // (pocketsphinx's own phone search, `-allphone`, decodes with triphones: 6 s per
-        // utterance here; a loop of one-phone words is fast enough.)
-        let garbage = phone_loop(self.calibration.garbage_phone_log_penalty);
-        self.garbage.set_fsg(
-            GARBAGE_SEARCH,
-            &garbage.to_fsg(GARBAGE_SEARCH),
             &self.fsg_path(),
         )?;
         self.entries = entries;
@@ -333,12 +351,27 @@ impl Recognizer {
         let snr = crate::wav::snr_db(audio);
         // Whole-utterance first: its cepstral mean depends on this utterance only, so a short
         // "yes" after a long command is heard the same as on its own. When that search ends
-        // outside the network (it happens on long utterances), decode again block-wise.
+        // outside the network (it happens on long utterances, and on most off-command speech),
+        // decode again block-wise. Beware: the library's first block-wise decode switches the
+        // decoder's cepstral mean normalisation for good from per-utterance to a running
+        // mean carried from utterance to utterance (feat.c turns CMN_BATCH into CMN_PRIOR
+        // outside whole-utterance mode), so from then on what was heard before matters. On
+        // the bench that mix is the best of the ways tried (a running mean from the start:
+        // 94 % clean accuracy; never switching, i.e. no retry: 85 %).
+        // The front end's noise floor carries over from one utterance to the next (the same
+        // worker at the same place: it adapts), unless the signal-to-noise ratio jumps (a new
+        // channel, or the noise stopped): then it starts afresh, else a clean command right
+        // after noisy ones is heard through the old noise estimate and often rejected.
+        let new_stream = self
+            .last_snr
+            .is_none_or(|last| (last - snr).abs() > NEW_CHANNEL_DB);
+        self.last_snr = Some(snr);
         let (decoder, garbage) = (&mut self.decoder, &mut self.garbage);
         let samples = &audio.samples;
         let (h, g) = std::thread::scope(|scope| {
-            let loop_pass = scope.spawn(|| garbage.decode(GARBAGE_SEARCH, samples, true));
-            let h = decoder.decode(&search, samples, true);
+            let loop_pass =
+                scope.spawn(|| garbage.decode(GARBAGE_SEARCH, samples, true, new_stream));
+            let h = decoder.decode(&search, samples, true, new_stream);
             let g = loop_pass.join().unwrap_or_else(|_| {
                 Err(VoiceError::Engine("the phone-loop decoder panicked".into()))
             });
@@ -346,25 +379,38 @@ impl Recognizer {
         });
         let (mut h, mut g) = (h?, g?);
         if h.text.trim().is_empty() {
-            h = self.decoder.decode(&search, samples, false)?;
-            g = self.garbage.decode(GARBAGE_SEARCH, samples, false)?;
+            h = self.decoder.decode(&search, samples, false, false)?;
+            g = self.garbage.decode(GARBAGE_SEARCH, samples, false, false)?;
         }
         let decode_ms = t0.elapsed().as_secs_f64() * 1000.0;
+        // The phone search reports its path score through its segments only.
+        let loop_score: i64 = g
+            .segments
+            .iter()
+            .map(|s| i64::from(s.acoustic) + i64::from(s.language))
+            .sum();
         let frames = h.frames.max(1);
-        let gap = (h.score as f64 - g.score as f64) / frames as f64;
+        // Still no grammar hypothesis (no path reached the end of the network): rejected.
+        let gap = (f64::from(h.score) - loop_score as f64) / f64::from(frames);
         let words: Vec<&str> = h.text.split_whitespace().collect();
-        let garbage_phones = g.text.split_whitespace().filter(|w| is_garbage(w)).count();
+        let garbage_phones = g
+            .segments
+            .iter()
+            .filter(|s| !is_filler_phone(&s.word))
+            .count();
+        let speech = speech_gap(&h.segments, &g.segments);
         let confidence = if words.is_empty() {
             0.0
         } else {
-            self.calibration.fit(gap, snr)
+            self.calibration
+                .fit(self.calibration.score(gap, speech), snr)
         };
         let accepted = !words.is_empty() && confidence >= self.calibration.min_confidence;
-        tracing::debug!(search = %search, hyp = %h.text, score = h.score, garbage = g.score,
-            gap, confidence, frames, accepted, snr, "decoded");
+        tracing::debug!(search = %search, hyp = %h.text, score = h.score, garbage = loop_score,
+            gap, speech = speech.unwrap_or(f64::NAN), confidence, frames, accepted, snr, "decoded");
         // A rejected utterance carries no text: nothing of it may reach the dialogue.
         let text = if accepted {
-            words.join(" ")
+            words.join(" ").replace(crate::grammar::PHRASE_JOINER, " ")
         } else {
             String::new()
         };
@@ -392,77 +438,74 @@ impl Drop for Recognizer {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fsg;
-
-    fn net() -> Network {
-        let g = Jsgf::parse(
-            "grammar g;\npublic <a> = bring me <a__object>;\n<a__object> = gold | silver;\n",
-        )
-        .unwrap();
-        fsg::compile(&g).unwrap()
-    }
-
-    #[test]
-    fn the_garbage_branch_rivals_the_grammar_from_start_to_end() {
-        let n = with_garbage(net(), -2.0);
-        assert!(n.accepts("bring me gold"), "the grammar stays");
-        assert!(
-            n.accepts("ph_w ph_ah ph_t"),
-            "any phone sequence is garbage"
-        );
-        assert!(
-            !n.accepts("bring me ph_g"),
-            "garbage does not mix into a sentence"
-        );
-        assert!(!n.accepts(""), "at least one phone");
-        assert_eq!(n.weighted.len(), PHONES.len());
-        let p = (-2.0f64).exp();
-        assert!(n
-            .weighted
-            .iter()
-            .all(|(_, _, w, q)| is_garbage(w) && (q - p).abs() < 1e-12));
-        let text = n.to_fsg("c");
-        assert!(
-            text.contains(" ph_zh\n") && text.contains(&format!("{p:e}")),
-            "{text}"
-        );
-    }
 
     #[test]
     fn fit_is_monotone_and_centred_on_its_midpoint() {
         let c = Calibration::default();
         assert!((c.fit(c.fit_midpoint, 60.0) - 0.5).abs() < 1e-12);
-        assert!(c.fit(0.0, 60.0) > c.fit(-5.0, 60.0) && c.fit(-5.0, 60.0) > c.fit(-20.0, 60.0));
+        assert!(c.fit(0.0, 60.0) > c.fit(-10.0, 60.0) && c.fit(-10.0, 60.0) > c.fit(-20.0, 60.0));
         assert!(
             c.fit(0.0, 60.0) > 0.95,
             "a grammar path as good as the phones is sure"
         );
-        assert!(c.fit(-20.0, 60.0) < 0.01);
+        assert!(c.fit(-25.0, 60.0) < 0.01);
     }
 
     #[test]
-    fn noise_lowers_the_bar_in_proportion() {
+    fn noise_raises_the_bar_in_proportion() {
         let c = Calibration::default();
         assert_eq!(
-            c.fit(-14.0, 30.0),
+            c.fit(-14.0, c.clean_snr_db),
             c.fit(-14.0, 60.0),
             "clean enough is clean"
         );
-        assert!(c.fit(-14.0, 10.0) > 0.85 && c.fit(-14.0, 60.0) < 0.3);
-        let shifted = c.fit_midpoint - 20.0 * c.noise_shift_per_db;
-        assert!((c.fit(shifted, 10.0) - 0.5).abs() < 1e-12);
+        assert!(c.fit(-14.0, 60.0) > 0.85 && c.fit(-14.0, 12.0) < 0.01);
+        let raised = c.fit_midpoint + 20.0 * c.noise_raise_per_db;
+        assert!((c.fit(raised, c.clean_snr_db - 20.0) - 0.5).abs() < 1e-12);
+    }
+
+    fn seg(word: &str, start: i32, end: i32, acoustic: i32) -> Segment {
+        Segment {
+            word: word.into(),
+            start,
+            end,
+            acoustic,
+            language: 0,
+        }
     }
 
     #[test]
-    fn the_phone_loop_takes_any_phone_sequence() {
-        let n = phone_loop(0.0);
-        assert!(n.accepts("ph_w ph_ah ph_t") && n.accepts("ph_zh") && !n.accepts(""));
-        assert!(!n.accepts("gold"));
+    fn the_speech_gap_leaves_out_silence_and_prorates_loop_segments() {
+        let grammar = [
+            seg("<sil>", 0, 9, -100),
+            seg("gold", 10, 19, -300),
+            seg("(NULL)", 19, 19, 0),
+            seg("<sil>", 20, 29, -100),
+        ];
+        let phone_loop = [
+            seg("SIL", 0, 4, -50),
+            seg("G", 5, 14, -200),
+            seg("OW", 15, 29, -300),
+        ];
+        // Frames 10..=19 of the loop: half of G (-100) and a third of OW (-100).
+        let g = speech_gap(&grammar, &phone_loop).unwrap();
+        assert!((g - (-300.0 + 200.0) / 10.0).abs() < 1e-9, "{g}");
+        assert_eq!(speech_gap(&grammar[..1], &phone_loop), None, "silence only");
     }
 
     #[test]
-    fn garbage_words_are_recognized_by_name() {
-        assert!(is_garbage("ph_aa") && !is_garbage("phone") && !is_garbage("gold"));
-        assert_eq!(phone_word("ZH"), "ph_zh");
+    fn the_lesser_of_whole_and_speech_gap_decides() {
+        let c = Calibration::default();
+        assert_eq!(c.score(-5.0, None), -5.0);
+        assert_eq!(c.score(-5.0, Some(-20.0)), -20.0 + c.speech_margin);
+        assert_eq!(c.score(-5.0, Some(0.0)), -5.0);
+    }
+
+    #[test]
+    fn silence_and_noise_phones_are_not_speech() {
+        assert!(is_filler_phone("SIL") && is_filler_phone("+NSN+") && is_filler_phone("[NOISE]"));
+        assert!(!is_filler_phone("AA") && !is_filler_phone("S"));
+        assert!(is_filler_word("<sil>") && is_filler_word("(NULL)") && is_filler_word("[NOISE]"));
+        assert!(!is_filler_word("gold") && !is_filler_word("edelgold_b_minus"));
     }
 }

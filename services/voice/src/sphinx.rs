@@ -31,12 +31,19 @@ type FsgModelReadfile = unsafe extern "C" fn(*const c_char, *mut c_void, f32) ->
 type FsgModelFree = unsafe extern "C" fn(*mut c_void) -> c_int;
 type PsSetFsg = unsafe extern "C" fn(*mut c_void, *const c_char, *mut c_void) -> c_int;
 type PsSetSearch = unsafe extern "C" fn(*mut c_void, *const c_char) -> c_int;
+type PsStartStream = unsafe extern "C" fn(*mut c_void) -> c_int;
 type PsStartUtt = unsafe extern "C" fn(*mut c_void) -> c_int;
 type PsEndUtt = unsafe extern "C" fn(*mut c_void) -> c_int;
 type PsProcessRaw = unsafe extern "C" fn(*mut c_void, *const i16, usize, c_int, c_int) -> c_int;
 type PsGetHyp = unsafe extern "C" fn(*mut c_void, *mut i32) -> *const c_char;
 type PsGetNFrames = unsafe extern "C" fn(*mut c_void) -> c_int;
 type PsGetLogmath = unsafe extern "C" fn(*mut c_void) -> *mut c_void;
+type PsSetAllphoneFile = unsafe extern "C" fn(*mut c_void, *const c_char, *const c_char) -> c_int;
+type PsSegIter = unsafe extern "C" fn(*mut c_void) -> *mut c_void;
+type PsSegNext = unsafe extern "C" fn(*mut c_void) -> *mut c_void;
+type PsSegWord = unsafe extern "C" fn(*mut c_void) -> *const c_char;
+type PsSegFrames = unsafe extern "C" fn(*mut c_void, *mut c_int, *mut c_int);
+type PsSegProb = unsafe extern "C" fn(*mut c_void, *mut i32, *mut i32, *mut i32) -> i32;
 
 /// The library's entry points, resolved once.
 struct Api {
@@ -52,12 +59,19 @@ struct Api {
     ps_set_fsg: PsSetFsg,
     fsg_model_readfile: FsgModelReadfile,
     fsg_model_free: FsgModelFree,
+    ps_start_stream: PsStartStream,
     ps_start_utt: PsStartUtt,
     ps_end_utt: PsEndUtt,
     ps_process_raw: PsProcessRaw,
     ps_get_hyp: PsGetHyp,
     ps_get_n_frames: PsGetNFrames,
     ps_get_logmath: PsGetLogmath,
+    ps_set_allphone_file: PsSetAllphoneFile,
+    ps_seg_iter: PsSegIter,
+    ps_seg_next: PsSegNext,
+    ps_seg_word: PsSegWord,
+    ps_seg_frames: PsSegFrames,
+    ps_seg_prob: PsSegProb,
     // Keep the libraries loaded for as long as the pointers above are used.
     _ps: Library,
     _sb: Library,
@@ -112,13 +126,19 @@ impl Api {
             ps_set_fsg: sym!(ps, "ps_set_fsg"),
             fsg_model_readfile: sym!(sb, "fsg_model_readfile"),
             fsg_model_free: sym!(sb, "fsg_model_free"),
+            ps_start_stream: sym!(ps, "ps_start_stream"),
             ps_start_utt: sym!(ps, "ps_start_utt"),
             ps_end_utt: sym!(ps, "ps_end_utt"),
             ps_process_raw: sym!(ps, "ps_process_raw"),
             ps_get_hyp: sym!(ps, "ps_get_hyp"),
             ps_get_n_frames: sym!(ps, "ps_get_n_frames"),
-
             ps_get_logmath: sym!(ps, "ps_get_logmath"),
+            ps_set_allphone_file: sym!(ps, "ps_set_allphone_file"),
+            ps_seg_iter: sym!(ps, "ps_seg_iter"),
+            ps_seg_next: sym!(ps, "ps_seg_next"),
+            ps_seg_word: sym!(ps, "ps_seg_word"),
+            ps_seg_frames: sym!(ps, "ps_seg_frames"),
+            ps_seg_prob: sym!(ps, "ps_seg_prob"),
             _ps: ps,
             _sb: sb,
         })
@@ -161,6 +181,18 @@ impl ModelPaths {
     }
 }
 
+/// One word (or phone, or silence) of a search's best path.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Segment {
+    pub word: String,
+    /// First and last frame (10 ms each), inclusive.
+    pub start: i32,
+    pub end: i32,
+    /// Acoustic and language (transition) score of the segment, pocketsphinx units.
+    pub acoustic: i32,
+    pub language: i32,
+}
+
 /// One search's result on one utterance.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RawHyp {
@@ -168,6 +200,8 @@ pub struct RawHyp {
     /// Path score (log base 1.0001 as pocketsphinx keeps it; more negative is worse).
     pub score: i32,
     pub frames: i32,
+    /// The best path word by word.
+    pub segments: Vec<Segment>,
 }
 
 static GLOBAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
@@ -197,7 +231,7 @@ fn path_str(p: &Path) -> Result<CString, VoiceError> {
 
 impl Decoder {
     /// Loads the acoustic model once, with `dict` as the (small, generated) dictionary.
-    pub fn new(model: &ModelPaths, dict: &Path) -> Result<Decoder, VoiceError> {
+    pub fn new(model: &ModelPaths, dict: &Path, extra: &[&str]) -> Result<Decoder, VoiceError> {
         model.check()?;
         let api = Api::load()?;
         // The library's log and configuration are process-global: silence it once, and create
@@ -205,31 +239,40 @@ impl Decoder {
         let _guard = GLOBAL.lock().unwrap_or_else(|e| e.into_inner());
         // SAFETY: a NULL stream turns the library's logging off.
         unsafe { (api.err_set_logfp)(std::ptr::null_mut()) };
-        let args: Vec<CString> = [
-            "-hmm".to_string(),
-            model.hmm.display().to_string(),
-            "-dict".to_string(),
-            dict.display().to_string(),
-            // The grammar's Viterbi path is the answer: no lattice pass (time), and its score
-            // is comparable with the phone loop's (rejection).
-            "-bestpath".to_string(),
-            "no".to_string(),
-            // Every senone scored in every frame: the grammar's and the phone loop's path
-            // scores are then normalised alike and can be compared (rejection).
-            "-compallsen".to_string(),
-            "yes".to_string(),
-        ]
-        .iter()
-        .cloned()
-        // Operators may tune the decoder (beams, -topn) without a rebuild.
-        .chain(
-            std::env::var("SKILLMESH_SPHINX_ARGS")
-                .unwrap_or_default()
-                .split_whitespace()
-                .map(str::to_string),
-        )
-        .map(|s| cstr(&s, "a decoder argument"))
-        .collect::<Result<_, _>>()?;
+        let mut settings: Vec<(String, String)> = vec![
+            ("-hmm".into(), model.hmm.display().to_string()),
+            ("-dict".into(), dict.display().to_string()),
+            // The grammar's Viterbi path is the answer: no lattice pass (time).
+            ("-bestpath".into(), "no".into()),
+            // Every senone scored in every frame: path scores of different searches are then
+            // normalised alike (by the frame's best senone) and can be compared (rejection).
+            ("-compallsen".into(), "yes".into()),
+        ];
+        // The caller's settings, then the operator's (`SKILLMESH_SPHINX_ARGS`, to tune beams
+        // or -topn without a rebuild), each replacing an earlier value of the same flag.
+        let env = std::env::var("SKILLMESH_SPHINX_ARGS").unwrap_or_default();
+        let more: Vec<&str> = extra
+            .iter()
+            .copied()
+            .chain(env.split_whitespace())
+            .collect();
+        for pair in more.chunks(2) {
+            let [k, v] = pair else {
+                return Err(VoiceError::Engine(format!(
+                    "decoder argument `{}` has no value",
+                    pair[0]
+                )));
+            };
+            match settings.iter_mut().find(|(key, _)| key == k) {
+                Some(slot) => slot.1 = v.to_string(),
+                None => settings.push((k.to_string(), v.to_string())),
+            }
+        }
+        let args: Vec<CString> = settings
+            .iter()
+            .flat_map(|(k, v)| [k, v])
+            .map(|s| cstr(s, "a decoder argument"))
+            .collect::<Result<_, _>>()?;
         let argv: Vec<*const c_char> = args.iter().map(|a| a.as_ptr()).collect();
         // SAFETY: argv holds argc valid C strings that outlive the call; defn comes from ps_args.
         let config = unsafe {
@@ -331,20 +374,71 @@ impl Decoder {
         Ok(())
     }
 
+    /// Adds (or replaces) a named free phone loop (`-allphone` search without a phone
+    /// language model: every phone may follow every phone, with `-pip` per phone).
+    pub fn set_phone_loop(&mut self, name: &str) -> Result<(), VoiceError> {
+        let n = cstr(name, "search name")?;
+        // SAFETY: ps valid, n outlives the call; a NULL path means no phone language model.
+        let rc = unsafe { (self.api.ps_set_allphone_file)(self.ps, n.as_ptr(), std::ptr::null()) };
+        if rc < 0 {
+            return Err(VoiceError::Engine(format!(
+                "pocketsphinx could not create the phone loop `{name}`"
+            )));
+        }
+        Ok(())
+    }
+
+    /// The best path of the last utterance, segment by segment.
+    fn segments(&mut self) -> Vec<Segment> {
+        let mut out = vec![];
+        // SAFETY: the iterator is walked to its end (which frees it) or freed here; each
+        // word pointer is copied before the next step.
+        unsafe {
+            let mut seg = (self.api.ps_seg_iter)(self.ps);
+            while !seg.is_null() {
+                let w = (self.api.ps_seg_word)(seg);
+                let word = if w.is_null() {
+                    String::new()
+                } else {
+                    CStr::from_ptr(w).to_string_lossy().into_owned()
+                };
+                let (mut sf, mut ef) = (0, 0);
+                (self.api.ps_seg_frames)(seg, &mut sf, &mut ef);
+                let (mut ascr, mut lscr, mut lback) = (0, 0, 0);
+                (self.api.ps_seg_prob)(seg, &mut ascr, &mut lscr, &mut lback);
+                out.push(Segment {
+                    word,
+                    start: sf,
+                    end: ef,
+                    acoustic: ascr,
+                    language: lscr,
+                });
+                seg = (self.api.ps_seg_next)(seg);
+            }
+        }
+        out
+    }
+
     /// Decodes one whole utterance (16 kHz mono samples) with the named search: `whole` hands
     /// it over in one call (cepstral mean from this utterance alone), else in 2048-sample
     /// blocks as a live microphone would (the mean carried over from earlier utterances).
+    /// `new_stream` makes the front end forget the noise floor it tracked over earlier
+    /// utterances (a new channel); else it carries on adapting.
     pub fn decode(
         &mut self,
         search: &str,
         samples: &[i16],
         whole: bool,
+        new_stream: bool,
     ) -> Result<RawHyp, VoiceError> {
         let n = cstr(search, "search name")?;
         // SAFETY: all calls get the valid decoder and buffers that outlive them.
         unsafe {
             if (self.api.ps_set_search)(self.ps, n.as_ptr()) < 0 {
                 return Err(VoiceError::Engine(format!("no search named `{search}`")));
+            }
+            if new_stream && (self.api.ps_start_stream)(self.ps) < 0 {
+                return Err(VoiceError::Engine("could not start an audio stream".into()));
             }
             if (self.api.ps_start_utt)(self.ps) < 0 {
                 return Err(VoiceError::Engine("could not start an utterance".into()));
@@ -375,10 +469,12 @@ impl Decoder {
                 CStr::from_ptr(hyp).to_string_lossy().into_owned()
             };
             let frames = (self.api.ps_get_n_frames)(self.ps);
+            let segments = self.segments();
             Ok(RawHyp {
                 text,
                 score,
                 frames,
+                segments,
             })
         }
     }
