@@ -320,4 +320,22 @@ impl Mesh {
     pub fn kb_location(&self, id: &str) -> String {
         location_of(&self.cli_json(&["kb", "show", id, "--json"]))
     }
+
+    /// The ids of the instances of `concept` at `place`, as `skillmesh kb find` lists them.
+    pub fn instances_at(&self, concept: &str, place: &str) -> Vec<String> {
+        let found = self.cli_json(&[
+            "kb",
+            "find",
+            concept,
+            "--where",
+            &format!("location={place}"),
+            "--json",
+        ]);
+        found
+            .as_array()
+            .unwrap_or_else(|| panic!("`kb find {concept}` did not list: {found}"))
+            .iter()
+            .filter_map(|f| f["id"].as_str().map(str::to_string))
+            .collect()
+    }
 }

@@ -146,24 +146,6 @@ fn job_done(mesh: &Mesh, session: &str, lang: &str, text: &str) -> Vec<Value> {
     events
 }
 
-/// The screws at the worker's place that were not there before.
-fn screws_at(mesh: &Mesh, place: &str) -> Vec<String> {
-    let found = mesh.cli_json(&[
-        "kb",
-        "find",
-        "WatchScrew",
-        "--where",
-        &format!("location={place}"),
-        "--json",
-    ]);
-    found
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter_map(|f| f["id"].as_str().map(str::to_string))
-        .collect()
-}
-
 /// Sentences of one language for the §7.5 session.
 struct Script {
     lang: &'static str,
@@ -207,7 +189,7 @@ fn worker_session(name: &str, sc: &Script) {
     let (w, lang) = ("worker-75", sc.lang);
     let housing = "edelgold_b_minus";
     assert_eq!(location(&mesh, housing), "storage");
-    let screws_before = screws_at(&mesh, "workbench");
+    let screws_before = mesh.instances_at("WatchScrew", "workbench");
 
     // 1. The housing comes to the workbench.
     job_done(&mesh, w, lang, sc.housing);
@@ -219,7 +201,8 @@ fn worker_session(name: &str, sc: &Script) {
 
     // 3. The screws that fit the workpiece (the KB finds them, the workpiece is grounded).
     let ev = job_done(&mesh, w, lang, sc.screws);
-    let new_screws: Vec<String> = screws_at(&mesh, "workbench")
+    let new_screws: Vec<String> = mesh
+        .instances_at("WatchScrew", "workbench")
         .into_iter()
         .filter(|s| !screws_before.contains(s))
         .collect();

@@ -214,23 +214,6 @@ impl<'a> Worker<'a> {
     }
 }
 
-fn screws_at(mesh: &Mesh, place: &str) -> Vec<String> {
-    let found = mesh.cli_json(&[
-        "kb",
-        "find",
-        "WatchScrew",
-        "--where",
-        &format!("location={place}"),
-        "--json",
-    ]);
-    found
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter_map(|f| f["id"].as_str().map(str::to_string))
-        .collect()
-}
-
 fn joined_to(mesh: &Mesh, id: &str) -> String {
     property(&mesh.cli_json(&["kb", "show", id, "--json"]), "joined_to")
         .as_str()
@@ -259,7 +242,7 @@ async fn worker_session(
 ) -> (usize, usize) {
     let housing = "edelgold_b_minus";
     assert_eq!(mesh.kb_location(housing), "storage");
-    let screws_before = screws_at(mesh, "workbench");
+    let screws_before = mesh.instances_at("WatchScrew", "workbench");
     let mut w = Worker::new(bus, session, noisy).await;
 
     // 1. The housing comes to the workbench.
@@ -272,7 +255,8 @@ async fn worker_session(
 
     // 3. The screws that fit the workpiece.
     let lines = w.job("hand me the appropriate screws").await;
-    let new_screws: Vec<String> = screws_at(mesh, "workbench")
+    let new_screws: Vec<String> = mesh
+        .instances_at("WatchScrew", "workbench")
         .into_iter()
         .filter(|s| !screws_before.contains(s))
         .collect();
