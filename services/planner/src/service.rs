@@ -281,12 +281,12 @@ impl Planner {
     /// planning turn: the next plan need not wait for this submit).
     async fn plan_and_submit(&self, req: PlanRequest, submit: bool) -> PlanReply {
         let reply = self.plan(req).await;
+        if !submit {
+            return reply;
+        }
         let PlanReply::Planned { mut plan, .. } = reply else {
             return reply;
         };
-        if !submit {
-            return PlanReply::Planned { plan, job_id: None };
-        }
         let t = std::time::Instant::now();
         let submitted = self
             .bus
