@@ -40,6 +40,8 @@ pub struct CallReport {
     pub answers: &'static str,
     pub combinations: usize,
     pub simulated_paths: usize,
+    /// Simulations that found those paths (free variables simulated symbolically).
+    pub simulation_runs: usize,
     pub questions: usize,
     /// Initialize, unfold, simulate, requirements (nothing cached).
     pub prepare: Timing,
@@ -161,6 +163,7 @@ pub fn run_plan_bench(
         answers: "local: computed from KB data the way the simulated adapters compute them (travel by distance and speed, skill durations; payload, carry limit, gripper checks)",
         combinations: first.combinations.len(),
         simulated_paths: first.traces_total,
+        simulation_runs: first.simulation_runs,
         questions: q.checks.len() + q.estimates.len(),
         prepare: timing(prep),
         prepare_cached: timing(warm),

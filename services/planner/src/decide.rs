@@ -428,8 +428,9 @@ pub fn decide(
             p.task.id, p.itax, p.bindings_total
         ),
         format!(
-            "simulate: {} execution path(s), {} ruled out by the simulation",
+            "simulate: {} execution path(s) from {} simulation(s), {} ruled out by the simulation",
             p.traces_total,
+            p.simulation_runs,
             p.simulation_failures.len()
         ),
     ];

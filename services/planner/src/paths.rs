@@ -20,6 +20,7 @@ use skillmesh_skills::{Binding, Domains, LocationTerm, Robot, SimpleRequirement,
 use skillmesh_taskmodel::model::Kind;
 use skillmesh_taskmodel::run::{Completion, ExceptionContext, Run, RunOptions, SegmentStart, Step};
 use skillmesh_taskmodel::simulate::{free_variable_uses, TraceEnd};
+use skillmesh_taskmodel::symbolic::{instantiate, simulate_symbolic, Symbol, Verdict};
 use skillmesh_taskmodel::{simulate_shared, KbWorld, Overlay, SimOptions, TaskGraph, Trace};
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
@@ -63,7 +64,10 @@ pub struct Paths {
     /// Free variable → the locations it was simulated with.
     pub variables: Vec<(String, Vec<String>)>,
     pub bindings: usize,
+    /// Execution paths, one per binding and way through the selectors.
     pub traces: usize,
+    /// How many simulations it took to find them (see [`Simulation::explore`]).
+    pub simulation_runs: usize,
     /// Execution paths the simulation ruled out: (label, why).
     pub failures: Vec<(String, String)>,
     /// Plain-words account of how the combinations come about.
@@ -273,7 +277,137 @@ pub fn domains_of(
     Ok(out)
 }
 
-/// Simulates the unfolded task once per binding and builds the combinations.
+/// How the free variables are simulated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Exploration {
+    /// Symbolically where that is sound, per binding where not (the default).
+    Symbolic,
+    /// Once per binding, as the thesis does: the reference the symbolic way is tested against.
+    PerBinding,
+}
+
+/// What every simulation of one planning call shares.
+struct Simulation<'s> {
+    task: &'s std::sync::Arc<TaskGraph>,
+    args: &'s BTreeMap<String, Value>,
+    view: &'s OntologyView<'s>,
+    opts: &'s SimOptions,
+    how: Exploration,
+}
+
+impl Simulation<'_> {
+    /// The traces of every binding that extends `fixed` over the `open` variables, pushed to
+    /// `out` (in no particular order); returns how many simulations that took.
+    ///
+    /// The open variables are simulated symbolically (`skillmesh_taskmodel::symbolic`): one
+    /// run stands for all their values when nothing in it looked at them. The values a run
+    /// compared a variable with are split off and explored on their own; a run that depended
+    /// on the variables otherwise is redone per binding.
+    fn explore(
+        &self,
+        mut fixed: Binding,
+        mut open: Vec<Symbol>,
+        out: &mut Vec<(Binding, Vec<Trace>)>,
+    ) -> Result<usize, String> {
+        // A variable with one value is no variable.
+        open.retain(|s| match s.domain.as_slice() {
+            [one] => {
+                fixed.insert(s.variable.clone(), one.clone());
+                false
+            }
+            _ => true,
+        });
+        let bound = |b: &Binding| -> BTreeMap<String, Value> {
+            b.iter()
+                .map(|(k, v)| (k.clone(), Value::String(v.clone())))
+                .collect()
+        };
+        if open.iter().any(|s| s.domain.is_empty()) {
+            return Ok(0);
+        }
+        if open.is_empty() {
+            let ts = simulate_shared(self.task, self.args, &bound(&fixed), self.view, self.opts)?;
+            out.push((fixed, ts));
+            return Ok(1);
+        }
+        let (ts, verdict) = match self.how {
+            Exploration::Symbolic => simulate_symbolic(
+                self.task,
+                self.args,
+                &bound(&fixed),
+                &open,
+                self.view,
+                self.opts,
+            )?,
+            Exploration::PerBinding => (Vec::new(), Verdict::Opaque { why: String::new() }),
+        };
+        let mut runs = usize::from(self.how == Exploration::Symbolic);
+        match verdict {
+            Verdict::Generic { except } => {
+                // The run is right wherever no variable takes a value it was compared with.
+                let covered: Vec<Symbol> = open
+                    .iter()
+                    .map(|s| Symbol {
+                        variable: s.variable.clone(),
+                        domain: s
+                            .domain
+                            .iter()
+                            .filter(|v| !except.get(&s.variable).is_some_and(|e| e.contains(*v)))
+                            .cloned()
+                            .collect(),
+                    })
+                    .collect();
+                for b in every_binding(&fixed, &covered) {
+                    let values: BTreeMap<String, String> = open
+                        .iter()
+                        .map(|s| (s.variable.clone(), b[&s.variable].clone()))
+                        .collect();
+                    out.push((b, ts.iter().map(|t| instantiate(t, &values)).collect()));
+                }
+                // The rest, split by the first variable that takes a compared value: the
+                // variables before it keep to their covered values, the ones after are free.
+                for (i, s) in open.iter().enumerate() {
+                    for value in except.get(&s.variable).into_iter().flatten() {
+                        let mut apart = fixed.clone();
+                        apart.insert(s.variable.clone(), value.clone());
+                        let rest: Vec<Symbol> =
+                            covered[..i].iter().chain(&open[i + 1..]).cloned().collect();
+                        runs += self.explore(apart, rest, out)?;
+                    }
+                }
+            }
+            Verdict::Opaque { .. } => {
+                for b in every_binding(&fixed, &open) {
+                    let ts =
+                        simulate_shared(self.task, self.args, &bound(&b), self.view, self.opts)?;
+                    out.push((b, ts));
+                    runs += 1;
+                }
+            }
+        }
+        Ok(runs)
+    }
+}
+
+/// `fixed` extended by every combination of the open variables' values.
+fn every_binding(fixed: &Binding, open: &[Symbol]) -> Vec<Binding> {
+    let mut all = vec![fixed.clone()];
+    for s in open {
+        all = all
+            .into_iter()
+            .flat_map(|b| {
+                s.domain.iter().map(move |v| {
+                    let mut b = b.clone();
+                    b.insert(s.variable.clone(), v.clone());
+                    b
+                })
+            })
+            .collect();
+    }
+    all
+}
+
+/// Simulates the unfolded task for every binding and builds the combinations.
 /// `variables`: the free variables with the locations to simulate (see [`domains_of`]).
 pub fn paths(
     call: &TaskCall,
@@ -282,19 +416,22 @@ pub fn paths(
     kb: &KnowledgeBase,
     variables: Vec<(String, Vec<String>)>,
 ) -> Result<Paths, Refusal> {
-    let mut bindings: Vec<Binding> = vec![Binding::new()];
-    for (name, dom) in &variables {
-        bindings = bindings
-            .into_iter()
-            .flat_map(|b| {
-                dom.iter().map(move |l| {
-                    let mut b = b.clone();
-                    b.insert(name.clone(), l.clone());
-                    b
-                })
-            })
-            .collect();
-        if bindings.len() > MAX_BINDINGS {
+    paths_by(call, task, args, kb, variables, Exploration::Symbolic)
+}
+
+/// [`paths`], simulating the free variables as `how` says.
+pub fn paths_by(
+    call: &TaskCall,
+    task: &std::sync::Arc<TaskGraph>,
+    args: &BTreeMap<String, Value>,
+    kb: &KnowledgeBase,
+    variables: Vec<(String, Vec<String>)>,
+    how: Exploration,
+) -> Result<Paths, Refusal> {
+    let mut bindings = 1usize;
+    for (_, dom) in &variables {
+        bindings = bindings.saturating_mul(dom.len());
+        if bindings > MAX_BINDINGS {
             return Err(refusal(
                 Stage::Simulate,
                 "too_many_bindings",
@@ -312,12 +449,24 @@ pub fn paths(
     let mut index: HashMap<Shape, usize> = HashMap::new();
     let mut failures: Vec<(String, String, Binding, Trace)> = Vec::new();
     let mut traces = 0;
-    for b in &bindings {
-        let bv: BTreeMap<String, Value> = b
-            .iter()
-            .map(|(k, v)| (k.clone(), Value::String(v.clone())))
-            .collect();
-        let ts = simulate_shared(task, args, &bv, &view, &opts).map_err(|e| {
+    let sim = Simulation {
+        task,
+        args,
+        view: &view,
+        opts: &opts,
+        how,
+    };
+    let mut simulated = Vec::with_capacity(bindings);
+    let open: Vec<Symbol> = variables
+        .iter()
+        .map(|(name, dom)| Symbol {
+            variable: name.clone(),
+            domain: dom.clone(),
+        })
+        .collect();
+    let runs = sim
+        .explore(Binding::new(), open, &mut simulated)
+        .map_err(|e| {
             refusal(
                 Stage::Simulate,
                 "simulation",
@@ -325,6 +474,20 @@ pub fn paths(
                 format!("Die Aufgabe lässt sich nicht simulieren: {e}."),
             )
         })?;
+    // The order of the per-binding simulation (first variable outermost), so that groups,
+    // labels and explanations do not depend on how the bindings were simulated.
+    let position = |b: &Binding| -> Vec<usize> {
+        variables
+            .iter()
+            .map(|(name, dom)| {
+                b.get(name)
+                    .and_then(|v| dom.iter().position(|d| d == v))
+                    .unwrap_or(usize::MAX)
+            })
+            .collect()
+    };
+    simulated.sort_by_cached_key(|(b, _)| position(b));
+    for (b, ts) in simulated {
         for t in ts {
             traces += 1;
             match &t.end {
@@ -381,12 +544,13 @@ pub fn paths(
             c.choices.insert(t, "open".into());
         }
     }
-    let why = explain_counts(&combinations, &variables, bindings.len(), traces);
+    let why = explain_counts(&combinations, &variables, bindings, traces);
     Ok(Paths {
         combinations,
         variables,
-        bindings: bindings.len(),
+        bindings,
         traces,
+        simulation_runs: runs,
         failures: failures.into_iter().map(|(l, m, _, _)| (l, m)).collect(),
         why,
     })

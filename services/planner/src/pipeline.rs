@@ -80,6 +80,9 @@ pub struct Simulated {
     /// Execution paths the simulation ruled out, with why.
     pub simulation_failures: Vec<(String, String)>,
     pub traces_total: usize,
+    /// Simulations run to find them (fewer than bindings × selector paths where the free
+    /// variables could be simulated symbolically).
+    pub simulation_runs: usize,
     pub bindings_total: usize,
     /// Free variable → the locations simulated.
     pub variables: Vec<(String, Vec<String>)>,
@@ -273,6 +276,7 @@ fn simulate_call(
         table,
         simulation_failures: found.failures,
         traces_total: found.traces,
+        simulation_runs: found.simulation_runs,
         bindings_total: found.bindings,
         variables: found.variables,
         why: found.why,

@@ -2,6 +2,7 @@
 
 use crate::expr::{number, BinOp, Expr, Piece};
 use crate::kb::{location_of, nearest, values_equal, KbView};
+use crate::symbolic::{observe_comparison, observe_inspection};
 use serde_json::Value;
 
 /// What an expression can see while it is evaluated.
@@ -96,9 +97,13 @@ pub fn eval(e: &Expr, cx: &Ctx) -> Result<Value, String> {
 fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
     use BinOp::*;
     Ok(match op {
-        Eq => Value::Bool(values_equal(&a, &b)),
-        Ne => Value::Bool(!values_equal(&a, &b)),
+        Eq | Ne => {
+            observe_comparison(&a, &b);
+            Value::Bool(values_equal(&a, &b) == (op == Eq))
+        }
         Lt | Le | Gt | Ge => {
+            observe_inspection(&a);
+            observe_inspection(&b);
             let ord = match (&a, &b) {
                 (Value::String(x), Value::String(y)) => x.cmp(y),
                 _ => num(&a, "a comparison operand")?
@@ -117,6 +122,8 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
                 Value::Array(x.iter().chain(y).cloned().collect())
             }
             (Value::String(_), _) | (_, Value::String(_)) => {
+                observe_inspection(&a);
+                observe_inspection(&b);
                 Value::String(display(&a) + &display(&b))
             }
             _ => number(num(&a, "`+`")? + num(&b, "`+`")?),
@@ -202,12 +209,22 @@ fn call(f: &str, a: &[Value], cx: &Ctx) -> Result<Value, String> {
         }),
         "len" => match &a[0] {
             Value::Array(xs) => Value::from(xs.len()),
-            Value::String(s) => Value::from(s.chars().count()),
+            Value::String(s) => {
+                observe_inspection(&a[0]);
+                Value::from(s.chars().count())
+            }
             other => return Err(format!("len needs a list or text, got {}", kind(other))),
         },
         "contains" => Value::Bool(match &a[0] {
-            Value::Array(xs) => xs.iter().any(|x| values_equal(x, &a[1])),
-            Value::String(s) => s.contains(text(&a[1], "contains' needle")?),
+            Value::Array(xs) => xs.iter().any(|x| {
+                observe_comparison(x, &a[1]);
+                values_equal(x, &a[1])
+            }),
+            Value::String(s) => {
+                observe_inspection(&a[0]);
+                observe_inspection(&a[1]);
+                s.contains(text(&a[1], "contains' needle")?)
+            }
             other => {
                 return Err(format!(
                     "contains needs a list or text, got {}",

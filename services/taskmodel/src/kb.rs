@@ -104,15 +104,18 @@ pub fn nearest(
         if !concepts.iter().all(|c| kb.isa(&id, c)) {
             continue;
         }
-        if !filters
-            .iter()
-            .all(|(p, v)| kb.property(&id, p).is_some_and(|x| values_equal(&x, v)))
-        {
+        if !filters.iter().all(|(p, v)| {
+            kb.property(&id, p).is_some_and(|x| {
+                crate::symbolic::observe_comparison(&x, v);
+                values_equal(&x, v)
+            })
+        }) {
             continue;
         }
         let Some(loc) = location_of(kb, &id) else {
             continue;
         };
+        crate::symbolic::observe_text_comparison(&loc, from);
         let d = if loc == from {
             0.0
         } else {

@@ -50,6 +50,7 @@ pub mod classify;
 pub mod dot;
 pub mod run;
 pub mod simulate;
+pub mod symbolic;
 pub mod unfold;
 
 pub use classify::{classify, ITax};

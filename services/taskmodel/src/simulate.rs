@@ -151,6 +151,19 @@ pub fn simulate_shared(
     kb: &dyn KbView,
     opts: &SimOptions,
 ) -> Result<Vec<Trace>, String> {
+    explore(task, args, bindings, kb, Overlay::new(kb), opts)
+}
+
+/// The simulation proper, in any simulated world (an [`Overlay`], or the symbolic world of
+/// [`crate::symbolic`]).
+pub(crate) fn explore<W: KbWorld + Clone>(
+    task: &Arc<TaskGraph>,
+    args: &BTreeMap<String, Value>,
+    bindings: &BTreeMap<String, Value>,
+    kb: &dyn KbView,
+    world: W,
+    opts: &SimOptions,
+) -> Result<Vec<Trace>, String> {
     let problems = check_arguments(task, args, kb);
     if !problems.is_empty() {
         return Err(problems.join("; "));
@@ -171,7 +184,7 @@ pub fn simulate_shared(
         effects: vec![],
         end: TraceEnd::Done,
     };
-    let mut stack = vec![(run, Overlay::new(kb), empty)];
+    let mut stack = vec![(run, world, empty)];
     let mut done = Vec::new();
     while let Some((mut run, mut world, mut trace)) = stack.pop() {
         if done.len() + stack.len() >= opts.max_traces {
