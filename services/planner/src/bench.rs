@@ -51,8 +51,11 @@ pub struct CallReport {
     /// prepare (cached) + decide.
     pub plan_cached: Timing,
     /// prepare with the unfolded task reused but the simulation not (what the service does
-    /// after the KB changed) + decide.
-    pub plan_new_kb_revision: Timing,
+    /// after a KB change the simulation asked about, e.g. the object moved) + decide.
+    pub plan_resimulated: Timing,
+    /// prepare + decide after a robot moved (a new KB revision the simulation never asked
+    /// about: its reads are checked and it is reused), what most re-plans of a busy mesh cost.
+    pub plan_after_robot_moved: Timing,
     /// Match, check, cost, assign without listing every combination's candidates.
     pub decide: Timing,
     /// prepare + decide: the plan.
@@ -137,6 +140,33 @@ pub fn run_plan_bench(
         decide(&p, &answers, &model, &quiet).map_err(|r| r.message)?;
         revised.push(ms(t));
     }
+    let mut robot_moved = vec![];
+    let mut moving = kb.clone();
+    let robot = kb
+        .robots()
+        .into_iter()
+        .find(|r| kb.property(r, "location").is_ok())
+        .ok_or("no robot with a location to move")?;
+    let places: Vec<String> = kb.locations().into_iter().take(2).collect();
+    for i in 0..runs {
+        let change: skillmesh_proto::kb::ChangeSet = serde_json::from_value(serde_json::json!({
+            "changes": [{"op": "set_property", "id": robot, "property": "location",
+                         "value": places[i % places.len()]}]
+        }))
+        .map_err(|e| e.to_string())?;
+        moving.apply(&change).map_err(|e| format!("{e:?}"))?;
+        let f = fleet_from_kb(&moving, &BTreeMap::new(), &BTreeMap::new());
+        let t = Instant::now();
+        let p = prepare_cached(&tc, &moving, lib, f, Some(&mut cache)).map_err(|r| r.message)?;
+        decide(&p, &answers, &model, &quiet).map_err(|r| r.message)?;
+        robot_moved.push(ms(t));
+    }
+    if cache.revalidated < runs as u64 {
+        return Err(format!(
+            "a robot's move undid the simulation ({} of {runs} reused)",
+            cache.revalidated
+        ));
+    }
     for _ in 0..runs.clamp(1, 20) {
         let t = Instant::now();
         decide(&first, &answers, &model, &DecideOptions::default()).map_err(|r| r.message)?;
@@ -168,7 +198,8 @@ pub fn run_plan_bench(
         prepare: timing(prep),
         prepare_cached: timing(warm),
         plan_cached: timing(warm_total),
-        plan_new_kb_revision: timing(revised),
+        plan_resimulated: timing(revised),
+        plan_after_robot_moved: timing(robot_moved),
         decide: timing(dec),
         plan: timing(total),
         decide_explained: timing(explained),

@@ -18,6 +18,7 @@ use skillmesh_proto::planner::{Refusal, Stage};
 use skillmesh_proto::TaskCall;
 use skillmesh_skills::{Binding, Domains, LocationTerm, Robot, SimpleRequirement, TaskRequirement};
 use skillmesh_taskmodel::model::Kind;
+use skillmesh_taskmodel::reads::{Reads, Recording};
 use skillmesh_taskmodel::run::{Completion, ExceptionContext, Run, RunOptions, SegmentStart, Step};
 use skillmesh_taskmodel::simulate::{free_variable_uses, TraceEnd};
 use skillmesh_taskmodel::symbolic::{instantiate, simulate_symbolic, Symbol, Verdict};
@@ -68,6 +69,8 @@ pub struct Paths {
     pub traces: usize,
     /// How many simulations it took to find them (see [`Simulation::explore`]).
     pub simulation_runs: usize,
+    /// What the simulations asked the KB: while the answers hold, so do the paths.
+    pub reads: Reads,
     /// Execution paths the simulation ruled out: (label, why).
     pub failures: Vec<(String, String)>,
     /// Plain-words account of how the combinations come about.
@@ -290,7 +293,7 @@ pub enum Exploration {
 struct Simulation<'s> {
     task: &'s std::sync::Arc<TaskGraph>,
     args: &'s BTreeMap<String, Value>,
-    view: &'s OntologyView<'s>,
+    view: &'s dyn skillmesh_taskmodel::KbView,
     opts: &'s SimOptions,
     how: Exploration,
 }
@@ -440,7 +443,8 @@ pub fn paths_by(
             ));
         }
     }
-    let view = OntologyView(kb);
+    let base = OntologyView(kb);
+    let view = Recording::new(&base);
     let opts = SimOptions {
         run: skillmesh_kb_client::run_options(call),
         ..Default::default()
@@ -487,6 +491,7 @@ pub fn paths_by(
             .collect()
     };
     simulated.sort_by_cached_key(|(b, _)| position(b));
+    let reads = view.into_reads();
     for (b, ts) in simulated {
         for t in ts {
             traces += 1;
@@ -551,6 +556,7 @@ pub fn paths_by(
         bindings,
         traces,
         simulation_runs: runs,
+        reads,
         failures: failures.into_iter().map(|(l, m, _, _)| (l, m)).collect(),
         why,
     })

@@ -7,11 +7,12 @@ use crate::initialize::initialize;
 use crate::paths::{paths, Combination};
 use crate::refusal::refusal;
 use serde_json::Value;
-use skillmesh_kb_client::action_objects;
+use skillmesh_kb_client::{action_objects, OntologyView};
 use skillmesh_ontology::KnowledgeBase;
 use skillmesh_proto::planner::{Refusal, Stage};
 use skillmesh_proto::TaskCall;
 use skillmesh_skills::Robot;
+use skillmesh_taskmodel::reads::Reads;
 use skillmesh_taskmodel::{TaskGraph, TaskLibrary};
 use std::collections::{BTreeMap, HashMap};
 use std::sync::Arc;
@@ -88,6 +89,28 @@ pub struct Simulated {
     pub variables: Vec<(String, Vec<String>)>,
     /// Why there are as many combinations as there are.
     pub why: Vec<String>,
+    /// What the simulation asked the KB (see [`Simulated::holds_for`]).
+    pub reads: Reads,
+}
+
+impl Simulated {
+    /// Whether this simulation is still right for `kb`: every question it asked the KB gets
+    /// the same answer, and the objects its robot actions handle have the same facts (what
+    /// the adapters are asked about).
+    pub fn holds_for(&self, kb: &KnowledgeBase) -> bool {
+        if !self.reads.still_hold(&OntologyView(kb)) {
+            return false;
+        }
+        // Many actions handle the same objects (grab, store, place the one housing).
+        let mut checked: Vec<&BTreeMap<String, Value>> = Vec::new();
+        self.table.actions.iter().all(|a| {
+            if checked.contains(&&a.inputs) {
+                return true;
+            }
+            checked.push(&a.inputs);
+            action_objects(kb, &a.inputs) == a.objects
+        })
+    }
 }
 
 /// Everything known before asking the robots.
@@ -109,16 +132,21 @@ impl std::ops::Deref for Prepared {
 }
 
 /// Simulation results by everything they depend on: the task, the arguments, the call's
-/// context, the KB revision and where the free variables may point (which follows from the
-/// robots in service). Bounded: it forgets everything when full.
+/// context, where the free variables may point (which follows from the robots in service),
+/// and the KB — not its revision as a whole but the answers the simulation got from it
+/// ([`Simulated::holds_for`]), so a robot driving about does not undo the simulation of a
+/// task that never asked about it. Bounded: it forgets everything when full.
 #[derive(Default)]
 pub struct PathCache {
-    entries: HashMap<String, Arc<Simulated>>,
+    /// Key → the KB revision the simulation was last known to hold for, and the simulation.
+    entries: HashMap<String, (u64, Arc<Simulated>)>,
     /// Unfolded tasks by id, with their JSON (the library does not change while the
     /// planner runs).
     tasks: HashMap<String, (Arc<TaskGraph>, Arc<Value>)>,
     pub hits: u64,
     pub misses: u64,
+    /// Hits at a newer KB revision, after checking that the simulation's reads still hold.
+    pub revalidated: u64,
 }
 
 const CACHE_ENTRIES: usize = 64;
@@ -178,27 +206,32 @@ pub fn prepare_cached(
         crate::paths::domains_of(&task, kb, &fleet.robots)?
     };
     let key = format!(
-        "{}|{}|{}|{}|{}",
+        "{}|{}|{}|{}",
         def.id,
         serde_json::to_string(&args).unwrap_or_default(),
         serde_json::to_string(&skillmesh_kb_client::run_options(call)).unwrap_or_default(),
-        kb.revision(),
         serde_json::to_string(&domains).unwrap_or_default()
     );
     let simulate = || simulate_call(call, task.clone(), graph.clone(), &args, kb, domains);
     let sim = match cache {
-        Some(cache) => match cache.entries.get(&key) {
-            Some(s) => {
+        Some(cache) => match cache.entries.get_mut(&key) {
+            Some((revision, s)) if *revision == kb.revision() => {
                 cache.hits += 1;
                 s.clone()
             }
-            None => {
+            Some((revision, s)) if s.holds_for(kb) => {
+                *revision = kb.revision();
+                cache.hits += 1;
+                cache.revalidated += 1;
+                s.clone()
+            }
+            _ => {
                 cache.misses += 1;
                 let s = Arc::new(simulate()?);
                 if cache.entries.len() >= CACHE_ENTRIES {
                     cache.entries.clear();
                 }
-                cache.entries.insert(key, s.clone());
+                cache.entries.insert(key, (kb.revision(), s.clone()));
                 s
             }
         },
@@ -280,6 +313,7 @@ fn simulate_call(
         bindings_total: found.bindings,
         variables: found.variables,
         why: found.why,
+        reads: found.reads,
     })
 }
 

@@ -473,4 +473,30 @@ fn the_simulation_is_reused_only_while_its_inputs_are_unchanged() {
         vec![("location_B".to_string(), ids(&["yumi_cell"]))]
     );
     assert!(!std::sync::Arc::ptr_eq(&a.sim, &d.sim));
+    // A robot driving elsewhere is a new KB revision the simulation never asked about: reused.
+    let robot = kb.robots().into_iter().find(|r| r != "kuka_1").unwrap();
+    set(
+        &mut kb,
+        &robot,
+        "location",
+        Value::String("shipping".into()),
+    );
+    let e = prepare_cached(&c, &kb, &lib, fleet(&kb), Some(&mut cache)).unwrap();
+    assert!(std::sync::Arc::ptr_eq(&d.sim, &e.sim));
+    assert_eq!((cache.misses, cache.revalidated), (3, 1));
+    // The object itself moving changes what the simulation read: simulated again.
+    set(
+        &mut kb,
+        "edelgold_b_minus",
+        "location",
+        Value::String("workbench".into()),
+    );
+    let f = prepare_cached(&c, &kb, &lib, fleet(&kb), Some(&mut cache)).unwrap();
+    assert!(!std::sync::Arc::ptr_eq(&e.sim, &f.sim));
+    assert_eq!((cache.misses, cache.revalidated), (4, 1));
+    let fresh = prepare(&c, &kb, &lib, fleet(&kb)).unwrap();
+    assert_eq!(
+        format!("{:?}", fresh.combinations),
+        format!("{:?}", f.combinations)
+    );
 }

@@ -48,6 +48,7 @@ pub use library::TaskLibrary;
 pub use model::{Problem, Problems, TaskGraph};
 pub mod classify;
 pub mod dot;
+pub mod reads;
 pub mod run;
 pub mod simulate;
 pub mod symbolic;
