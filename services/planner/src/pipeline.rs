@@ -14,7 +14,7 @@ use skillmesh_proto::TaskCall;
 use skillmesh_skills::Robot;
 use skillmesh_taskmodel::reads::Reads;
 use skillmesh_taskmodel::{TaskGraph, TaskLibrary};
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::sync::Arc;
 
 /// The robots as the matcher sees them, and why some cannot be planned.
@@ -142,7 +142,7 @@ pub struct PathCache {
     entries: HashMap<String, (u64, Arc<Simulated>)>,
     /// Unfolded tasks by id, with their JSON (the library does not change while the
     /// planner runs).
-    tasks: HashMap<String, (Arc<TaskGraph>, Arc<Value>)>,
+    tasks: HashMap<String, UnfoldedTask>,
     pub hits: u64,
     pub misses: u64,
     /// Hits at a newer KB revision, after checking that the simulation's reads still hold.
@@ -186,30 +186,37 @@ pub fn prepare_cached(
     cache: Option<&mut PathCache>,
 ) -> Result<Prepared, Refusal> {
     let (def, args) = initialize(call, kb, lib)?;
-    let (task, graph) = match cache.as_deref() {
+    let unfolded = match cache.as_deref() {
         Some(c) if c.tasks.contains_key(&def.id) => c.tasks[&def.id].clone(),
-        _ => {
-            let task = unfolded(lib, &def.id)?;
-            let graph = serde_json::to_value(&task).unwrap_or(Value::Null);
-            (Arc::new(task), Arc::new(graph))
-        }
+        _ => UnfoldedTask::new(unfolded(lib, &def.id)?),
     };
     let mut cache = cache;
     if let Some(c) = cache.as_deref_mut() {
         c.tasks
             .entry(def.id.clone())
-            .or_insert_with(|| (task.clone(), graph.clone()));
+            .or_insert_with(|| unfolded.clone());
     }
+    let UnfoldedTask {
+        task,
+        graph,
+        context_names,
+    } = unfolded;
     let domains = if task.free_variables.is_empty() {
         vec![]
     } else {
         crate::paths::domains_of(&task, kb, &fleet.robots)?
     };
+    // Only the context the task can read (`worker_location`, not the session) tells
+    // simulations apart.
+    let mut options = skillmesh_kb_client::run_options(call);
+    if let Some(names) = &context_names {
+        options.context.retain(|k, _| names.contains(k));
+    }
     let key = format!(
         "{}|{}|{}|{}",
         def.id,
         serde_json::to_string(&args).unwrap_or_default(),
-        serde_json::to_string(&skillmesh_kb_client::run_options(call)).unwrap_or_default(),
+        serde_json::to_string(&options).unwrap_or_default(),
         serde_json::to_string(&domains).unwrap_or_default()
     );
     let simulate = || simulate_call(call, task.clone(), graph.clone(), &args, kb, domains);
@@ -252,6 +259,58 @@ pub fn prepare_cached(
         unavailable: fleet.unavailable,
         sim,
     })
+}
+
+/// An unfolded task with what the cache needs to know about it.
+#[derive(Clone)]
+struct UnfoldedTask {
+    task: Arc<TaskGraph>,
+    /// Its JSON (the plan's graph).
+    graph: Arc<Value>,
+    /// The names of the call context it reads with `context('name')`; `None` when it
+    /// computes a name, so that it may read anything.
+    context_names: Option<BTreeSet<String>>,
+}
+
+impl UnfoldedTask {
+    fn new(task: TaskGraph) -> UnfoldedTask {
+        let graph = serde_json::to_value(&task).unwrap_or(Value::Null);
+        let context_names = context_names(&graph.to_string());
+        UnfoldedTask {
+            task: Arc::new(task),
+            graph: Arc::new(graph),
+            context_names,
+        }
+    }
+}
+
+/// The literal names of every `context(...)` call in a task's JSON, or `None` if one of them
+/// is not a literal. Every expression is a string somewhere in the JSON, so none is missed.
+fn context_names(json: &str) -> Option<BTreeSet<String>> {
+    let mut names = BTreeSet::new();
+    for (at, _) in json.match_indices("context") {
+        // A call, perhaps with blanks before its parenthesis (`context ('x')`).
+        let Some(rest) = json[at + "context".len()..].trim_start().strip_prefix('(') else {
+            continue;
+        };
+        let rest = rest.trim_start();
+        // In JSON text a quote inside an expression is `'` or an escaped `\"`.
+        let (rest, quote) = if let Some(r) = rest.strip_prefix('\'') {
+            (r, "'")
+        } else if let Some(r) = rest.strip_prefix("\\\"") {
+            (r, "\\\"")
+        } else {
+            return None;
+        };
+        let end = rest.find(quote)?;
+        let name = &rest[..end];
+        let closed = rest[end + quote.len()..].trim_start().starts_with(')');
+        if !closed || name.is_empty() || !name.chars().all(|c| c.is_alphanumeric() || c == '_') {
+            return None;
+        }
+        names.insert(name.to_string());
+    }
+    Some(names)
 }
 
 fn unfolded(lib: &TaskLibrary, id: &str) -> Result<TaskGraph, Refusal> {
@@ -334,5 +393,39 @@ impl Prepared {
             }
         }
         q
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::context_names;
+
+    #[test]
+    fn the_context_a_task_reads_is_what_its_expressions_name() {
+        let names = |json: &str| context_names(json).map(|n| n.into_iter().collect::<Vec<_>>());
+        assert_eq!(
+            names(r#"{"value":"default(context('worker_location'), 'workbench')"}"#),
+            Some(vec!["worker_location".to_string()])
+        );
+        assert_eq!(
+            names(r#"{"a":"context( \"session\" )","b":"context('worker_location')"}"#),
+            Some(vec!["session".to_string(), "worker_location".to_string()])
+        );
+        assert_eq!(names(r#"{"value":"1 + 2"}"#), Some(vec![]));
+        assert_eq!(
+            names(r#"{"value":"context(name)"}"#),
+            None,
+            "a computed name"
+        );
+        assert_eq!(
+            names(r#"{"value":"context('a' + 'b')"}"#),
+            None,
+            "a computed name"
+        );
+        assert_eq!(
+            names(r#"{"value":"context ( 'x')"}"#),
+            Some(vec!["x".to_string()])
+        );
+        assert_eq!(names(r#"{"description":"the call context"}"#), Some(vec![]));
     }
 }

@@ -456,6 +456,12 @@ fn the_simulation_is_reused_only_while_its_inputs_are_unchanged() {
     let b = prepare_cached(&c, &kb, &lib, fleet(&kb), Some(&mut cache)).unwrap();
     assert!(std::sync::Arc::ptr_eq(&a.sim, &b.sim));
     assert_eq!((cache.hits, cache.misses), (1, 1));
+    // Another worker's session asks the same: the task never reads the session.
+    let mut other = c.clone();
+    other.session = Some("another-worker".into());
+    let o = prepare_cached(&other, &kb, &lib, fleet(&kb), Some(&mut cache)).unwrap();
+    assert!(std::sync::Arc::ptr_eq(&a.sim, &o.sim));
+    assert_eq!((cache.hits, cache.misses), (2, 1));
     // Other arguments, another KB revision, fewer places to inspect: simulated again.
     prepare_cached(
         &call("inspect_object(object=edelgold_b_minus, aspect=dents)"),
@@ -468,6 +474,16 @@ fn the_simulation_is_reused_only_while_its_inputs_are_unchanged() {
     set(&mut kb, "kuka_1", "in_service", Value::Bool(false));
     let d = prepare_cached(&c, &kb, &lib, fleet(&kb), Some(&mut cache)).unwrap();
     assert_eq!(cache.misses, 3);
+    // bring_object reads the worker's place: another place is another simulation.
+    let bring = |at: &str| {
+        let mut b = call("bring_object(object=edelgold_a_plus)");
+        b.worker_location = Some(at.into());
+        b
+    };
+    let w = prepare_cached(&bring("workbench"), &kb, &lib, fleet(&kb), Some(&mut cache)).unwrap();
+    let s = prepare_cached(&bring("shipping"), &kb, &lib, fleet(&kb), Some(&mut cache)).unwrap();
+    assert!(!std::sync::Arc::ptr_eq(&w.sim, &s.sim));
+    assert_eq!(cache.misses, 5);
     assert_eq!(
         d.variables,
         vec![("location_B".to_string(), ids(&["yumi_cell"]))]
@@ -483,7 +499,7 @@ fn the_simulation_is_reused_only_while_its_inputs_are_unchanged() {
     );
     let e = prepare_cached(&c, &kb, &lib, fleet(&kb), Some(&mut cache)).unwrap();
     assert!(std::sync::Arc::ptr_eq(&d.sim, &e.sim));
-    assert_eq!((cache.misses, cache.revalidated), (3, 1));
+    assert_eq!((cache.misses, cache.revalidated), (5, 1));
     // The object itself moving changes what the simulation read: simulated again.
     set(
         &mut kb,
@@ -493,7 +509,7 @@ fn the_simulation_is_reused_only_while_its_inputs_are_unchanged() {
     );
     let f = prepare_cached(&c, &kb, &lib, fleet(&kb), Some(&mut cache)).unwrap();
     assert!(!std::sync::Arc::ptr_eq(&e.sim, &f.sim));
-    assert_eq!((cache.misses, cache.revalidated), (4, 1));
+    assert_eq!((cache.misses, cache.revalidated), (6, 1));
     let fresh = prepare(&c, &kb, &lib, fleet(&kb)).unwrap();
     assert_eq!(
         format!("{:?}", fresh.combinations),
