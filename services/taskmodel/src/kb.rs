@@ -290,11 +290,12 @@ pub fn change_set(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use serde_json::json;
 
-    struct Tiny;
+    /// A box on a shelf and a robot at a bench.
+    pub(crate) struct Tiny;
     impl KbView for Tiny {
         fn concept_exists(&self, c: &str) -> bool {
             c == "Robot"

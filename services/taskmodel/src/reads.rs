@@ -151,65 +151,34 @@ impl KbView for Recording<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::kb::tests::Tiny;
     use crate::kb::{KbWorld, Overlay};
     use crate::Effect;
     use serde_json::json;
 
-    struct Two;
-    impl KbView for Two {
-        fn concept_exists(&self, c: &str) -> bool {
-            c == "Thing"
-        }
-        fn instance_exists(&self, id: &str) -> bool {
-            id == "a" || id == "b"
-        }
-        fn isa(&self, id: &str, c: &str) -> bool {
-            self.instance_exists(id) && c == "Thing"
-        }
-        fn property(&self, id: &str, p: &str) -> Option<Value> {
-            (p == "location" && self.instance_exists(id)).then(|| json!("shelf"))
-        }
-        fn instances_of(&self, c: &str) -> Vec<String> {
-            if c == "Thing" {
-                vec!["a".into(), "b".into()]
-            } else {
-                vec![]
-            }
-        }
-        fn label(&self, _: &str, _: &str) -> Option<String> {
-            None
-        }
+    fn moved<'a>(base: &'a Tiny, id: &str) -> Overlay<'a> {
+        let mut o = Overlay::new(base);
+        o.apply(&Effect::SetProperty {
+            instance: id.into(),
+            property: "location".into(),
+            value: json!("far"),
+        })
+        .unwrap();
+        o
     }
 
     #[test]
     fn reads_hold_until_an_answer_they_got_changes() {
-        let base = Two;
+        let base = Tiny;
         let rec = Recording::new(&base);
-        assert_eq!(rec.property("a", "location"), Some(json!("shelf")));
-        assert!(rec.isa("a", "Thing"));
-        assert_eq!(rec.property("a", "location"), Some(json!("shelf")));
+        assert_eq!(rec.property("box", "location"), Some(json!("shelf")));
+        assert!(rec.isa("box", "Thing"));
+        assert_eq!(rec.property("box", "location"), Some(json!("shelf")));
         let reads = rec.into_reads();
         assert_eq!(reads.len(), 2, "a repeated question is recorded once");
         assert!(reads.still_hold(&base));
-
-        // b moving changes nothing that was asked; a moving does.
-        let mut moved_b = Overlay::new(&base);
-        moved_b
-            .apply(&Effect::SetProperty {
-                instance: "b".into(),
-                property: "location".into(),
-                value: json!("dock"),
-            })
-            .unwrap();
-        assert!(reads.still_hold(&moved_b));
-        let mut moved_a = Overlay::new(&base);
-        moved_a
-            .apply(&Effect::SetProperty {
-                instance: "a".into(),
-                property: "location".into(),
-                value: json!("dock"),
-            })
-            .unwrap();
-        assert!(!reads.still_hold(&moved_a));
+        // The robot driving off changes nothing that was asked; the box moving does.
+        assert!(reads.still_hold(&moved(&base, "bot")));
+        assert!(!reads.still_hold(&moved(&base, "box")));
     }
 }
