@@ -4,6 +4,10 @@
 use skillmesh_voice::{wav, Listen, ModelPaths, Recognizer};
 
 fn main() -> anyhow::Result<()> {
+    tracing_subscriber::fmt()
+        .with_env_filter(tracing_subscriber::EnvFilter::from_default_env())
+        .with_writer(std::io::stderr)
+        .init();
     let mut args = std::env::args().skip(1);
     let g = std::fs::read_to_string(args.next().expect("grammar"))?;
     let t = std::time::Instant::now();

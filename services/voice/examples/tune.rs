@@ -1,7 +1,9 @@
 //! Development tool for tuning the recognizer on clips `skillmesh bench voice --clips DIR`
 //! kept: `cargo run --release -p skillmesh-voice --example tune -- DIR [clean]` prints the
 //! bench's figures and every clip's hypothesis (`synth` makes the clips first, `clean` skips
-//! the noisy set). Knobs: `SKILLMESH_SPHINX_ARGS` (decoder arguments), `MINCONF` /
+//! the noisy set). Knobs: `SKILLMESH_SPHINX_ARGS` (arguments of every decoder),
+//! `SKILLMESH_GRAMMAR_ARGS` / `SKILLMESH_LOOP_ARGS` (of the grammar's / the phone loop's
+//! decoder only), `MINCONF` (0 prints every hypothesis, to re-tune the bar offline) /
 //! `MIDPOINT` / `NOISE_RAISE` (rejection), `RUST_LOG=skillmesh_voice=debug` (each
 //! decode's hypothesis, score gap, confidence and estimated SNR).
 use std::path::PathBuf;
@@ -77,13 +79,23 @@ fn main() -> anyhow::Result<()> {
             !o.accepted
         };
         println!(
-            "{} {:<18} {:<5} acc={:<5} conf={:.2} {:>6.1}ms | {} | {}",
+            "{} {}{} {:<18} {:<5} acc={:<5} conf={:.2} s={:>6.1} snr={:>4.1} {:>6.1}ms g={:>6.1} l={:>6.1} f={:>4.1} r={} we={} cc={} | {} | {}",
             if ok { "  " } else { "XX" },
+            if o.command { "C" } else { "O" },
+            if o.held_out { "H" } else { "T" },
             o.voice.name(),
             o.noisy,
             o.accepted,
             o.confidence,
+            o.score.unwrap_or(-99.0),
+            o.snr_db,
             o.decode_ms,
+            o.grammar_ms,
+            o.loop_ms,
+            o.rescore_ms,
+            u8::from(o.retried),
+            o.word_errors,
+            u8::from(o.command_correct),
             o.reference,
             o.hypothesis
         );

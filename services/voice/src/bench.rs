@@ -310,10 +310,20 @@ pub struct Outcome {
     pub held_out: bool,
     pub accepted: bool,
     pub confidence: f64,
+    /// The score gap the confidence came from (see [`crate::Recognition::score`]).
+    pub score: Option<f64>,
+    /// The estimated signal-to-noise ratio (dB) the rejection bar was raised for.
+    pub snr_db: f64,
     pub word_errors: usize,
     pub words: usize,
     pub command_correct: bool,
     pub decode_ms: f64,
+    /// CPU times of the grammar search, the phone loop (they run at once) and the rescoring.
+    pub grammar_ms: f64,
+    pub loop_ms: f64,
+    pub rescore_ms: f64,
+    /// Decoded a second time block-wise (the whole-utterance pass found no sentence).
+    pub retried: bool,
     pub audio_seconds: f64,
 }
 
@@ -386,10 +396,16 @@ pub fn run_clips(
             held_out: c.held_out,
             accepted: r.accepted,
             confidence: r.confidence,
+            score: r.score,
+            snr_db: wav::snr_db(&audio),
             word_errors: word_errors(&reference, &hyp),
             words: reference.len(),
             command_correct: c.command && r.accepted && same_command(&c.text, &r.text),
             decode_ms: r.decode_ms,
+            grammar_ms: r.grammar_ms,
+            loop_ms: r.loop_ms,
+            rescore_ms: r.rescore_ms,
+            retried: r.retried,
             audio_seconds: audio.seconds(),
         });
     }
@@ -406,6 +422,13 @@ pub struct Latency {
     pub max_ms: f64,
     /// Decoding time per second of audio.
     pub real_time_factor: f64,
+    /// Mean CPU time of the grammar search and of the phone loop (they run on two threads at
+    /// once: the utterance waits for the slower one), and of the rescoring after them.
+    pub mean_grammar_ms: f64,
+    pub mean_loop_ms: f64,
+    pub mean_rescore_ms: f64,
+    /// Utterances decoded a second time block-wise.
+    pub retried: usize,
 }
 
 pub fn latency(outcomes: &[Outcome]) -> Latency {
@@ -423,6 +446,10 @@ pub fn latency(outcomes: &[Outcome]) -> Latency {
         p95_ms: q(0.95),
         max_ms: ms[ms.len() - 1],
         real_time_factor: ms.iter().sum::<f64>() / 1000.0 / audio.max(1e-9),
+        mean_grammar_ms: outcomes.iter().map(|o| o.grammar_ms).sum::<f64>() / ms.len() as f64,
+        mean_loop_ms: outcomes.iter().map(|o| o.loop_ms).sum::<f64>() / ms.len() as f64,
+        mean_rescore_ms: outcomes.iter().map(|o| o.rescore_ms).sum::<f64>() / ms.len() as f64,
+        retried: outcomes.iter().filter(|o| o.retried).count(),
     }
 }
 
@@ -618,10 +645,16 @@ mod tests {
             held_out: false,
             accepted,
             confidence: 0.9,
+            score: Some(-3.0),
+            snr_db: 40.0,
             word_errors: errs,
             words: 5,
             command_correct: ok,
             decode_ms: 10.0,
+            grammar_ms: 8.0,
+            loop_ms: 6.0,
+            rescore_ms: 1.0,
+            retried: false,
             audio_seconds: 1.0,
         };
         let all = [
@@ -639,5 +672,14 @@ mod tests {
         let l = latency(&all);
         assert_eq!((l.utterances, l.max_ms), (4, 10.0));
         assert!((l.real_time_factor - 0.01).abs() < 1e-9);
+        assert_eq!(
+            (
+                l.mean_grammar_ms,
+                l.mean_loop_ms,
+                l.mean_rescore_ms,
+                l.retried
+            ),
+            (8.0, 6.0, 1.0, 0)
+        );
     }
 }

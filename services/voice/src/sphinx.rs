@@ -44,6 +44,13 @@ type PsSegNext = unsafe extern "C" fn(*mut c_void) -> *mut c_void;
 type PsSegWord = unsafe extern "C" fn(*mut c_void) -> *const c_char;
 type PsSegFrames = unsafe extern "C" fn(*mut c_void, *mut c_int, *mut c_int);
 type PsSegProb = unsafe extern "C" fn(*mut c_void, *mut i32, *mut i32, *mut i32) -> i32;
+type PsDecodeSenscr = unsafe extern "C" fn(*mut c_void, *mut c_void) -> c_int;
+
+// The C library's stdio, for the one entry point that takes a `FILE *` (std links libc).
+extern "C" {
+    fn fopen(path: *const c_char, mode: *const c_char) -> *mut c_void;
+    fn fclose(f: *mut c_void) -> c_int;
+}
 
 /// The library's entry points, resolved once.
 struct Api {
@@ -72,6 +79,7 @@ struct Api {
     ps_seg_word: PsSegWord,
     ps_seg_frames: PsSegFrames,
     ps_seg_prob: PsSegProb,
+    ps_decode_senscr: PsDecodeSenscr,
     // Keep the libraries loaded for as long as the pointers above are used.
     _ps: Library,
     _sb: Library,
@@ -139,6 +147,7 @@ impl Api {
             ps_seg_word: sym!(ps, "ps_seg_word"),
             ps_seg_frames: sym!(ps, "ps_seg_frames"),
             ps_seg_prob: sym!(ps, "ps_seg_prob"),
+            ps_decode_senscr: sym!(ps, "ps_decode_senscr"),
             _ps: ps,
             _sb: sb,
         })
@@ -215,6 +224,9 @@ pub struct Decoder {
     api: Api,
     ps: *mut c_void,
     config: *mut c_void,
+    /// Utterances started so far: the library names the senone score log of utterance `n`
+    /// (`-senlogdir`) after it, `%09u.sen`.
+    utterances: u32,
 }
 
 // SAFETY: the decoder is only ever used through `&mut self` (one thread at a time); the library
@@ -300,7 +312,12 @@ impl Decoder {
                 dict.display()
             )));
         }
-        let mut d = Decoder { api, ps, config };
+        let mut d = Decoder {
+            api,
+            ps,
+            config,
+            utterances: 0,
+        };
         d.ps_ok()?;
         Ok(d)
     }
@@ -443,6 +460,7 @@ impl Decoder {
             if (self.api.ps_start_utt)(self.ps) < 0 {
                 return Err(VoiceError::Engine("could not start an utterance".into()));
             }
+            self.utterances += 1;
             let mut rc = 0;
             let size = if whole { samples.len().max(1) } else { 2048 };
             for block in samples.chunks(size) {
@@ -461,22 +479,70 @@ impl Decoder {
             if rc < 0 || end < 0 {
                 return Err(VoiceError::Engine("decoding the audio failed".into()));
             }
-            let mut score: i32 = 0;
+        }
+        Ok(self.result())
+    }
+
+    /// The best path of the utterance just decoded.
+    fn result(&mut self) -> RawHyp {
+        let mut score: i32 = 0;
+        // SAFETY: ps valid; the hypothesis string is copied before the next call.
+        let text = unsafe {
             let hyp = (self.api.ps_get_hyp)(self.ps, &mut score);
-            let text = if hyp.is_null() {
+            if hyp.is_null() {
                 String::new()
             } else {
                 CStr::from_ptr(hyp).to_string_lossy().into_owned()
-            };
-            let frames = (self.api.ps_get_n_frames)(self.ps);
-            let segments = self.segments();
-            Ok(RawHyp {
-                text,
-                score,
-                frames,
-                segments,
-            })
+            }
+        };
+        // SAFETY: ps valid.
+        let frames = unsafe { (self.api.ps_get_n_frames)(self.ps) };
+        let segments = self.segments();
+        RawHyp {
+            text,
+            score,
+            frames,
+            segments,
         }
+    }
+
+    /// The senone score log the library wrote for the last utterance, when this decoder was
+    /// made with `-senlogdir DIR` (None before the first utterance).
+    pub fn last_senone_log(&self, dir: &Path) -> Option<PathBuf> {
+        let n = self.utterances.checked_sub(1)?;
+        Some(dir.join(format!("{n:09}.sen")))
+    }
+
+    /// Decodes one utterance from senone scores another decoder of the same model logged
+    /// (`-senlogdir`) with the named search: no front end, no acoustic scoring, so the path
+    /// score is measured against exactly the same per-frame scores as that decoder's.
+    pub fn decode_scores(&mut self, search: &str, senone_log: &Path) -> Result<RawHyp, VoiceError> {
+        let n = cstr(search, "search name")?;
+        let p = path_str(senone_log)?;
+        // SAFETY: ps valid; the FILE is opened here, handed to the library for the call and
+        // closed here (the library only reads it during the call).
+        unsafe {
+            if (self.api.ps_set_search)(self.ps, n.as_ptr()) < 0 {
+                return Err(VoiceError::Engine(format!("no search named `{search}`")));
+            }
+            let f = fopen(p.as_ptr(), c"rb".as_ptr());
+            if f.is_null() {
+                return Err(VoiceError::Engine(format!(
+                    "cannot open the senone score log {}",
+                    senone_log.display()
+                )));
+            }
+            let rc = (self.api.ps_decode_senscr)(self.ps, f);
+            fclose(f);
+            self.utterances += 1;
+            if rc < 0 {
+                return Err(VoiceError::Engine(format!(
+                    "decoding the senone scores of {} failed",
+                    senone_log.display()
+                )));
+            }
+        }
+        Ok(self.result())
     }
 
     /// Converts a pocketsphinx log score to natural log (the decoder's log base is 1.0001).
