@@ -360,12 +360,24 @@ impl Simulation<'_> {
                             .collect(),
                     })
                     .collect();
-                for b in every_binding(&fixed, &covered) {
+                let covered_bindings = every_binding(&fixed, &covered);
+                let last = covered_bindings.len().saturating_sub(1);
+                let mut ts = Some(ts);
+                for (i, b) in covered_bindings.into_iter().enumerate() {
                     let values: BTreeMap<String, String> = open
                         .iter()
                         .map(|s| (s.variable.clone(), b[&s.variable].clone()))
                         .collect();
-                    out.push((b, ts.iter().map(|t| instantiate(t, &values)).collect()));
+                    // The last binding takes the run's own traces instead of copies.
+                    let own = if i == last { ts.take() } else { ts.clone() };
+                    let traces = own.unwrap_or_default();
+                    out.push((
+                        b,
+                        traces
+                            .into_iter()
+                            .map(|t| instantiate(t, &values))
+                            .collect(),
+                    ));
                 }
                 // The rest, split by the first variable that takes a compared value: the
                 // variables before it keep to their covered values, the ones after are free.

@@ -210,6 +210,10 @@ pub struct Run {
     /// Actions dropped when a handled exception cancelled their branch (see `take_cancelled`).
     #[serde(default)]
     cancelled: Vec<RobotAction>,
+    /// Node states are not kept (a simulation only wants the trace; marking every node of
+    /// every alternative not taken was a tenth of its time). Never journaled.
+    #[serde(skip)]
+    untracked: bool,
 }
 
 /// The node `id` in the graph nested at `path`. A free function so that callers holding
@@ -403,7 +407,28 @@ impl Run {
             node_status,
             robots_announced: BTreeSet::new(),
             cancelled: Vec::new(),
+            untracked: false,
         })
+    }
+
+    /// Stops keeping node states ([`Run::node_status`] then says nothing): for simulations,
+    /// which only read the robot actions and the end.
+    pub fn without_node_states(mut self) -> Run {
+        self.untracked = true;
+        self.node_status.clear();
+        self
+    }
+
+    fn set_status(&mut self, id: &str, status: NodeStatus) {
+        if self.untracked {
+            return;
+        }
+        match self.node_status.get_mut(id) {
+            Some(s) => *s = status,
+            None => {
+                self.node_status.insert(id.to_string(), status);
+            }
+        }
     }
 
     pub fn task(&self) -> &TaskGraph {
@@ -646,13 +671,12 @@ impl Run {
         let path = self.threads[ti].path.clone();
         self.node(&path, target)?;
         let from = std::mem::replace(&mut self.threads[ti].node, target.to_string());
-        self.node_status.entry(from).and_modify(|s| {
+        if let Some(s) = self.node_status.get_mut(&from) {
             if *s == NodeStatus::Running {
                 *s = NodeStatus::Finished
             }
-        });
-        self.node_status
-            .insert(target.to_string(), NodeStatus::Running);
+        }
+        self.set_status(target, NodeStatus::Running);
         Ok(())
     }
 
@@ -775,7 +799,7 @@ impl Run {
                     .position(|b| b.name == choice)
                     .ok_or_else(|| format!("no alternative `{choice}`"))?;
                 for (i, b) in branches.iter().enumerate() {
-                    if i != idx {
+                    if i != idx && !self.untracked {
                         b.graph.walk(&mut |n| {
                             self.node_status.insert(n.id.clone(), NodeStatus::Disabled);
                         });
@@ -783,7 +807,7 @@ impl Run {
                 }
                 let start = branches[idx].graph.start.clone();
                 self.threads[ti].path.push((node.id.clone(), idx));
-                self.node_status.insert(start.clone(), NodeStatus::Running);
+                self.set_status(&start, NodeStatus::Running);
                 self.threads[ti].node = start;
             }
             Kind::Parallel {
@@ -801,8 +825,7 @@ impl Run {
                     };
                     let mut path = t.path.clone();
                     path.push((node.id.clone(), i));
-                    self.node_status
-                        .insert(b.graph.start.clone(), NodeStatus::Running);
+                    self.set_status(&b.graph.start, NodeStatus::Running);
                     self.threads.push(Thread {
                         path,
                         node: b.graph.start.clone(),
@@ -850,7 +873,7 @@ impl Run {
             Kind::End => self.end(ti)?,
             Kind::Exception { text, handler } => {
                 let message = self.render(scope, text, kb)?;
-                self.node_status.insert(node.id.clone(), NodeStatus::Failed);
+                self.set_status(&node.id, NodeStatus::Failed);
                 if let Some(h) = handler {
                     self.unwind(ti, h, message)?;
                     return Ok(None);
@@ -916,8 +939,7 @@ impl Run {
         th.node = h.target.clone();
         th.state = ThreadState::Ready;
         self.node(&self.threads[owner].path, &h.target)?;
-        self.node_status
-            .insert(h.target.clone(), NodeStatus::Running);
+        self.set_status(&h.target, NodeStatus::Running);
         Ok(())
     }
 
@@ -925,8 +947,7 @@ impl Run {
     /// parallel branch's end (join when all siblings are done).
     fn end(&mut self, ti: usize) -> Result<(), String> {
         let t = self.threads[ti].clone();
-        self.node_status
-            .insert(t.node.clone(), NodeStatus::Finished);
+        self.set_status(&t.node, NodeStatus::Finished);
         let Some((container, _)) = t.path.last().cloned() else {
             self.threads[ti].state = ThreadState::Finished;
             return Ok(());
@@ -1089,7 +1110,7 @@ impl Run {
         } else {
             NodeStatus::Failed
         };
-        self.node_status.insert(node.id.clone(), status);
+        self.set_status(&node.id, status);
         self.goto(ti, &target)?;
         Ok(effects)
     }

@@ -173,7 +173,8 @@ pub(crate) fn explore<W: KbWorld + Clone>(
         args.clone(),
         bindings.clone(),
         opts.run.clone(),
-    )?;
+    )?
+    .without_node_states();
     let empty = Trace {
         choices: BTreeMap::new(),
         bindings: bindings.clone(),

@@ -328,12 +328,11 @@ fn substitute_text(s: &str, values: &[(String, &str)]) -> String {
 
 /// The trace of a binding: a generic symbolic trace with each placeholder replaced by its
 /// variable's value (`values`: variable → value).
-pub fn instantiate(trace: &Trace, values: &BTreeMap<String, String>) -> Trace {
+pub fn instantiate(mut t: Trace, values: &BTreeMap<String, String>) -> Trace {
     let values: Vec<(String, &str)> = values
         .iter()
         .map(|(k, v)| (placeholder(k), v.as_str()))
         .collect();
-    let mut t = trace.clone();
     for v in t.bindings.values_mut() {
         *v = substitute(v, &values);
     }
@@ -445,7 +444,7 @@ mod tests {
             }],
             end: TraceEnd::Done,
         };
-        let i = instantiate(&t, &BTreeMap::from([("B".into(), "dock".into())]));
+        let i = instantiate(t, &BTreeMap::from([("B".into(), "dock".into())]));
         assert_eq!(i.bindings["B"], json!("dock"));
         assert_eq!(i.said, vec!["at dock".to_string()]);
         assert_eq!(

@@ -575,3 +575,28 @@ fn state_without_the_graph_restores_the_run_mid_parallel() {
     let mut b = back;
     assert_eq!(a.step(&w), b.step(&w));
 }
+
+#[test]
+fn a_run_without_node_states_takes_the_same_steps() {
+    let kb = kb();
+    for alternative in ["one_by_one", "both_at_once"] {
+        let mut tracked = together();
+        let mut untracked = together().without_node_states();
+        for run in [&mut tracked, &mut untracked] {
+            run.choose("how", alternative).unwrap();
+        }
+        let (mut w1, mut w2) = (Overlay::new(&kb), Overlay::new(&kb));
+        let a = drive(&mut tracked, &mut w1);
+        let b = drive(&mut untracked, &mut w2);
+        assert_eq!(a, b, "{alternative}");
+        assert_eq!(w1.applied(), w2.applied());
+        assert_eq!(tracked.node_status("how"), NodeStatus::Finished);
+        assert!(
+            untracked
+                .node_statuses()
+                .values()
+                .all(|s| *s == NodeStatus::Waiting),
+            "an untracked run keeps no node states"
+        );
+    }
+}
