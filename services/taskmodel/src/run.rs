@@ -174,7 +174,9 @@ enum ThreadState {
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 struct Thread {
-    path: Vec<(String, usize)>,
+    /// Shared: a thread is copied at every step of [`Run::advance`] and every fork of a
+    /// simulation, its path changes only at selectors, branches and ends.
+    path: std::sync::Arc<Vec<(String, usize)>>,
     node: String,
     segment: u32,
     state: ThreadState,
@@ -388,7 +390,7 @@ impl Run {
             bindings,
             choices: BTreeMap::new(),
             threads: vec![Thread {
-                path: vec![],
+                path: Default::default(),
                 node: start,
                 segment: 0,
                 state: ThreadState::Ready,
@@ -668,8 +670,7 @@ impl Run {
     }
 
     fn goto(&mut self, ti: usize, target: &str) -> Result<(), String> {
-        let path = self.threads[ti].path.clone();
-        self.node(&path, target)?;
+        self.node(&self.threads[ti].path, target)?;
         let from = std::mem::replace(&mut self.threads[ti].node, target.to_string());
         if let Some(s) = self.node_status.get_mut(&from) {
             if *s == NodeStatus::Running {
@@ -806,7 +807,7 @@ impl Run {
                     }
                 }
                 let start = branches[idx].graph.start.clone();
-                self.threads[ti].path.push((node.id.clone(), idx));
+                std::sync::Arc::make_mut(&mut self.threads[ti].path).push((node.id.clone(), idx));
                 self.set_status(&start, NodeStatus::Running);
                 self.threads[ti].node = start;
             }
@@ -823,8 +824,9 @@ impl Run {
                             branch: b.name.clone(),
                         })
                     };
-                    let mut path = t.path.clone();
+                    let mut path = (*t.path).clone();
                     path.push((node.id.clone(), i));
+                    let path = std::sync::Arc::new(path);
                     self.set_status(&b.graph.start, NodeStatus::Running);
                     self.threads.push(Thread {
                         path,
@@ -935,7 +937,7 @@ impl Run {
             self.set_var(v.clone(), Value::String(message), None);
         }
         let th = &mut self.threads[owner];
-        th.path.truncate(h.depth);
+        std::sync::Arc::make_mut(&mut th.path).truncate(h.depth);
         th.node = h.target.clone();
         th.state = ThreadState::Ready;
         self.node(&self.threads[owner].path, &h.target)?;
@@ -957,7 +959,7 @@ impl Run {
         let cnode = node_in(&task, parent_path, &container)?;
         match &cnode.kind {
             Kind::Selector { next, .. } => {
-                self.threads[ti].path.pop();
+                std::sync::Arc::make_mut(&mut self.threads[ti].path).pop();
                 self.threads[ti].node = container.clone();
                 self.goto(ti, next)?;
             }
