@@ -23,17 +23,12 @@ use std::collections::{BTreeMap, BTreeSet};
 #[derive(Clone, Debug, Default)]
 pub struct ActionTable {
     pub actions: Vec<WireAction>,
-    action_ix: HashMap<String, u32>,
+    /// Skill → location → the ids of the actions there (told apart by their inputs): found
+    /// without building a key, as every robot node of every trace is looked up.
+    action_ix: HashMap<String, HashMap<String, Vec<u32>>>,
     /// Per segment: its action ids in order.
     pub segments: Vec<Vec<u32>>,
     segment_ix: HashMap<Vec<u32>, u32>,
-}
-
-fn key_of(skill: &str, location: &str, inputs: &BTreeMap<String, Value>) -> String {
-    format!(
-        "{skill}@{location}:{}",
-        serde_json::to_string(inputs).unwrap_or_default()
-    )
 }
 
 impl ActionTable {
@@ -46,8 +41,16 @@ impl ActionTable {
         inputs: &BTreeMap<String, Value>,
         objects: impl FnOnce() -> BTreeMap<String, BTreeMap<String, Value>>,
     ) -> u32 {
-        let k = key_of(skill, location, inputs);
-        if let Some(&i) = self.action_ix.get(&k) {
+        let found = self
+            .action_ix
+            .get(skill)
+            .and_then(|at| at.get(location))
+            .and_then(|ids| {
+                ids.iter()
+                    .copied()
+                    .find(|&i| self.actions[i as usize].inputs == *inputs)
+            });
+        if let Some(i) = found {
             return i;
         }
         let i = self.actions.len() as u32;
@@ -57,7 +60,12 @@ impl ActionTable {
             inputs: inputs.clone(),
             objects: objects(),
         });
-        self.action_ix.insert(k, i);
+        self.action_ix
+            .entry(skill.to_string())
+            .or_default()
+            .entry(location.to_string())
+            .or_default()
+            .push(i);
         i
     }
 

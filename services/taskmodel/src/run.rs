@@ -1045,12 +1045,14 @@ impl Run {
                 id
             }
         };
-        let mut env: BTreeMap<String, Value> = p.action.inputs.clone();
-        env.extend(c.outputs.clone());
-        env.insert("robot".into(), Value::String(robot));
-        env.insert("location".into(), p.action.location.value.clone());
+        // What an effect sees: the inputs, the outputs over them, the robot and the location.
+        let robot = Value::String(robot);
+        let get = |n: &str| match n {
+            "location" => Some(p.action.location.value.clone()),
+            "robot" => Some(robot.clone()),
+            _ => c.outputs.get(n).or_else(|| p.action.inputs.get(n)).cloned(),
+        };
         let no_kb = NoKb;
-        let get = |n: &str| env.get(n).cloned();
         let cx = Ctx {
             kb: &no_kb,
             lang: &self.options.language,

@@ -214,8 +214,9 @@ pub(crate) fn explore<W: KbWorld + Clone>(
                             robot: None,
                             outputs,
                         };
-                        trace.actions.push(a.clone());
-                        match run.complete(a.action_id, c) {
+                        let id = a.action_id;
+                        trace.actions.push(a);
+                        match run.complete(id, c) {
                             Ok(effects) => {
                                 for e in effects {
                                     if let Err(m) = world.apply(&e) {
