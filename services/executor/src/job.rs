@@ -122,16 +122,10 @@ pub fn start_run(plan: &Plan) -> Result<Run, String> {
 /// [`start_run`], reading the graph through `graphs`.
 pub fn start_run_with(plan: &Plan, graphs: &GraphCache) -> Result<Run, String> {
     let graph = graphs.graph(&plan.graph)?;
-    let bindings = plan
-        .chosen
-        .bindings
-        .iter()
-        .map(|(k, v)| (k.clone(), serde_json::Value::String(v.clone())))
-        .collect();
     Run::new(
         graph,
         plan.args.clone(),
-        bindings,
+        skillmesh_kb_client::run_bindings(&plan.chosen.bindings),
         skillmesh_kb_client::run_options(&plan.call),
     )
 }

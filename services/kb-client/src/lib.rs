@@ -167,6 +167,17 @@ async fn follow(
 /// Most events a mirror applies at once.
 const MAX_BURST: usize = 256;
 
+/// Free-variable bindings (variable → place id) as the interpreter takes them. The planner
+/// simulates and the executor runs with the same form, like [`run_options`].
+pub fn run_bindings(
+    bindings: &std::collections::BTreeMap<String, String>,
+) -> std::collections::BTreeMap<String, serde_json::Value> {
+    bindings
+        .iter()
+        .map(|(k, v)| (k.clone(), serde_json::Value::String(v.clone())))
+        .collect()
+}
+
 /// Interpreter options for a task call: its language and the context its tasks may read
 /// with `context('worker_location')`. The planner and the executor must agree on these,
 /// or the executor would not run what the planner simulated.

@@ -149,11 +149,14 @@ pub fn run_plan_bench(
         .ok_or("no robot with a location to move")?;
     let places: Vec<String> = kb.locations().into_iter().take(2).collect();
     for i in 0..runs {
-        let change: skillmesh_proto::kb::ChangeSet = serde_json::from_value(serde_json::json!({
-            "changes": [{"op": "set_property", "id": robot, "property": "location",
-                         "value": places[i % places.len()]}]
-        }))
-        .map_err(|e| e.to_string())?;
+        let change = skillmesh_proto::kb::ChangeSet {
+            expected_revision: None,
+            changes: vec![skillmesh_proto::kb::Change::SetProperty {
+                id: robot.clone(),
+                property: "location".into(),
+                value: places[i % places.len()].clone().into(),
+            }],
+        };
         moving.apply(&change).map_err(|e| format!("{e:?}"))?;
         let f = fleet_from_kb(&moving, &BTreeMap::new(), &BTreeMap::new());
         let t = Instant::now();

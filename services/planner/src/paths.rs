@@ -12,7 +12,7 @@
 
 use crate::refusal::{join_words, refusal, RefusalExt};
 use serde_json::Value;
-use skillmesh_kb_client::OntologyView;
+use skillmesh_kb_client::{run_bindings, OntologyView};
 use skillmesh_ontology::KnowledgeBase;
 use skillmesh_proto::planner::{Refusal, Stage};
 use skillmesh_proto::TaskCall;
@@ -320,16 +320,17 @@ impl Simulation<'_> {
             }
             _ => true,
         });
-        let bound = |b: &Binding| -> BTreeMap<String, Value> {
-            b.iter()
-                .map(|(k, v)| (k.clone(), Value::String(v.clone())))
-                .collect()
-        };
         if open.iter().any(|s| s.domain.is_empty()) {
             return Ok(0);
         }
         if open.is_empty() {
-            let ts = simulate_shared(self.task, self.args, &bound(&fixed), self.view, self.opts)?;
+            let ts = simulate_shared(
+                self.task,
+                self.args,
+                &run_bindings(&fixed),
+                self.view,
+                self.opts,
+            )?;
             out.push((fixed, ts));
             return Ok(1);
         }
@@ -337,7 +338,7 @@ impl Simulation<'_> {
             Exploration::Symbolic => simulate_symbolic(
                 self.task,
                 self.args,
-                &bound(&fixed),
+                &run_bindings(&fixed),
                 &open,
                 self.view,
                 self.opts,
@@ -393,8 +394,13 @@ impl Simulation<'_> {
             }
             Verdict::Opaque { .. } => {
                 for b in every_binding(&fixed, &open) {
-                    let ts =
-                        simulate_shared(self.task, self.args, &bound(&b), self.view, self.opts)?;
+                    let ts = simulate_shared(
+                        self.task,
+                        self.args,
+                        &run_bindings(&b),
+                        self.view,
+                        self.opts,
+                    )?;
                     out.push((b, ts));
                     runs += 1;
                 }
@@ -642,11 +648,7 @@ fn replay(
     options: RunOptions,
     kb: &KnowledgeBase,
 ) -> Option<(ExceptionContext, Run)> {
-    let bv: BTreeMap<String, Value> = binding
-        .iter()
-        .map(|(k, v)| (k.clone(), Value::String(v.clone())))
-        .collect();
-    let mut run = Run::new(task.clone(), args.clone(), bv, options).ok()?;
+    let mut run = Run::new(task.clone(), args.clone(), run_bindings(binding), options).ok()?;
     run.choose_all(choices).ok()?;
     let view = OntologyView(kb);
     let mut world = Overlay::new(&view);
