@@ -8,15 +8,18 @@ use crate::requirement::{RobotRequirement, TaskRequirement};
 use crate::robot::Robot;
 use crate::term::{Domains, LocationTerm};
 use serde::Serialize;
+use smallvec::SmallVec;
 use std::collections::{BTreeSet, HashMap};
 
-/// A set of interned locations.
+/// A set of interned locations. Inline up to 128 locations: the search copies and
+/// intersects these for every robot of every requirement, and a heap block each time cost
+/// more than the set operations.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
-pub(crate) struct LocSet(Vec<u64>);
+pub(crate) struct LocSet(SmallVec<[u64; 2]>);
 
 impl LocSet {
     pub fn empty(n: usize) -> Self {
-        LocSet(vec![0; n.div_ceil(64)])
+        LocSet(smallvec::smallvec![0; n.div_ceil(64)])
     }
 
     pub fn full(n: usize) -> Self {
@@ -234,12 +237,12 @@ pub(crate) fn relevant_robots(
 
 pub(crate) fn prepare(fleet: &Fleet<'_>, tr: &TaskRequirement, domains: &Domains) -> Prepared {
     let n = fleet.locs.len();
+    // Sorted (from a set), so a variable's index is found by binary search.
     let vars: Vec<String> = tr.variables().into_iter().map(String::from).collect();
-    let var_ix: HashMap<&str, usize> = vars
-        .iter()
-        .enumerate()
-        .map(|(i, v)| (v.as_str(), i))
-        .collect();
+    let var_ix = |v: &str| {
+        vars.binary_search_by(|x| x.as_str().cmp(v))
+            .expect("a variable of the task requirement")
+    };
     let mut domain: Vec<LocSet> = vars
         .iter()
         .map(|v| match domains.get(v) {
@@ -261,10 +264,10 @@ pub(crate) fn prepare(fleet: &Fleet<'_>, tr: &TaskRequirement, domains: &Domains
         .requirements()
         .iter()
         .map(|rr| {
-            let local: Vec<usize> = rr.variables().iter().map(|v| var_ix[v]).collect();
+            let local: Vec<usize> = rr.variables().iter().map(|v| var_ix(v)).collect();
             let pos = |v: &str| {
                 local
-                    .binary_search(&var_ix[v])
+                    .binary_search(&var_ix(v))
                     .expect("variable of this requirement")
             };
             // Every term must be known; a concrete location no robot offers fails every robot.

@@ -59,16 +59,22 @@ struct OptList {
 /// m <= k requirements pays m/k of its charge there, never more than the real charge, so
 /// `g_share` + each open requirement's cheapest `share` is a lower bound too, and unlike
 /// the first it sees the queued work of robots not chosen yet.
-struct Dfs<'m> {
+struct Dfs<'m, 't> {
     p: &'m Prepared,
-    o: Oracle<'m>,
+    o: Oracle<'m, 't>,
     bind: Vec<Option<u32>>,
     assign: Vec<Option<(u32, f64)>>,
     uses: HashMap<u32, u32>,
     g: f64,
     g_share: f64,
     best: f64,
-    best_candidate: Option<Candidate>,
+    best_leaf: Option<BestLeaf>,
+    /// Scratch of `leaf` (no allocation per leaf).
+    leaf_robots: Vec<u32>,
+    leaf_est: Vec<f64>,
+    leaf_values: Vec<u32>,
+    /// Scratch buffers of `run`, one per level in use.
+    pool: Vec<NodeScratch>,
     lists: HashMap<(usize, BindKey), Rc<OptList>>,
     counts: HashMap<(usize, BindKey), usize>,
     /// Per fleet robot: fixed charge / number of requirements it could serve.
@@ -79,7 +85,7 @@ struct Dfs<'m> {
     branch_on_variable_above: usize,
 }
 
-impl<'m> Dfs<'m> {
+impl Dfs<'_, '_> {
     /// Requirement `j`'s variables as they are bound now.
     fn values(&self, j: usize) -> impl Iterator<Item = Option<u32>> + Clone + '_ {
         self.p.rrs[j].vars.iter().map(|&v| self.bind[v])
@@ -89,16 +95,14 @@ impl<'m> Dfs<'m> {
         BindKey::of(self.values(j), self.o.m.fleet.locs.len())
     }
 
-    fn has_list(&self, j: usize) -> bool {
-        self.lists.contains_key(&(j, self.key(j)))
-    }
-
     fn fully_bound(&self, j: usize) -> bool {
         self.p.rrs[j].vars.iter().all(|&v| self.bind[v].is_some())
     }
 
-    fn count(&mut self, j: usize) -> usize {
-        let map_key = (j, self.key(j));
+    /// How many (robot, values) options requirement `j` has under `key` (its variables'
+    /// values now).
+    fn count(&mut self, j: usize, key: &BindKey) -> usize {
+        let map_key = (j, key.clone());
         if let Some(&c) = self.counts.get(&map_key) {
             return c;
         }
@@ -122,8 +126,9 @@ impl<'m> Dfs<'m> {
         c
     }
 
-    fn list(&mut self, j: usize) -> Rc<OptList> {
-        let map_key = (j, self.key(j));
+    /// Requirement `j`'s options under `key`, cheapest share first (memoised).
+    fn list(&mut self, j: usize, key: &BindKey) -> Rc<OptList> {
+        let map_key = (j, key.clone());
         if let Some(l) = self.lists.get(&map_key) {
             return l.clone();
         }
@@ -227,42 +232,70 @@ impl<'m> Dfs<'m> {
     }
 
     fn run(&mut self) {
+        let mut scratch = self.pool.pop().unwrap_or_default();
+        self.node(&mut scratch);
+        self.pool.push(scratch);
+    }
+
+    /// One search node; `s` is this level's scratch (the recursion takes its own).
+    fn node(&mut self, s: &mut NodeScratch) {
         self.o.stats.nodes += 1;
-        let open: Vec<usize> = (0..self.assign.len())
-            .filter(|&j| self.assign[j].is_none())
-            .collect();
+        s.open.clear();
+        s.open
+            .extend((0..self.assign.len()).filter(|&j| self.assign[j].is_none()));
+        let open = &s.open;
         if open.is_empty() {
             self.leaf();
             return;
+        }
+        // Each open requirement's key and memoised list, looked up once per node.
+        s.keys.clear();
+        s.lists.clear();
+        for j in 0..self.assign.len() {
+            if self.assign[j].is_none() {
+                let key = self.key(j);
+                s.lists.push(self.lists.get(&(j, key.clone())).cloned());
+                s.keys.push(key);
+            } else {
+                s.lists.push(None);
+                s.keys.push(BindKey::Packed(0));
+            }
         }
         // Bound first, cheapest information first (memoised lists, then concrete
         // requirements with few robots, then the estimator's bounds for requirements whose
         // variables are open), so that most nodes are cut before any new question is asked.
         let cut = |d: &Self, c: f64, s: f64| d.g + c >= d.best || d.g_share + s >= d.best;
-        let mut order: Vec<(bool, bool, usize, usize)> = open
-            .iter()
-            .map(|&j| {
-                (
-                    !self.has_list(j),
-                    !self.fully_bound(j),
-                    self.p.rrs[j].feasible.len(),
-                    j,
-                )
-            })
-            .collect();
-        order.sort_unstable();
-        let mut bounds = vec![(0.0, 0.0); self.assign.len()];
+        s.order.clear();
+        s.order.extend(open.iter().map(|&j| {
+            (
+                s.lists[j].is_none(),
+                !self.fully_bound(j),
+                self.p.rrs[j].feasible.len(),
+                j,
+            )
+        }));
+        s.order.sort_unstable();
+        let bounds = &mut s.bounds;
+        bounds.clear();
+        bounds.resize(self.assign.len(), (0.0, 0.0));
         let (mut lb_cost, mut lb_share) = (0.0, 0.0);
-        for &(no_list, open_vars, _, j) in &order {
-            let (c, s) = if !no_list || !open_vars {
-                let l = self.list(j);
+        for &(no_list, open_vars, _, j) in &s.order {
+            let (c, sh) = if !no_list || !open_vars {
+                let l = match &s.lists[j] {
+                    Some(l) => l.clone(),
+                    None => {
+                        let l = self.list(j, &s.keys[j]);
+                        s.lists[j] = Some(l.clone());
+                        l
+                    }
+                };
                 (l.min_cost, l.min_share)
             } else {
                 (self.cheap_cost[j], self.cheap_share[j])
             };
-            bounds[j] = (c, s);
+            bounds[j] = (c, sh);
             lb_cost += c;
-            lb_share += s;
+            lb_share += sh;
             if cut(self, lb_cost, lb_share) {
                 self.o.stats.pruned += 1;
                 return;
@@ -273,12 +306,20 @@ impl<'m> Dfs<'m> {
         // on the requirement with the fewest options.
         let mut star = open[0];
         let mut star_rank = (true, usize::MAX);
-        for &j in &open {
+        for &j in open {
             let bound = self.fully_bound(j);
             let c = if bound {
-                self.list(j).opts.len()
+                match &s.lists[j] {
+                    Some(l) => l.opts.len(),
+                    None => {
+                        let l = self.list(j, &s.keys[j]);
+                        let n = l.opts.len();
+                        s.lists[j] = Some(l);
+                        n
+                    }
+                }
             } else {
-                self.count(j)
+                self.count(j, &s.keys[j])
             };
             if c == 0 {
                 self.o.stats.pruned += 1;
@@ -293,7 +334,10 @@ impl<'m> Dfs<'m> {
             self.branch_on_variable(star);
             return;
         }
-        let star_list = self.list(star);
+        let star_list = match s.lists[star].take() {
+            Some(l) => l,
+            None => self.list(star, &s.keys[star]),
+        };
         let (mut rest_cost, mut rest_share) = (0.0, 0.0);
         for &j in open.iter().filter(|&&j| j != star) {
             rest_cost += bounds[j].0;
@@ -326,7 +370,8 @@ impl<'m> Dfs<'m> {
             if self.o.known_failed(opt.robot, star as u32, &opt.values) {
                 continue;
             }
-            let mut newly: Vec<usize> = Vec::new();
+            let newly = &mut s.newly;
+            newly.clear();
             for (k, &v) in self.p.rrs[star].vars.iter().enumerate() {
                 if self.bind[v].is_none() {
                     self.bind[v] = Some(opt.values[k]);
@@ -343,7 +388,7 @@ impl<'m> Dfs<'m> {
             self.g_share = g_share;
             self.assign[star] = None;
             *self.uses.get_mut(&opt.robot).expect("used") -= 1;
-            for v in newly {
+            for &v in newly.iter() {
                 self.bind[v] = None;
             }
         }
@@ -378,14 +423,22 @@ impl<'m> Dfs<'m> {
         self.bind[v] = None;
     }
 
+    /// A complete assignment: kept (as indices; the candidate is built once, at the end)
+    /// when it is cheaper than the best so far and passes its checks.
     fn leaf(&mut self) {
         self.o.stats.combinations += 1;
         self.o.stats.satisfying += 1;
-        let assign: Vec<u32> = self.assign.iter().map(|a| a.expect("complete").0).collect();
-        let est: Vec<f64> = self.assign.iter().map(|a| a.expect("complete").1).collect();
+        let (robots, est) = (&mut self.leaf_robots, &mut self.leaf_est);
+        robots.clear();
+        est.clear();
+        for a in &self.assign {
+            let (r, e) = a.expect("complete");
+            robots.push(r);
+            est.push(e);
+        }
         let (p, locs) = (self.p, &self.o.m.fleet.locs);
         let bind = &self.bind;
-        let total = price_total(self.o.m.fleet, self.o.tr, &assign, &est, |t| match t {
+        let total = price_total(self.o.m.fleet, self.o.tr, robots, est, |t| match t {
             LocationTerm::Location(l) => Some(l.as_str()),
             LocationTerm::Variable(v) => p
                 .vars
@@ -397,35 +450,56 @@ impl<'m> Dfs<'m> {
         if total >= self.best {
             return;
         }
+        let values = &mut self.leaf_values;
+        for (j, &r) in self.leaf_robots.iter().enumerate() {
+            values.clear();
+            values.extend(self.p.rrs[j].vars.iter().map(|&v| bind[v].expect("bound")));
+            if !self.o.check_passes(r, j as u32, values) {
+                return;
+            }
+        }
+        self.best = total;
+        self.best_leaf = Some(BestLeaf {
+            robots: self.leaf_robots.clone(),
+            est: self.leaf_est.clone(),
+            bind: bind.iter().map(|l| l.expect("bound")).collect(),
+        });
+    }
+
+    /// The best leaf as a candidate: binding by name and the priced breakdown (whose total
+    /// is the leaf's, bit for bit: both go through the same `robot_share`).
+    fn best_candidate(&self) -> Option<Candidate> {
+        let b = self.best_leaf.as_ref()?;
+        let locs = &self.o.m.fleet.locs;
         let binding: Binding = self
             .p
             .vars
             .iter()
-            .zip(&self.bind)
-            .map(|(v, l)| {
-                (
-                    v.clone(),
-                    self.o.m.fleet.locs[l.expect("bound") as usize].clone(),
-                )
-            })
+            .zip(&b.bind)
+            .map(|(v, &l)| (v.clone(), locs[l as usize].clone()))
             .collect();
-        let cost = self.o.price(&assign, &est, &binding);
-        if cost.total >= self.best {
-            return;
-        }
-        for (j, &r) in assign.iter().enumerate() {
-            let values: Vec<u32> = self.p.rrs[j]
-                .vars
-                .iter()
-                .map(|&v| self.bind[v].expect("bound"))
-                .collect();
-            if self.o.check(r, j as u32, &values).is_err() {
-                return;
-            }
-        }
-        self.best = cost.total;
-        self.best_candidate = Some(candidate(self.o.m.fleet, &assign, binding, cost));
+        let cost = self.o.price(&b.robots, &b.est, &binding);
+        Some(candidate(self.o.m.fleet, &b.robots, binding, cost))
     }
+}
+
+/// The buffers of one search node, reused from node to node.
+#[derive(Default)]
+struct NodeScratch {
+    open: Vec<usize>,
+    order: Vec<(bool, bool, usize, usize)>,
+    bounds: Vec<(f64, f64)>,
+    newly: Vec<usize>,
+    /// Per requirement: its key and its memoised option list, if any (open ones only).
+    keys: Vec<BindKey>,
+    lists: Vec<Option<Rc<OptList>>>,
+}
+
+/// The cheapest complete assignment found so far, as indices.
+struct BestLeaf {
+    robots: Vec<u32>,
+    est: Vec<f64>,
+    bind: Vec<u32>,
 }
 
 /// The default search: branch and bound, same optimum as [`exhaustive`](super::exhaustive).
@@ -433,14 +507,16 @@ pub fn search(m: &Matcher<'_>, tr: &TaskRequirement, opts: &SearchOptions) -> Se
     search_memo(m, tr, opts, Memo::default()).0
 }
 
-pub(super) fn search_memo(
+pub(super) fn search_memo<'t>(
     m: &Matcher<'_>,
-    tr: &TaskRequirement,
+    tr: &'t TaskRequirement,
     opts: &SearchOptions,
-    memo: Memo,
-) -> (SearchOutcome, Memo) {
-    let p = prepare(m.fleet, tr, m.domains);
-    let o = Oracle::new(m, tr, &p.vars, opts.max_rejections, memo);
+    memo: Memo<'t>,
+) -> (SearchOutcome, Memo<'t>) {
+    let mut p = prepare(m.fleet, tr, m.domains);
+    let removed = std::mem::take(&mut p.removed);
+    let rr_vars = p.rrs.iter().map(|r| r.vars.clone()).collect();
+    let o = Oracle::new(m, tr, &p.vars, rr_vars, opts.max_rejections, memo);
     let rrs = &p.rrs;
     if !p.unsatisfiable.is_empty() {
         let out = SearchOutcome {
@@ -448,7 +524,7 @@ pub(super) fn search_memo(
             stats: o.stats,
             rejected: vec![],
             unsatisfiable: p.unsatisfiable.clone(),
-            removed: p.removed.clone(),
+            removed,
             stopped_at_cap: false,
         };
         return (out, o.memo);
@@ -492,7 +568,11 @@ pub(super) fn search_memo(
         g: 0.0,
         g_share: 0.0,
         best: opts.upper_bound,
-        best_candidate: None,
+        best_leaf: None,
+        leaf_robots: Vec::new(),
+        leaf_est: Vec::new(),
+        leaf_values: Vec::new(),
+        pool: Vec::new(),
         lists: HashMap::default(),
         counts: HashMap::default(),
         share,
@@ -502,11 +582,11 @@ pub(super) fn search_memo(
     };
     dfs.run();
     let out = SearchOutcome {
-        best: dfs.best_candidate,
+        best: dfs.best_candidate(),
         stats: dfs.o.stats,
         rejected: dfs.o.rejected,
         unsatisfiable: vec![],
-        removed: p.removed.clone(),
+        removed,
         stopped_at_cap: false,
     };
     (out, dfs.o.memo)

@@ -1,6 +1,6 @@
 //! The reference search: enumerate every binding × every assignment.
 
-use super::memo::{candidate, Memo, Oracle};
+use super::memo::{candidate, requirement_vars, Memo, Oracle};
 use super::{ExhaustiveOptions, Matcher, SearchOutcome};
 use crate::index::{describe, relevant_robots};
 use crate::requirement::TaskRequirement;
@@ -27,19 +27,20 @@ pub fn exhaustive(
     .0
 }
 
-pub(super) fn exhaustive_bounded(
+pub(super) fn exhaustive_bounded<'t>(
     m: &Matcher<'_>,
-    tr: &TaskRequirement,
+    tr: &'t TaskRequirement,
     opts: &ExhaustiveOptions,
     upper_bound: f64,
     max_combinations: Option<u64>,
-    memo: Memo,
-) -> (SearchOutcome, Memo) {
+    memo: Memo<'t>,
+) -> (SearchOutcome, Memo<'t>) {
     let fleet = m.fleet;
     let start = Instant::now();
     let vars: Vec<String> = tr.variables().into_iter().map(String::from).collect();
     let (relevant, removed) = relevant_robots(fleet, tr);
-    let mut o = Oracle::new(m, tr, &vars, opts.max_rejections, memo);
+    let rr_vars = requirement_vars(tr, &vars);
+    let mut o = Oracle::new(m, tr, &vars, rr_vars, opts.max_rejections, memo);
     let choices: Vec<Vec<u32>> = vars
         .iter()
         .map(|v| match m.domains.get(v) {

@@ -17,15 +17,17 @@ type Key = (u32, u32, u64);
 /// trip. So a question is asked once per call for equal requirement content, with the
 /// `index` of the first requirement that had it.
 #[derive(Default)]
-pub(super) struct Memo {
-    pub(super) contents: HashMap<RobotRequirement, u32>,
+pub(super) struct Memo<'t> {
+    /// Content ids by the requirements themselves (borrowed: building this per search
+    /// must not copy every requirement).
+    pub(super) contents: HashMap<&'t RobotRequirement, u32>,
     estimates: HashMap<Key, Result<f64, String>>,
     checks: HashMap<Key, Result<(), String>>,
     /// Value tuples too long to pack into a u64 get an id here.
     long_values: HashMap<Vec<u32>, u64>,
 }
 
-impl Memo {
+impl Memo<'_> {
     /// Packs location indices (all < `n`) into one number: mixed radix when it fits, an
     /// interned id (top bit set) otherwise. Injective either way.
     fn pack(&mut self, values: &[u32], n: usize) -> u64 {
@@ -47,43 +49,37 @@ impl Memo {
     }
 }
 
-pub(super) struct Oracle<'m> {
+/// `'t`: the task requirements (the memo outlives one search); `'m`: the rest.
+pub(super) struct Oracle<'m, 't> {
     pub(super) m: &'m Matcher<'m>,
-    pub(super) tr: &'m TaskRequirement,
+    pub(super) tr: &'t TaskRequirement,
     pub(super) vars: &'m [String],
     pub(super) rr_vars: Vec<Vec<usize>>,
     /// Content id per requirement index.
     pub(super) content: Vec<u32>,
-    pub(super) memo: Memo,
+    pub(super) memo: Memo<'t>,
     pub(super) stats: SearchStats,
     pub(super) rejected: Vec<Rejection>,
     pub(super) max_rejections: usize,
 }
 
-impl<'m> Oracle<'m> {
+impl<'m, 't> Oracle<'m, 't> {
+    /// `rr_vars`: per requirement, the indices into `vars` of its variables, sorted
+    /// ([`requirement_vars`]).
     pub(super) fn new(
         m: &'m Matcher<'m>,
-        tr: &'m TaskRequirement,
+        tr: &'t TaskRequirement,
         vars: &'m [String],
+        rr_vars: Vec<Vec<usize>>,
         max_rejections: usize,
-        mut memo: Memo,
+        mut memo: Memo<'t>,
     ) -> Self {
         let content = tr
             .requirements()
             .iter()
             .map(|rr| {
                 let next = memo.contents.len() as u32;
-                *memo.contents.entry(rr.clone()).or_insert(next)
-            })
-            .collect();
-        let rr_vars = tr
-            .requirements()
-            .iter()
-            .map(|rr| {
-                rr.variables()
-                    .iter()
-                    .map(|v| vars.binary_search_by(|x| x.as_str().cmp(v)).expect("var"))
-                    .collect()
+                *memo.contents.entry(rr).or_insert(next)
             })
             .collect();
         Oracle {
@@ -201,10 +197,32 @@ impl<'m> Oracle<'m> {
         r
     }
 
+    /// Whether the check passes (memoised like [`Self::check`], without copying its reason).
+    pub(super) fn check_passes(&mut self, robot: u32, rr: u32, values: &[u32]) -> bool {
+        let key = self.key(robot, rr, values);
+        match self.memo.checks.get(&key) {
+            Some(r) => r.is_ok(),
+            None => self.check(robot, rr, values).is_ok(),
+        }
+    }
+
     /// Prices a complete candidate; `est[j]` is the estimate for requirement `j`.
     pub(super) fn price(&self, assign: &[u32], est: &[f64], binding: &Binding) -> CostBreakdown {
         price(self.m.fleet, self.tr, assign, est, binding)
     }
+}
+
+/// Per requirement of `tr`, the indices into `vars` (sorted) of its variables, sorted.
+pub(super) fn requirement_vars(tr: &TaskRequirement, vars: &[String]) -> Vec<Vec<usize>> {
+    tr.requirements()
+        .iter()
+        .map(|rr| {
+            rr.variables()
+                .iter()
+                .map(|v| vars.binary_search_by(|x| x.as_str().cmp(v)).expect("var"))
+                .collect()
+        })
+        .collect()
 }
 
 /// One robot of a candidate: seconds estimated for its requirements and the location part
