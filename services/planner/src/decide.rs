@@ -286,6 +286,8 @@ pub fn decide(
                 &c.requirement,
                 &SearchOptions {
                     upper_bound: bound,
+                    // Every answer is in `answers` already: checking costs no round trip.
+                    eager_checks: true,
                     ..Default::default()
                 },
             )

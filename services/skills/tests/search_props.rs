@@ -148,6 +148,22 @@ fn default_search_equals_exhaustive_on_random_factories() {
             same(&by_variable, &slow),
             "seed {seed}, branching on variables"
         );
+        // Checking every option as it is listed (the planner's mode) finds it too.
+        for branch_on_variable_above in [0, 4096] {
+            let eager = search(
+                &m,
+                &tr,
+                &SearchOptions {
+                    eager_checks: true,
+                    branch_on_variable_above,
+                    ..Default::default()
+                },
+            );
+            assert!(
+                same(&eager, &slow),
+                "seed {seed}, eager checks (branching above {branch_on_variable_above})"
+            );
+        }
         if let Some(c) = &fast.best {
             found += 1;
             // The winner satisfies Definition 9 under its binding with its own robots.

@@ -83,6 +83,7 @@ struct Dfs<'m, 't> {
     cheap_cost: Vec<f64>,
     cheap_share: Vec<f64>,
     branch_on_variable_above: usize,
+    eager_checks: bool,
 }
 
 impl Dfs<'_, '_> {
@@ -126,6 +127,13 @@ impl Dfs<'_, '_> {
         c
     }
 
+    /// The estimate of an option, if it has a usable one (and, with eager checks, passes
+    /// its check).
+    fn option_estimate(&mut self, robot: u32, j: usize, values: &[u32]) -> Option<f64> {
+        let est = self.o.estimate(robot, j as u32, values).ok()?;
+        (!self.eager_checks || self.o.check_passes(robot, j as u32, values)).then_some(est)
+    }
+
     /// Requirement `j`'s options under `key`, cheapest share first (memoised).
     fn list(&mut self, j: usize, key: &BindKey) -> Rc<OptList> {
         let map_key = (j, key.clone());
@@ -146,7 +154,7 @@ impl Dfs<'_, '_> {
                 {
                     continue;
                 }
-                if let Ok(est) = self.o.estimate(f.robot, j as u32, &values) {
+                if let Some(est) = self.option_estimate(f.robot, j, &values) {
                     let cost = self.o.m.fleet.values[f.robot as usize].static_total() * est;
                     let share = cost + self.share[f.robot as usize];
                     opts.push(Opt {
@@ -186,7 +194,7 @@ impl Dfs<'_, '_> {
                 for (k, c) in choices.iter().enumerate() {
                     values[k] = c[idx[k]];
                 }
-                if let Ok(est) = self.o.estimate(f.robot, j as u32, &values) {
+                if let Some(est) = self.option_estimate(f.robot, j, &values) {
                     let cost = value * est;
                     opts.push(Opt {
                         cost,
@@ -579,6 +587,7 @@ pub(super) fn search_memo<'t>(
         cheap_cost,
         cheap_share,
         branch_on_variable_above: opts.branch_on_variable_above,
+        eager_checks: opts.eager_checks,
     };
     dfs.run();
     let out = SearchOutcome {

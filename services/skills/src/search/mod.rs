@@ -16,7 +16,8 @@
 //!   with every robot's fixed charge (value × queued work) spread over the requirements it
 //!   could serve. Robot values without the location part are used in both (it is >= 0).
 //!
-//! Checks are asked lazily, for candidates that would become the new best; a rejected
+//! Checks are asked lazily, for candidates that would become the new best (or, with
+//! [`SearchOptions::eager_checks`], for every option as it is listed); a rejected
 //! (robot, requirement, binding) is remembered and skipped from then on. Both searches price
 //! a candidate with the same function, so equal candidates cost exactly equal.
 
@@ -122,6 +123,11 @@ pub struct SearchOptions {
     /// on one of its variables' locations instead, so that no option list grows with the
     /// product of several variables' domains.
     pub branch_on_variable_above: usize,
+    /// Check every option when it is listed instead of only candidates that would become
+    /// the new best. For a caller whose checks are already answered (the planner collects
+    /// every answer before it decides): a robot the checks rule out then never takes part
+    /// in a bound, so far fewer branches are explored. Same optimum either way.
+    pub eager_checks: bool,
 }
 
 impl Default for SearchOptions {
@@ -130,6 +136,7 @@ impl Default for SearchOptions {
             upper_bound: f64::INFINITY,
             max_rejections: 100,
             branch_on_variable_above: 4096,
+            eager_checks: false,
         }
     }
 }
