@@ -9,7 +9,8 @@ use crate::robot::Robot;
 use crate::term::{Domains, LocationTerm};
 use serde::Serialize;
 use smallvec::SmallVec;
-use std::collections::{BTreeSet, HashMap};
+use foldhash::HashMap;
+use std::collections::BTreeSet;
 
 /// A set of interned locations. Inline up to 128 locations: the search copies and
 /// intersects these for every robot of every requirement, and a heap block each time cost
@@ -186,7 +187,7 @@ pub struct RemovedRobot {
 pub(crate) struct Feasible {
     pub robot: u32,
     /// Per variable of the requirement (same order as `PreparedRequirement::vars`).
-    pub allowed: Vec<LocSet>,
+    pub allowed: SmallVec<[LocSet; 2]>,
 }
 
 #[derive(Clone, Debug)]
@@ -299,7 +300,7 @@ pub(crate) fn prepare(fleet: &Fleet<'_>, tr: &TaskRequirement, domains: &Domains
                         None => &relevant,
                     };
                 'robots: for &r in pool {
-                    let mut allowed: Vec<LocSet> =
+                    let mut allowed: SmallVec<[LocSet; 2]> =
                         local.iter().map(|&v| domain[v].clone()).collect();
                     for (ci, ts) in &terms {
                         let Some(offered) = fleet.skill(r, *ci) else {

@@ -7,6 +7,7 @@ use crate::oracle::Query;
 use crate::requirement::{RobotRequirement, TaskRequirement};
 use crate::term::{Binding, LocationTerm};
 use foldhash::HashMap;
+use smallvec::SmallVec;
 
 /// (robot, requirement content id, packed values of the requirement's variables).
 type Key = (u32, u32, u64);
@@ -103,7 +104,7 @@ impl<'m, 't> Oracle<'m, 't> {
         f: impl FnOnce(&Query<'_>) -> T,
     ) -> T {
         let locs = &self.m.fleet.locs;
-        let bound: Vec<(&str, &str)> = self.rr_vars[rr as usize]
+        let bound: SmallVec<[(&str, &str); 4]> = self.rr_vars[rr as usize]
             .iter()
             .zip(values)
             .map(|(&v, &l)| (self.vars[v].as_str(), locs[l as usize].as_str()))
