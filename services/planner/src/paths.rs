@@ -23,7 +23,7 @@ use skillmesh_taskmodel::run::{Completion, ExceptionContext, Run, RunOptions, Se
 use skillmesh_taskmodel::simulate::{free_variable_uses, TraceEnd};
 use skillmesh_taskmodel::symbolic::{instantiate, simulate_symbolic, Symbol, Verdict};
 use skillmesh_taskmodel::{simulate_shared, KbWorld, Overlay, SimOptions, TaskGraph, Trace};
-use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::collections::{BTreeMap, BTreeSet};
 
 /// How many free-variable bindings are simulated at most.
 pub const MAX_BINDINGS: usize = 256;
@@ -467,8 +467,8 @@ pub fn paths_by(
         run: skillmesh_kb_client::run_options(call),
         ..Default::default()
     };
-    let mut groups: Vec<(Shape, Vec<(Binding, Trace)>)> = Vec::new();
-    let mut index: HashMap<Shape, usize> = HashMap::new();
+    let mut groups: Vec<Vec<(Binding, Trace)>> = Vec::new();
+    let mut index: foldhash::HashMap<Shape, usize> = Default::default();
     let mut failures: Vec<(String, String, Binding, Trace)> = Vec::new();
     let mut traces = 0;
     let sim = Simulation {
@@ -520,22 +520,23 @@ pub fn paths_by(
                     continue;
                 }
             }
-            let s = shape(&t);
-            match index.get(&s) {
-                Some(&i) => groups[i].1.push((b.clone(), t)),
-                None => {
-                    index.insert(s.clone(), groups.len());
-                    groups.push((s, vec![(b.clone(), t)]));
-                }
+            let next = groups.len();
+            let i = *index.entry(shape(&t)).or_insert(next);
+            if i == next {
+                groups.push(Vec::new());
             }
+            groups[i].push((b.clone(), t));
         }
     }
     if groups.is_empty() {
         return Err(simulation_refusal(call, task, args, kb, &failures));
     }
-    groups.sort_by(|a, b| a.0.cmp(&b.0));
+    // In the order of their shapes, so that combinations are numbered the same every time.
+    let mut order: Vec<(Shape, usize)> = index.into_iter().collect();
+    order.sort_unstable_by(|a, b| a.0.cmp(&b.0));
+    let mut groups: Vec<Option<Vec<(Binding, Trace)>>> = groups.into_iter().map(Some).collect();
     let mut combinations = Vec::new();
-    for (_, group) in groups {
+    for group in order.into_iter().filter_map(|(_, i)| groups[i].take()) {
         match symbolic(&group) {
             Some(req) => combinations.push(combination(group, req)),
             None => {

@@ -392,13 +392,12 @@ pub fn number(n: f64) -> Value {
     }
 }
 
-/// Parses one expression.
 /// Parsed expressions and texts by their source, per thread: a run evaluates the same few
 /// sources over and over (every simulated path, every step of a loop). Bounded: it forgets
 /// everything when full.
 struct ParseCache {
-    exprs: std::collections::HashMap<String, Result<std::sync::Arc<Expr>, ParseError>>,
-    texts: std::collections::HashMap<String, Result<std::sync::Arc<Vec<Piece>>, ParseError>>,
+    exprs: foldhash::HashMap<String, Result<std::sync::Arc<Expr>, ParseError>>,
+    texts: foldhash::HashMap<String, Result<std::sync::Arc<Vec<Piece>>, ParseError>>,
 }
 
 const PARSE_CACHE_ENTRIES: usize = 4096;
@@ -411,7 +410,7 @@ thread_local! {
 }
 
 fn remembered<T: Clone>(
-    map: &mut std::collections::HashMap<String, T>,
+    map: &mut foldhash::HashMap<String, T>,
     src: &str,
     make: impl FnOnce() -> T,
 ) -> T {

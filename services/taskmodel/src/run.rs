@@ -201,7 +201,9 @@ pub struct Run {
     bindings: BTreeMap<String, Value>,
     choices: BTreeMap<String, String>,
     threads: Vec<Thread>,
-    pending: BTreeMap<u64, Pending>,
+    /// Boxed: a B-tree node holds eleven values inline, and an action is large, so every
+    /// first insert allocated and copied kilobytes (a quarter of a simulation step).
+    pending: BTreeMap<u64, Box<Pending>>,
     unreported: Vec<u64>,
     status: RunStatus,
     next_action: u64,
@@ -241,7 +243,7 @@ struct RunStateRef<'a> {
     bindings: &'a BTreeMap<String, Value>,
     choices: &'a BTreeMap<String, String>,
     threads: &'a Vec<Thread>,
-    pending: &'a BTreeMap<u64, Pending>,
+    pending: &'a BTreeMap<u64, Box<Pending>>,
     unreported: &'a Vec<u64>,
     status: &'a RunStatus,
     next_action: u64,
@@ -596,7 +598,11 @@ impl Run {
     }
 
     fn lookup(&self, scope: &str, name: &str) -> Option<Slot> {
-        self.vars.get(&format!("{scope}{name}")).cloned()
+        // Not `format!`: this runs for every variable of every expression evaluated.
+        let mut key = String::with_capacity(scope.len() + name.len());
+        key.push_str(scope);
+        key.push_str(name);
+        self.vars.get(&key).cloned()
     }
 
     fn eval(
@@ -783,7 +789,8 @@ impl Run {
                     inputs,
                     segment: t.segment,
                 };
-                self.pending.insert(id, Pending { thread: ti, action });
+                self.pending
+                    .insert(id, Box::new(Pending { thread: ti, action }));
                 self.unreported.push(id);
                 self.threads[ti].state = ThreadState::Action(id);
             }

@@ -59,12 +59,12 @@ pub struct Trace {
 
 impl Trace {
     /// Segments that hold at least one action, each with its actions in order.
-    pub fn requirements(&self) -> Vec<(SegmentInfo, Vec<&RobotAction>)> {
+    pub fn requirements(&self) -> Vec<(&SegmentInfo, Vec<&RobotAction>)> {
         self.segments
             .iter()
             .map(|s| {
                 (
-                    s.clone(),
+                    s,
                     self.actions
                         .iter()
                         .filter(|a| a.segment == s.id)
@@ -88,7 +88,7 @@ impl Trace {
                         a.location.value.as_str().map(str::to_string),
                     );
                 }
-                (seg, rr)
+                (seg.clone(), rr)
             })
             .collect()
     }
