@@ -120,19 +120,18 @@ fn term(
     j: usize,
     k: usize,
 ) -> Option<LocationTerm> {
-    let acts: Vec<&skillmesh_taskmodel::RobotAction> = segs.iter().map(|s| s[j][k]).collect();
-    if let Some(v) = &acts[0].location.free_variable {
-        if acts
-            .iter()
-            .all(|a| a.location.free_variable.as_ref() == Some(v))
-        {
+    // Without collecting: this runs for every robot node of every combination.
+    let act = |i: usize| segs[i][j][k];
+    let first = act(0);
+    if let Some(v) = &first.location.free_variable {
+        if (1..segs.len()).all(|i| act(i).location.free_variable.as_ref() == Some(v)) {
             return Some(LocationTerm::var(v.clone()));
         }
     }
-    let values: Vec<String> = acts.iter().map(|a| location_str(a)).collect();
-    if values.iter().all(|v| v == &values[0]) {
-        return Some(LocationTerm::loc(values[0].clone()));
+    if (1..segs.len()).all(|i| act(i).location.value == first.location.value) {
+        return Some(LocationTerm::loc(location_str(first)));
     }
+    let values: Vec<String> = (0..segs.len()).map(|i| location_str(act(i))).collect();
     let vars: BTreeSet<&String> = group.iter().flat_map(|(b, _)| b.keys()).collect();
     vars.into_iter()
         .find(|v| {
