@@ -152,6 +152,25 @@ pub struct PathCache {
 const CACHE_ENTRIES: usize = 64;
 
 impl PathCache {
+    /// A cache with every task of `lib` unfolded already, so that the first plan of a task
+    /// after the planner starts costs what later ones do (on §7.4 unfolding and writing the
+    /// plan's graph is a sixth of a plan). A task that cannot be unfolded is left out: its
+    /// plan gives the refusal.
+    pub fn unfolded(lib: &TaskLibrary) -> PathCache {
+        let mut cache = PathCache::default();
+        for id in lib.tasks.keys() {
+            if let Ok(t) = unfolded(lib, id) {
+                cache.tasks.insert(id.clone(), UnfoldedTask::new(t));
+            }
+        }
+        cache
+    }
+
+    /// How many unfolded tasks the cache holds.
+    pub fn tasks_unfolded(&self) -> usize {
+        self.tasks.len()
+    }
+
     /// Forgets every simulation but keeps the unfolded tasks: the state after the KB
     /// changed (the benchmark's "new KB revision" case).
     pub fn forget_simulations(&mut self) {
@@ -399,6 +418,32 @@ impl Prepared {
 #[cfg(test)]
 mod tests {
     use super::context_names;
+
+    #[test]
+    fn a_warmed_cache_holds_every_task_unfolded_and_plans_as_a_cold_one() {
+        use super::{fleet_from_kb, prepare, prepare_cached, PathCache};
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+        let kb = skillmesh_ontology::load_dir(root.join("kb/mrk40")).unwrap();
+        let lib = skillmesh_taskmodel::TaskLibrary::load_dir(&root.join("tasks/mrk40")).unwrap();
+        let mut cache = PathCache::unfolded(&lib);
+        assert_eq!(cache.tasks_unfolded(), lib.tasks.len());
+        let fleet = || fleet_from_kb(&kb, &Default::default(), &Default::default());
+        let call =
+            skillmesh_proto::TaskCall::parse("inspect_object(object=edelgold_b_minus)").unwrap();
+        let warm = prepare_cached(&call, &kb, &lib, fleet(), Some(&mut cache)).unwrap();
+        let cold = prepare(&call, &kb, &lib, fleet()).unwrap();
+        assert_eq!(warm.graph, cold.graph);
+        let labels = |p: &super::Prepared| -> Vec<String> {
+            p.combinations.iter().map(|c| c.label.clone()).collect()
+        };
+        assert_eq!(labels(&warm), labels(&cold));
+        assert_eq!(
+            (cache.hits, cache.misses),
+            (0, 1),
+            "simulated once, unfolded never"
+        );
+        assert_eq!(cache.tasks_unfolded(), lib.tasks.len());
+    }
 
     #[test]
     fn the_context_a_task_reads_is_what_its_expressions_name() {

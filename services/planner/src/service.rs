@@ -448,6 +448,11 @@ pub async fn run(
     cfg.cost
         .validate()
         .map_err(|e| anyhow::anyhow!("cost model: {e}"))?;
+    let paths = PathCache::unfolded(&lib);
+    tracing::info!(
+        tasks = paths.tasks_unfolded(),
+        "tasks unfolded ahead of the first plan"
+    );
     let kb = KbMirror::connect(&bus, Duration::from_secs(30)).await?;
     // A robot whose adapter (re)joins is asked with `assess` again: it may be a new one.
     let per_question: Arc<Mutex<BTreeSet<String>>> = Arc::default();
@@ -457,7 +462,7 @@ pub async fn run(
         kb,
         lib,
         cost: Mutex::new(cfg.cost.clone()),
-        paths: Mutex::new(PathCache::default()),
+        paths: Mutex::new(paths),
         cfg,
         plans: Mutex::new(0),
         turn: tokio::sync::Mutex::new(()),

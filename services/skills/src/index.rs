@@ -7,9 +7,9 @@ use crate::error::SkillsError;
 use crate::requirement::{RobotRequirement, TaskRequirement};
 use crate::robot::Robot;
 use crate::term::{Domains, LocationTerm};
+use foldhash::HashMap;
 use serde::Serialize;
 use smallvec::SmallVec;
-use foldhash::HashMap;
 use std::collections::BTreeSet;
 
 /// A set of interned locations. Inline up to 128 locations: the search copies and
