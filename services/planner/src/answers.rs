@@ -201,6 +201,19 @@ impl<'a> Oracle<'a> {
         Ok(())
     }
 
+    /// Whether robot `robot` (index into the planner's robots) answered for requirement
+    /// `index` under trace `trace` and passes every check there: [`Self::check_at`]
+    /// without putting the reason into words.
+    pub fn passes(&self, robot: usize, trace: usize, index: usize) -> bool {
+        self.same[index].iter().all(|&j| {
+            let seg = self.segments[trace][j];
+            self.answers.estimates.contains_key(&(robot, seg))
+                && self.table.segments[seg as usize]
+                    .iter()
+                    .all(|&a| matches!(self.answers.checks.get(&(robot, a)), Some(Ok(()))))
+        })
+    }
+
     /// The check for robot `robot_id` serving requirement `index` under trace `trace`.
     pub fn check_trace(&self, robot_id: &str, trace: usize, index: usize) -> Result<(), String> {
         let Some(&r) = self.robot_ix.get(robot_id) else {

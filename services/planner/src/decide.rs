@@ -143,9 +143,12 @@ fn cost_of(cand: &Candidate) -> CostBreakdown {
 }
 
 /// An admissible bound of a combination's cost: Σ over its robot requirements of the
-/// cheapest (static value × smallest estimate) among the robots that answered for it.
+/// cheapest (static value × smallest estimate) among the robots that answered for it and
+/// pass its checks on at least one of its paths (every answer is in already, so a
+/// combination only robots the checks rule out could make cheap is skipped unsearched).
 fn combination_bound(fleet: &Fleet<'_>, oracle: &Oracle<'_>) -> f64 {
     let n = oracle.combination.requirement.len();
+    let paths = oracle.combination.traces.len();
     (0..n)
         .map(|j| {
             fleet
@@ -153,6 +156,7 @@ fn combination_bound(fleet: &Fleet<'_>, oracle: &Oracle<'_>) -> f64 {
                 .iter()
                 .enumerate()
                 .filter(|(_, r)| r.in_service)
+                .filter(|(i, _)| (0..paths).any(|t| oracle.passes(*i, t, j)))
                 .map(|(i, r)| {
                     let lb = skillmesh_skills::RuntimeEstimator::lower_bound(
                         oracle,
