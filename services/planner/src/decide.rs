@@ -362,10 +362,7 @@ pub fn decide(
                 node_id: a.node_id.clone(),
                 robot: robot.clone(),
                 skill: a.skill.clone(),
-                location: match &a.location.value {
-                    Value::String(s) => s.clone(),
-                    other => other.to_string(),
-                },
+                location: crate::paths::location_str(a).into_owned(),
                 inputs: a.inputs.clone(),
                 estimate_s: est / acts.len().max(1) as f64,
             });

@@ -86,10 +86,11 @@ fn start_text(s: &SegmentStart) -> String {
     }
 }
 
-fn location_str(a: &skillmesh_taskmodel::RobotAction) -> String {
+/// The location an action takes place at, as text (borrowed when it is text already).
+pub(crate) fn location_str(a: &skillmesh_taskmodel::RobotAction) -> std::borrow::Cow<'_, str> {
     match &a.location.value {
-        Value::String(s) => s.clone(),
-        other => other.to_string(),
+        Value::String(s) => std::borrow::Cow::Borrowed(s),
+        other => std::borrow::Cow::Owned(other.to_string()),
     }
 }
 
@@ -129,9 +130,11 @@ fn term(
         }
     }
     if (1..segs.len()).all(|i| act(i).location.value == first.location.value) {
-        return Some(LocationTerm::loc(location_str(first)));
+        return Some(LocationTerm::loc(location_str(first).into_owned()));
     }
-    let values: Vec<String> = (0..segs.len()).map(|i| location_str(act(i))).collect();
+    let values: Vec<String> = (0..segs.len())
+        .map(|i| location_str(act(i)).into_owned())
+        .collect();
     let vars: BTreeSet<&String> = group.iter().flat_map(|(b, _)| b.keys()).collect();
     vars.into_iter()
         .find(|v| {

@@ -4,7 +4,7 @@
 
 use crate::answers::{can_do_all, ActionTable, Questions};
 use crate::initialize::initialize;
-use crate::paths::{paths, Combination};
+use crate::paths::{location_str, paths, Combination};
 use crate::refusal::refusal;
 use serde_json::Value;
 use skillmesh_kb_client::{action_objects, OntologyView};
@@ -175,13 +175,6 @@ impl PathCache {
     /// changed (the benchmark's "new KB revision" case).
     pub fn forget_simulations(&mut self) {
         self.entries.clear();
-    }
-}
-
-fn location_of(a: &skillmesh_taskmodel::RobotAction) -> String {
-    match &a.location.value {
-        Value::String(s) => s.clone(),
-        other => other.to_string(),
     }
 }
 
@@ -366,7 +359,7 @@ fn simulate_call(
                         let ids = acts
                             .iter()
                             .map(|a| {
-                                table.action(&a.skill, &location_of(a), &a.inputs, || {
+                                table.action(&a.skill, &location_str(a), &a.inputs, || {
                                     action_objects(kb, &a.inputs)
                                 })
                             })
