@@ -5,7 +5,8 @@
 //! `SKILLMESH_GRAMMAR_ARGS` / `SKILLMESH_LOOP_ARGS` (of the grammar's / the phone loop's
 //! decoder only), `MINCONF` (0 prints every hypothesis, to re-tune the bar offline) /
 //! `MIDPOINT` / `NOISE_RAISE` (rejection), `RUST_LOG=skillmesh_voice=debug` (each
-//! decode's hypothesis, score gap, confidence and estimated SNR).
+//! decode's hypothesis, score gap, confidence and estimated SNR), `SKILLMESH_SPHINX_SCORER=library`
+//! (the library's senone scorer instead of ours, to compare).
 use std::path::PathBuf;
 
 use skillmesh_voice::bench::{run_clips, sentences, summary, Clip, Voice};

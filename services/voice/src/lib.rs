@@ -5,15 +5,18 @@
 //! - [`recognizer`]: pocketsphinx (through [`sphinx`], our own binding of the library Debian
 //!   ships) constrained by the NLU's JSGF grammar ([`grammar`], compiled to a compact word
 //!   network by [`fsg`]), with generated pronunciations for product names ([`pron`]) and a
-//!   garbage-loop rejection of off-command speech.
+//!   garbage-loop rejection of off-command speech; `fastgmm` scores the decoders' senones
+//!   (bit for bit the library's scores; the phone loop's in a third of the time).
 //! - [`service`]: the voice service on the bus; [`client`]: what `listen`, `chat --wav` and
 //!   `chat --speak` call; [`push_to_talk`]: Enter opens and closes the microphone.
-//! - [`bench`]: synthetic test sets and their figures; [`offline`]: the NLU's grammar and
-//!   parser built from the KB and task folders.
+//! - [`bench`](mod@bench): synthetic test sets and their figures; [`offline`]: the NLU's
+//!   grammar and parser built from the KB and task folders.
 //! - [`wav`]: WAV parsing and resampling to the model's 16 kHz.
 
 pub mod bench;
 pub mod client;
+#[cfg(target_arch = "x86_64")]
+pub mod fastgmm;
 pub mod fsg;
 pub mod grammar;
 pub mod offline;

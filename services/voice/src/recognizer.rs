@@ -36,8 +36,31 @@
 //! Measured and dropped: the loop at every second frame (`-ds 2`, which the earlier version
 //! used) blurs the rescored gap (a quarter of the clean commands fall below the best
 //! off-command clip); `-topn 2` in either decoder costs accuracy; `-ds 2` in the grammar's
-//! decoder ruins it; `-maxhmmpf` saves nothing (the search is not where the time goes:
-//! scoring is).
+//! decoder ruins it; `-maxhmmpf` saved nothing (the search was not where the time went:
+//! scoring was).
+//!
+//! Scoring is therefore ours ([`crate::fastgmm`]): the library's algorithm on the library's
+//! model arrays, bit for bit the same senone scores (the same paths, gaps and figures on every
+//! bench clip), with the Gaussians of a codebook evaluated side by side in SIMD lanes.
+//! Profiled before: 96 % of the phone loop's time was in the library's `ptm_mgau_frame_eval`
+//! (about 60 % Gaussians, 40 % mixing the 5126 senones). On the bench (the machine shared, load
+//! about 3 on 2 cores; 3 runs with the library's scorer interleaved with 5 with ours) the
+//! phone loop's CPU time per utterance went from 90-94 ms to 25-32 ms, the grammar's from
+//! 75-78 ms to 46-54 ms (now mostly the library's search: ~70 % of it), recognition p50 from
+//! 141-177 ms to 49-84 ms, p95 from 279-338 ms to 146-190 ms (`SKILLMESH_SPHINX_SCORER=library`
+//! brings the library's scorer back, to compare).
+//! Measured and left as they were: writing and reading back the senone log (2.4 MB per
+//! utterance) did not show in the profile (< 0.1 %), so it stays a file in the temp dir; the
+//! block-wise retry decodes 35 of the bench's 288 clips twice (28 of them off-command), and
+//! were it free p50 would drop by ~3 %, p95 by ~6 %. Dropped: AVX-512 for the Gaussians
+//! (no gain over AVX2 measurable on the shared machine); grouping the grammar's active
+//! senones by codebook (no gain: its time is in the search); the grammar's decoder scoring
+//! all senones too (slower, 60 ms, and clean WER 2.8 %); `-maxhmmpf 1500` there (the same
+//! figures, no time saved); narrower grammar beams (`-beam`/`-pbeam 1e-40 -wbeam 1e-24`:
+//! clean command accuracy 90.7 %, for a saving within the noise); no filler loops in the
+//! grammar's network (`-fsgusefiller no`: clean accuracy 77.8 %, no faster). Not tried, since
+//! scoring stopped being the bound: splitting the all-senone scoring across the cores by
+//! frame ranges.
 
 use std::collections::{BTreeMap, HashMap};
 use std::path::PathBuf;

@@ -45,6 +45,16 @@ type PsSegWord = unsafe extern "C" fn(*mut c_void) -> *const c_char;
 type PsSegFrames = unsafe extern "C" fn(*mut c_void, *mut c_int, *mut c_int);
 type PsSegProb = unsafe extern "C" fn(*mut c_void, *mut i32, *mut i32, *mut i32) -> i32;
 type PsDecodeSenscr = unsafe extern "C" fn(*mut c_void, *mut c_void) -> c_int;
+/// `int ptm_mgau_frame_eval(ps_mgau_t *, int16 *senone_scores, uint8 *senone_active,
+/// int32 n_senone_active, mfcc_t **featbuf, int32 frame, int32 compallsen)`.
+pub type FrameEval =
+    unsafe extern "C" fn(*mut c_void, *mut i16, *const u8, i32, *const *const f32, i32, i32) -> i32;
+
+/// Our senone scorer (x86-64 only; elsewhere the library's scores).
+#[cfg(target_arch = "x86_64")]
+type Fast = crate::fastgmm::FastPtm;
+#[cfg(not(target_arch = "x86_64"))]
+type Fast = ();
 
 // The C library's stdio, for the one entry point that takes a `FILE *` (std links libc).
 extern "C" {
@@ -80,6 +90,9 @@ struct Api {
     ps_seg_frames: PsSegFrames,
     ps_seg_prob: PsSegProb,
     ps_decode_senscr: PsDecodeSenscr,
+    /// The library's senone scorer (None if not exported): `fastgmm` replaces it.
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+    ptm_mgau_frame_eval: Option<FrameEval>,
     // Keep the libraries loaded for as long as the pointers above are used.
     _ps: Library,
     _sb: Library,
@@ -148,6 +161,8 @@ impl Api {
             ps_seg_frames: sym!(ps, "ps_seg_frames"),
             ps_seg_prob: sym!(ps, "ps_seg_prob"),
             ps_decode_senscr: sym!(ps, "ps_decode_senscr"),
+            // SAFETY: the type alias matches the library's `ptm_mgau_frame_eval`.
+            ptm_mgau_frame_eval: unsafe { ps.get(b"ptm_mgau_frame_eval\0") }.ok().map(|s| *s),
             _ps: ps,
             _sb: sb,
         })
@@ -219,6 +234,14 @@ static GLOBAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
 /// default, which `pocketsphinx_continuous -fsg` applies too).
 pub const FSG_LANGUAGE_WEIGHT: f32 = 6.5;
 
+/// Who scores the senones of a decoder: the library, or `fastgmm` (the same scores,
+/// faster; it falls back to the library's by itself for a model it does not know).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scoring {
+    Fast,
+    Library,
+}
+
 /// A live pocketsphinx decoder. Not thread-safe: use from one thread at a time.
 pub struct Decoder {
     api: Api,
@@ -227,6 +250,9 @@ pub struct Decoder {
     /// Utterances started so far: the library names the senone score log of utterance `n`
     /// (`-senlogdir`) after it, `%09u.sen`.
     utterances: u32,
+    /// Our senone scorer in this decoder's acoustic model (see `fastgmm`); dropped after the
+    /// decoder (the model calls it until freed).
+    fast: Option<Box<Fast>>,
 }
 
 // SAFETY: the decoder is only ever used through `&mut self` (one thread at a time); the library
@@ -242,8 +268,23 @@ fn path_str(p: &Path) -> Result<CString, VoiceError> {
 }
 
 impl Decoder {
-    /// Loads the acoustic model once, with `dict` as the (small, generated) dictionary.
+    /// Loads the acoustic model once, with `dict` as the (small, generated) dictionary; senones
+    /// scored by `fastgmm` unless `SKILLMESH_SPHINX_SCORER=library`.
     pub fn new(model: &ModelPaths, dict: &Path, extra: &[&str]) -> Result<Decoder, VoiceError> {
+        let scoring = match std::env::var("SKILLMESH_SPHINX_SCORER").as_deref() {
+            Ok("library") => Scoring::Library,
+            _ => Scoring::Fast,
+        };
+        Decoder::with_scoring(model, dict, extra, scoring)
+    }
+
+    /// [`Self::new`] with the senone scorer chosen.
+    pub fn with_scoring(
+        model: &ModelPaths,
+        dict: &Path,
+        extra: &[&str],
+        scoring: Scoring,
+    ) -> Result<Decoder, VoiceError> {
         model.check()?;
         let api = Api::load()?;
         // The library's log and configuration are process-global: silence it once, and create
@@ -312,11 +353,28 @@ impl Decoder {
                 dict.display()
             )));
         }
+        // Our scorer, unless the library's is asked for or the model is not one ours scores
+        // exactly.
+        #[cfg(target_arch = "x86_64")]
+        let fast = match (api.ptm_mgau_frame_eval, scoring) {
+            (Some(lib), Scoring::Fast) if crate::fastgmm::library_build_known() => {
+                // SAFETY: ps was just made by ps_init of the library `lib` belongs to; the
+                // scorer is kept in the decoder and dropped after ps_free.
+                unsafe { crate::fastgmm::FastPtm::install(ps, lib) }
+            }
+            _ => None,
+        };
+        #[cfg(not(target_arch = "x86_64"))]
+        let fast: Option<Box<Fast>> = {
+            let _ = scoring;
+            None
+        };
         let mut d = Decoder {
             api,
             ps,
             config,
             utterances: 0,
+            fast,
         };
         d.ps_ok()?;
         Ok(d)
@@ -543,6 +601,11 @@ impl Decoder {
             }
         }
         Ok(self.result())
+    }
+
+    /// Whether this decoder scores senones with `fastgmm` (else the library does).
+    pub fn fast_scoring(&self) -> bool {
+        self.fast.is_some()
     }
 
     /// Converts a pocketsphinx log score to natural log (the decoder's log base is 1.0001).

@@ -270,3 +270,134 @@ fn system_lines_are_spoken_in_the_session_language_to_a_wav_file() {
         .unwrap();
     assert!(got.text.contains("precise clock"), "{got:?}");
 }
+
+/// Our senone scorer (`fastgmm`) gives the library's scores bit for bit: the senone logs of
+/// two phone loops (every senone scored; the second with `-topn 2 -ds 2`) and of a grammar
+/// decoder (`-compallsen no`: the active senones only) over a clean command and noisy
+/// off-command speech in a row, whole-utterance and block-wise, are the same bytes whichever
+/// scores them, and so are the hypotheses.
+#[test]
+#[cfg(target_arch = "x86_64")]
+fn our_senone_scores_are_the_librarys_bit_for_bit() {
+    use skillmesh_voice::sphinx::{Decoder, Scoring};
+    if !tools_present() {
+        return;
+    }
+    let dir = scratch("scorer");
+    let clean = spoken(
+        "please bring me the edelgold b minus",
+        Voice::EspeakUs,
+        &dir,
+        "clean",
+    );
+    let off = add_noise(
+        &spoken("what time is it", Voice::EspeakUsM3, &dir, "off"),
+        10.0,
+        7,
+    );
+    let model = ModelPaths::en_us();
+    let words = [
+        "please", "bring", "me", "the", "gold", "what", "time", "is", "it",
+    ];
+    let dict: String = std::fs::read_to_string(&model.dict)
+        .unwrap()
+        .lines()
+        .filter(|l| words.contains(&l.split_whitespace().next().unwrap_or("")))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let dict_path = dir.join("words.dict");
+    std::fs::write(&dict_path, dict).unwrap();
+    let jsgf =
+        "#JSGF V1.0;\ngrammar g;\npublic <s> = please bring me the gold | what time is it;\n";
+    let mut hyps = vec![];
+    for (name, scoring) in [("library", Scoring::Library), ("fast", Scoring::Fast)] {
+        let logs = |what: &str| {
+            let d = dir.join(name).join(what);
+            std::fs::create_dir_all(&d).unwrap();
+            d.display().to_string()
+        };
+        // The bench's phone loop, a coarser one (two Gaussians, the top-N searched anew at
+        // every second frame only) and a grammar search.
+        let (loop_logs, coarse_logs, grammar_logs) =
+            (logs("loop"), logs("coarse"), logs("grammar"));
+        let settings: [(&str, Vec<&str>); 3] = [
+            (
+                "loop",
+                vec![
+                    "-allphone_ci",
+                    "yes",
+                    "-topn",
+                    "3",
+                    "-senlogdir",
+                    &loop_logs,
+                ],
+            ),
+            (
+                "loop",
+                vec![
+                    "-allphone_ci",
+                    "yes",
+                    "-topn",
+                    "2",
+                    "-ds",
+                    "2",
+                    "-senlogdir",
+                    &coarse_logs,
+                ],
+            ),
+            ("g", vec!["-compallsen", "no", "-senlogdir", &grammar_logs]),
+        ];
+        let mut decoders = vec![];
+        for (search, args) in &settings {
+            let mut d = Decoder::with_scoring(&model, &dict_path, args, scoring).unwrap();
+            if *search == "g" {
+                d.set_jsgf("g", jsgf).unwrap();
+            } else {
+                d.set_phone_loop(search).unwrap();
+            }
+            assert_eq!(
+                d.fast_scoring(),
+                scoring == Scoring::Fast,
+                "{name}: our scorer installed only when asked for"
+            );
+            decoders.push((d, *search));
+        }
+        let mut got = vec![];
+        for (audio, whole, new_stream) in [
+            (&clean, true, true),
+            (&off, true, false),
+            (&clean, false, false),
+        ] {
+            for (d, search) in &mut decoders {
+                let h = d.decode(search, &audio.samples, whole, new_stream).unwrap();
+                got.push((h.text, h.score, h.segments));
+            }
+        }
+        hyps.push(got);
+    }
+    assert_eq!(hyps[0], hyps[1], "the same paths and scores");
+    for what in ["loop", "coarse", "grammar"] {
+        let files = |name: &str| {
+            let mut v: Vec<_> = std::fs::read_dir(dir.join(name).join(what))
+                .unwrap()
+                .map(|e| e.unwrap().path())
+                .collect();
+            v.sort();
+            v
+        };
+        let (lib, fast) = (files("library"), files("fast"));
+        assert_eq!(lib.len(), 3, "{what}: one senone log per utterance");
+        assert_eq!(lib.len(), fast.len());
+        for (a, b) in lib.iter().zip(&fast) {
+            let (a_bytes, b_bytes) = (std::fs::read(a).unwrap(), std::fs::read(b).unwrap());
+            assert!(a_bytes.len() > 10_000, "{}: a real log", a.display());
+            assert!(
+                a_bytes == b_bytes,
+                "{what}: {} and {} differ",
+                a.display(),
+                b.display()
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
