@@ -179,7 +179,14 @@ impl Bus {
                         out.push((k, r));
                     }
                     Err(err) => {
-                        let r = match decode::<ErrorReply>(&err.payload().to_bytes()) {
+                        let bytes = err.payload().to_bytes();
+                        // A router whose own wait for the query ran out says so with an error
+                        // reply (it comes a moment before ours runs out, on a loaded machine):
+                        // that is no answer, not an answer that is an error.
+                        if bytes.as_ref() == b"Timeout" {
+                            continue;
+                        }
+                        let r = match decode::<ErrorReply>(&bytes) {
                             Ok(error) => BusError::Remote {
                                 key: key.to_string(),
                                 error,
@@ -187,7 +194,7 @@ impl Bus {
                             Err(_) => BusError::Remote {
                                 key: key.to_string(),
                                 error: ErrorReply::internal(
-                                    String::from_utf8_lossy(&err.payload().to_bytes()).into_owned(),
+                                    String::from_utf8_lossy(&bytes).into_owned(),
                                 ),
                             },
                         };

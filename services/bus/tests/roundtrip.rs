@@ -111,6 +111,32 @@ async fn nobody_serving_is_a_no_reply_error_after_the_deadline() {
 }
 
 #[tokio::test(flavor = "multi_thread")]
+async fn a_service_too_slow_to_answer_is_no_reply_not_an_error_answer() {
+    // Zenoh ends a query whose time ran out with an error reply "Timeout" (the session's
+    // own, or a router's): that is no answer, and callers treat the two differently (an
+    // adapter that does not answer makes its robot unavailable).
+    let (router, server, client) = mesh().await;
+    let _served = server
+        .serve("test/slow", |_ctx, req: Ping| async move {
+            tokio::time::sleep(Duration::from_secs(3)).await;
+            Ok(req)
+        })
+        .await
+        .unwrap();
+    // The queryable is declared and known to the router ...
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let err = client
+        .query::<_, Ping>("test/slow", &Ping { n: 1 }, Duration::from_millis(500))
+        .await
+        .unwrap_err();
+    // ... but it never answers in time.
+    assert!(matches!(err, BusError::NoReply { .. }), "{err}");
+    for b in [client, server, router] {
+        b.close().await;
+    }
+}
+
+#[tokio::test(flavor = "multi_thread")]
 async fn publish_subscribe_and_liveliness() {
     let (router, a, b) = mesh().await;
     let sub = b.subscribe::<Ping>("test/events/**").await.unwrap();
