@@ -114,6 +114,13 @@ pub fn can_do_all<'a>(r: &Robot, mut actions: impl Iterator<Item = &'a WireActio
         })
 }
 
+/// Why a robot cannot serve a requirement on a path (see [`Oracle::first_failure`]).
+enum Failure<'a> {
+    NoEstimate,
+    Declined(&'a WireAction, &'a str),
+    NoCheck(&'a WireAction),
+}
+
 /// The estimator and the check of one combination, over the collected answers.
 pub struct Oracle<'a> {
     pub combination: &'a Combination,
@@ -165,17 +172,14 @@ impl<'a> Oracle<'a> {
             .copied()
     }
 
-    fn check_at(
-        &self,
-        robot_id: &str,
-        robot: usize,
-        trace: usize,
-        index: usize,
-    ) -> Result<(), String> {
+    /// The first reason robot `robot` cannot serve requirement `index` under trace
+    /// `trace`, if any: the one walk over its segments' answers that both
+    /// [`Self::passes`] and the worded [`Self::check_at`] take.
+    fn first_failure(&self, robot: usize, trace: usize, index: usize) -> Option<Failure<'_>> {
         for &j in &self.same[index] {
             let seg = self.segments[trace][j];
             if !self.answers.estimates.contains_key(&(robot, seg)) {
-                return Err(format!("{robot_id} did not answer how long it would take"));
+                return Some(Failure::NoEstimate);
             }
             for (&a, action) in self.table.segments[seg as usize]
                 .iter()
@@ -183,35 +187,42 @@ impl<'a> Oracle<'a> {
             {
                 match self.answers.checks.get(&(robot, a)) {
                     Some(Ok(())) => {}
-                    Some(Err(reason)) => {
-                        return Err(format!(
-                            "{robot_id} cannot {} at {}: {reason}",
-                            action.skill, action.location
-                        ))
-                    }
-                    None => {
-                        return Err(format!(
-                            "{robot_id} did not answer whether it can {} at {}",
-                            action.skill, action.location
-                        ))
-                    }
+                    Some(Err(reason)) => return Some(Failure::Declined(action, reason)),
+                    None => return Some(Failure::NoCheck(action)),
                 }
             }
         }
-        Ok(())
+        None
+    }
+
+    fn check_at(
+        &self,
+        robot_id: &str,
+        robot: usize,
+        trace: usize,
+        index: usize,
+    ) -> Result<(), String> {
+        match self.first_failure(robot, trace, index) {
+            None => Ok(()),
+            Some(Failure::NoEstimate) => {
+                Err(format!("{robot_id} did not answer how long it would take"))
+            }
+            Some(Failure::Declined(action, reason)) => Err(format!(
+                "{robot_id} cannot {} at {}: {reason}",
+                action.skill, action.location
+            )),
+            Some(Failure::NoCheck(action)) => Err(format!(
+                "{robot_id} did not answer whether it can {} at {}",
+                action.skill, action.location
+            )),
+        }
     }
 
     /// Whether robot `robot` (index into the planner's robots) answered for requirement
     /// `index` under trace `trace` and passes every check there: [`Self::check_at`]
     /// without putting the reason into words.
     pub fn passes(&self, robot: usize, trace: usize, index: usize) -> bool {
-        self.same[index].iter().all(|&j| {
-            let seg = self.segments[trace][j];
-            self.answers.estimates.contains_key(&(robot, seg))
-                && self.table.segments[seg as usize]
-                    .iter()
-                    .all(|&a| matches!(self.answers.checks.get(&(robot, a)), Some(Ok(()))))
-        })
+        self.first_failure(robot, trace, index).is_none()
     }
 
     /// The check for robot `robot_id` serving requirement `index` under trace `trace`.

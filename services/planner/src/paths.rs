@@ -536,9 +536,11 @@ pub fn paths_by(
     // In the order of their shapes, so that combinations are numbered the same every time.
     let mut order: Vec<(Shape, usize)> = index.into_iter().collect();
     order.sort_unstable_by(|a, b| a.0.cmp(&b.0));
-    let mut groups: Vec<Option<Vec<(Binding, Trace)>>> = groups.into_iter().map(Some).collect();
     let mut combinations = Vec::new();
-    for group in order.into_iter().filter_map(|(_, i)| groups[i].take()) {
+    for group in order
+        .into_iter()
+        .map(|(_, i)| std::mem::take(&mut groups[i]))
+    {
         match symbolic(&group) {
             Some(req) => combinations.push(combination(group, req)),
             None => {

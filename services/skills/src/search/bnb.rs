@@ -134,6 +134,19 @@ impl Dfs<'_, '_> {
         (!self.eager_checks || self.o.check_passes(robot, j as u32, values)).then_some(est)
     }
 
+    /// Requirement `j`'s options in this node: the node's copy (`lists`, by requirement),
+    /// else the memoised list under its key, kept in the node from then on.
+    fn node_list(
+        &mut self,
+        lists: &mut [Option<Rc<OptList>>],
+        keys: &[BindKey],
+        j: usize,
+    ) -> Rc<OptList> {
+        lists[j]
+            .get_or_insert_with(|| self.list(j, &keys[j]))
+            .clone()
+    }
+
     /// Requirement `j`'s options under `key`, cheapest share first (memoised).
     fn list(&mut self, j: usize, key: &BindKey) -> Rc<OptList> {
         let map_key = (j, key.clone());
@@ -289,14 +302,7 @@ impl Dfs<'_, '_> {
         let (mut lb_cost, mut lb_share) = (0.0, 0.0);
         for &(no_list, open_vars, _, j) in &s.order {
             let (c, sh) = if !no_list || !open_vars {
-                let l = match &s.lists[j] {
-                    Some(l) => l.clone(),
-                    None => {
-                        let l = self.list(j, &s.keys[j]);
-                        s.lists[j] = Some(l.clone());
-                        l
-                    }
-                };
+                let l = self.node_list(&mut s.lists, &s.keys, j);
                 (l.min_cost, l.min_share)
             } else {
                 (self.cheap_cost[j], self.cheap_share[j])
@@ -317,15 +323,7 @@ impl Dfs<'_, '_> {
         for &j in open {
             let bound = self.fully_bound(j);
             let c = if bound {
-                match &s.lists[j] {
-                    Some(l) => l.opts.len(),
-                    None => {
-                        let l = self.list(j, &s.keys[j]);
-                        let n = l.opts.len();
-                        s.lists[j] = Some(l);
-                        n
-                    }
-                }
+                self.node_list(&mut s.lists, &s.keys, j).opts.len()
             } else {
                 self.count(j, &s.keys[j])
             };
@@ -342,10 +340,7 @@ impl Dfs<'_, '_> {
             self.branch_on_variable(star);
             return;
         }
-        let star_list = match s.lists[star].take() {
-            Some(l) => l,
-            None => self.list(star, &s.keys[star]),
-        };
+        let star_list = self.node_list(&mut s.lists, &s.keys, star);
         let (mut rest_cost, mut rest_share) = (0.0, 0.0);
         for &j in open.iter().filter(|&&j| j != star) {
             rest_cost += bounds[j].0;
