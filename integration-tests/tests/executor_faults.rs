@@ -688,7 +688,7 @@ async fn jobs_reach_the_kb_run_branches_in_parallel_follow_modelled_failures_and
         ],
     )
     .await;
-    let script = repo().join("services/adapter-python/adapter.py");
+    let script = repo().join("services/adapters/python/adapter.py");
     let mut py = Proc::spawn(
         Path::new("python3"),
         "adapter-python",

@@ -12,9 +12,9 @@
 use skillmesh_integration_tests::*;
 use skillmesh_proto::dialogue::{SystemKind, SystemUtterance};
 use skillmesh_proto::keys;
-use skillmesh_voice::bench::{add_noise, score_words, Voice};
-use skillmesh_voice::wire::RecognizeReply;
-use skillmesh_voice::{client, wav, ModelPaths};
+use skillmesh_voice_service::bench::{add_noise, score_words, Voice};
+use skillmesh_voice_service::wire::RecognizeReply;
+use skillmesh_voice_service::{client, wav, ModelPaths};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
@@ -426,7 +426,7 @@ async fn noisy_requests_questions_and_off_command_speech() {
 
 #[test]
 fn push_to_talk_says_clearly_when_it_cannot_record() {
-    if skillmesh_voice::push_to_talk::check_recorder().is_ok() {
+    if skillmesh_voice_service::push_to_talk::check_recorder().is_ok() {
         eprintln!("skipped: this machine has a recorder and a capture device");
         return;
     }

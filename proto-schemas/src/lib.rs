@@ -18,6 +18,7 @@ pub mod schemas;
 pub mod service;
 pub mod skill;
 pub mod task;
+pub mod template;
 pub mod voice;
 
 pub use call::TaskCall;

@@ -49,6 +49,21 @@ pub struct ParseReply {
     pub entities: Vec<ParsedEntity>,
     pub alternatives: Vec<IntentConfidence>,
     pub model_version: u64,
+    /// Phrases where a parameter's value stands that name nothing in the KB ("the ceramic
+    /// housing"): the dialogue says so instead of picking the nearest known thing.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub unknown: Vec<UnknownMention>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct UnknownMention {
+    /// The task parameter the phrase would fill.
+    pub slot: String,
+    /// The words as said.
+    pub text: String,
+    /// Character offsets into the request text.
+    pub start: usize,
+    pub end: usize,
 }
 
 /// Query on `skillmesh/nlu/export/{format}` (rasa, mix, jsgf).

@@ -1,4 +1,4 @@
-//! Task graph format (owned by the task-model work; see services/taskmodel).
+//! Task graph format (owned by the task-model work; see services/core/taskmodel).
 //!
 //! One task per YAML file under `tasks/<scenario>/`, and one skill library per scenario
 //! (`tasks/<scenario>/skills.yaml`) that declares, once, what each skill does to the world

@@ -173,7 +173,7 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
     } else {
         std::path::PathBuf::from("kb/mrk40")
     };
-    let kb_cfg = skillmesh_kb::KbServiceConfig {
+    let kb_cfg = skillmesh_kb_service::KbServiceConfig {
         kb_dir,
         state_dir: scratch.join("kb"),
     };
@@ -181,7 +181,7 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
     tasks.push(tokio::spawn({
         let s = stopped(stop_rx.clone());
         async move {
-            if let Err(e) = skillmesh_kb::run(kb_cfg, kb_bus, s).await {
+            if let Err(e) = skillmesh_kb_service::run(kb_cfg, kb_bus, s).await {
                 eprintln!("bench: kb: {e}");
             }
         }
@@ -219,7 +219,7 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
         .clone()
         .map(|d| d.join(format!("bench-exec-{}", std::process::id())))
         .unwrap_or_else(|| scratch.join("executor"));
-    let exec_cfg = skillmesh_executor::ExecutorConfig {
+    let exec_cfg = skillmesh_executor_service::ExecutorConfig {
         state_dir: journal_dir.clone(),
         ..Default::default()
     };
@@ -227,7 +227,7 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
     tasks.push(tokio::spawn({
         let s = stopped(stop_rx.clone());
         async move {
-            if let Err(e) = skillmesh_executor::run(exec_cfg, exec_bus, s).await {
+            if let Err(e) = skillmesh_executor_service::run(exec_cfg, exec_bus, s).await {
                 eprintln!("bench: executor: {e}");
             }
         }
@@ -332,7 +332,7 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
     let one = graph(1)?;
     let mut latencies = Vec::new();
     let mut acks = Vec::new();
-    let (fsync0, rec0) = skillmesh_executor::journal_stats();
+    let (fsync0, rec0) = skillmesh_executor_service::journal_stats();
     for i in 0..a.latency_jobs {
         let robot = format!("bench_{}", i % a.robots);
         let plan = plan_for(&one, 1, &robot);
@@ -353,7 +353,7 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
     }
     latencies.sort_by(|x, y| x.partial_cmp(y).unwrap());
     acks.sort_by(|x, y| x.partial_cmp(y).unwrap());
-    let (fsync1, rec1) = skillmesh_executor::journal_stats();
+    let (fsync1, rec1) = skillmesh_executor_service::journal_stats();
 
     // Phase 2: throughput, one job of `commands` commands per robot, all at once.
     let many = graph(a.commands)?;
@@ -379,7 +379,7 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
     }
     wait_end(ids.clone(), Duration::from_secs(300)).await?;
     let elapsed = start.elapsed().as_secs_f64();
-    let (fsync2, rec2) = skillmesh_executor::journal_stats();
+    let (fsync2, rec2) = skillmesh_executor_service::journal_stats();
     let done_events = seen.lock().unwrap().done_events - done_before;
     let failed: Vec<String> = {
         let g = seen.lock().unwrap();

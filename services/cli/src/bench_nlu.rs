@@ -1,5 +1,6 @@
-//! `skillmesh bench nlu`: training time per scenario (from the real task library and KB),
-//! parse latency in-process and over the bus, and memory.
+//! `skillmesh bench nlu`: per world (every `tasks/<w>/` with `eval/` and a `kb/<w>/`), the
+//! engine's and a TF-IDF baseline's figures on every held-out set (marked tuned-against or
+//! never-tuned), training time, parse latency in-process and over the bus, and memory.
 //!
 //! In-process: the model trained from `tasks/<scenario>` + `kb/<scenario>` parses the
 //! held-out sentences (`tasks/<scenario>/eval/*.yaml`) round-robin. Over the bus: an
@@ -9,7 +10,7 @@
 
 use serde_json::json;
 use skillmesh_bus::{free_tcp_endpoint, Bus, BusConfig};
-use skillmesh_nlu_engine::{eval::load_cases, EvalCase, Model};
+use skillmesh_nlu::{eval::load_cases, evaluate, Baseline, EvalCase, Lang, Model, Prediction};
 use skillmesh_proto::keys;
 use skillmesh_proto::nlu::{ParseReply, ParseRequest};
 use std::path::{Path, PathBuf};
@@ -35,7 +36,19 @@ pub struct Args {
     pub bus_parses: usize,
 }
 
-const SCENARIOS: [&str; 2] = ["mrk40", "study"];
+/// The worlds: every `tasks/<name>/` with an `eval/` folder and a `kb/<name>/`.
+fn worlds(root: &Path) -> Vec<String> {
+    let mut out: Vec<String> = std::fs::read_dir(root.join("tasks"))
+        .into_iter()
+        .flatten()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.path().join("eval").is_dir())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| root.join("kb").join(n).is_dir())
+        .collect();
+    out.sort();
+    out
+}
 
 fn root(a: &Args) -> PathBuf {
     if let Some(r) = &a.root {
@@ -81,24 +94,79 @@ fn proc_status_kib(field: &str) -> Option<u64> {
         .ok()
 }
 
-fn held_out(dir: &Path) -> anyhow::Result<Vec<EvalCase>> {
-    let mut cases = vec![];
+/// One held-out file and whether anything was tuned while looking at it (its header line
+/// `# tuned: never` or `# tuned: against`).
+struct EvalSet {
+    file: String,
+    tuned: &'static str,
+    cases: Vec<EvalCase>,
+}
+
+fn eval_sets(dir: &Path) -> anyhow::Result<Vec<EvalSet>> {
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
         .map_err(|e| anyhow::anyhow!("{}: {e}", dir.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
         .collect();
     files.sort();
+    let mut sets = vec![];
     for f in files {
         let text = std::fs::read_to_string(&f)?;
-        cases.extend(load_cases(&text).map_err(|e| anyhow::anyhow!("{}: {e}", f.display()))?);
+        let cases = load_cases(&text).map_err(|e| anyhow::anyhow!("{}: {e}", f.display()))?;
+        let tuned = match text.lines().find(|l| l.starts_with("# tuned:")) {
+            Some(l) if l.contains("never") => "never",
+            Some(l) if l.contains("against") => "against",
+            _ => "unmarked",
+        };
+        sets.push(EvalSet {
+            file: f.file_name().unwrap().to_string_lossy().into_owned(),
+            tuned,
+            cases,
+        });
     }
     anyhow::ensure!(
-        !cases.is_empty(),
+        sets.iter().any(|s| !s.cases.is_empty()),
         "{}: no held-out sentences",
         dir.display()
     );
-    Ok(cases)
+    Ok(sets)
+}
+
+fn held_out(dir: &Path) -> anyhow::Result<Vec<EvalCase>> {
+    Ok(eval_sets(dir)?.into_iter().flat_map(|s| s.cases).collect())
+}
+
+/// The figures of one parser on one set, overall and per language.
+fn figures(cases: &[EvalCase], parse: &mut dyn FnMut(&str) -> Prediction) -> serde_json::Value {
+    let one = |cases: &[EvalCase], parse: &mut dyn FnMut(&str) -> Prediction| {
+        let r = evaluate(cases, |t| parse(t));
+        json!({
+            "sentences": r.total,
+            "intent_accuracy": round3(r.intent_accuracy),
+            "entity_exact_rate": round3(r.entity_exact_rate),
+            "none_recall": r.none_recall.map(round3),
+            "unknown_recall": r.unknown_recall.map(round3),
+            "right_confident_rate": round3(r.right_confident_rate),
+            "wrong_confident_rate": round3(r.wrong_confident_rate),
+            "ece": round3(r.ece),
+        })
+    };
+    let mut out = one(cases, parse);
+    for lang in [Lang::En, Lang::De] {
+        let part: Vec<EvalCase> = cases
+            .iter()
+            .filter(|c| c.lang == Some(lang))
+            .cloned()
+            .collect();
+        if !part.is_empty() {
+            out[lang.code()] = one(&part, parse);
+        }
+    }
+    out
+}
+
+fn round3(x: f64) -> f64 {
+    (x * 1000.0).round() / 1000.0
 }
 
 /// Trains `runs` times from the real tasks and KB, then parses held-out sentences.
@@ -115,7 +183,7 @@ fn scenario(root: &Path, name: &str, a: &Args) -> anyhow::Result<(serde_json::Va
         )
     })?;
     let t = Instant::now();
-    let spec = skillmesh_nlu::corpus_spec(&lib, &kb);
+    let spec = skillmesh_world::corpus_spec(&lib, &kb);
     let corpus_ms = t.elapsed().as_secs_f64() * 1000.0;
     let mut train_ms = vec![];
     let mut model = None;
@@ -128,8 +196,32 @@ fn scenario(root: &Path, name: &str, a: &Args) -> anyhow::Result<(serde_json::Va
     let model = model.expect("at least one training run");
     train_ms.sort_by(f64::total_cmp);
 
-    let cases = held_out(&tasks_dir.join("eval"))?;
-    let report = skillmesh_nlu_engine::eval(&model, &cases);
+    let t = Instant::now();
+    let baseline = Baseline::train(&spec).map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
+    let baseline_train_ms = t.elapsed().as_secs_f64() * 1000.0;
+    let sets = eval_sets(&tasks_dir.join("eval"))?;
+    let mut set_reports = vec![];
+    for set in &sets {
+        let engine = figures(&set.cases, &mut |t| Prediction::of(&model.parse(t, None)));
+        let base = figures(&set.cases, &mut |t| {
+            let p = baseline.parse(t);
+            Prediction {
+                intent: p.intent,
+                confidence: p.confidence,
+                entities: p.entities,
+                ..Default::default()
+            }
+        });
+        let beats = |k: &str| engine[k].as_f64() > base[k].as_f64();
+        set_reports.push(json!({
+            "file": set.file,
+            "tuned": set.tuned,
+            "engine": engine,
+            "baseline": base,
+            "engine_beats_baseline": { "intent": beats("intent_accuracy"), "entities": beats("entity_exact_rate") },
+        }));
+    }
+    let cases: Vec<EvalCase> = sets.iter().flat_map(|s| s.cases.clone()).collect();
     let mut lat = Vec::with_capacity(a.parses);
     for i in 0..a.parses {
         let text = &cases[i % cases.len()].text;
@@ -149,11 +241,8 @@ fn scenario(root: &Path, name: &str, a: &Args) -> anyhow::Result<(serde_json::Va
             "train_ms_min": round(train_ms[0]),
             "train_runs": train_ms.len(),
             "model_json_bytes": model_bytes,
-            "held_out": {
-                "sentences": report.total,
-                "intent_accuracy": report.intent_accuracy,
-                "entity_exact_rate": report.entity_exact_rate,
-            },
+            "baseline_train_ms": round(baseline_train_ms),
+            "eval_sets": set_reports,
             "parse_in_process": percentiles(lat),
         }),
         model,
@@ -173,7 +262,7 @@ async fn over_the_bus(root: &Path, a: &Args) -> anyhow::Result<serde_json::Value
         let _ = rx.wait_for(|s| *s).await;
     };
     let mut tasks = vec![];
-    let kb_cfg = skillmesh_kb::KbServiceConfig {
+    let kb_cfg = skillmesh_kb_service::KbServiceConfig {
         kb_dir: root.join("kb/mrk40"),
         state_dir: scratch.join("kb"),
     };
@@ -181,12 +270,12 @@ async fn over_the_bus(root: &Path, a: &Args) -> anyhow::Result<serde_json::Value
     tasks.push(tokio::spawn({
         let s = stopped(stop_rx.clone());
         async move {
-            if let Err(e) = skillmesh_kb::run(kb_cfg, kb_bus, s).await {
+            if let Err(e) = skillmesh_kb_service::run(kb_cfg, kb_bus, s).await {
                 eprintln!("bench: kb: {e}");
             }
         }
     }));
-    let nlu_cfg = skillmesh_nlu::NluConfig {
+    let nlu_cfg = skillmesh_nlu_service::NluConfig {
         tasks_dir: root.join("tasks/mrk40"),
     };
     let nlu_bus = open().await?;
@@ -194,7 +283,7 @@ async fn over_the_bus(root: &Path, a: &Args) -> anyhow::Result<serde_json::Value
     tasks.push(tokio::spawn({
         let s = stopped(stop_rx.clone());
         async move {
-            if let Err(e) = skillmesh_nlu::run(nlu_cfg, nlu_bus, s).await {
+            if let Err(e) = skillmesh_nlu_service::run(nlu_cfg, nlu_bus, s).await {
                 eprintln!("bench: nlu: {e}");
             }
         }
@@ -250,9 +339,9 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
     let rss_start = proc_status_kib("VmRSS");
     let mut scenarios = serde_json::Map::new();
     let mut models = vec![];
-    for name in SCENARIOS {
-        let (report, model) = scenario(&root, name, &a)?;
-        scenarios.insert(name.to_string(), report);
+    for name in worlds(&root) {
+        let (report, model) = scenario(&root, &name, &a)?;
+        scenarios.insert(name, report);
         models.push(model);
     }
     let rss_models = proc_status_kib("VmRSS");
@@ -265,7 +354,7 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
         "over_the_bus": bus,
         "memory": {
             "rss_start_kib": rss_start,
-            "rss_with_both_models_kib": rss_models,
+            "rss_with_all_models_kib": rss_models,
             "rss_end_kib": proc_status_kib("VmRSS"),
             "peak_rss_kib": proc_status_kib("VmHWM"),
         },

@@ -5,7 +5,7 @@
 
 use std::path::PathBuf;
 
-use skillmesh_voice::bench::{run_bench, Voice};
+use skillmesh_voice_service::bench::{run_bench, Voice};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -23,7 +23,7 @@ pub struct Args {
 
 pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
     tokio::task::spawn_blocking(move || {
-        let (jsgf, model) = skillmesh_voice::offline::nlu_for(&a.kb, &a.tasks)?;
+        let (jsgf, model) = skillmesh_voice_service::offline::nlu_for(&a.kb, &a.tasks)?;
         let keep = a.clips.is_some();
         let dir = a.clips.unwrap_or_else(|| {
             std::env::temp_dir().join(format!("skillmesh-bench-voice-{}", std::process::id()))
@@ -32,7 +32,7 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
             &jsgf,
             &dir,
             &[Voice::EspeakUs, Voice::EspeakUsM3, Voice::Flite],
-            &|r, h| skillmesh_voice::offline::same_command(&model, r, h),
+            &|r, h| skillmesh_voice_service::offline::same_command(&model, r, h),
         );
         if !keep {
             let _ = std::fs::remove_dir_all(&dir);

@@ -205,7 +205,7 @@ fn print_human(s: &Seen) {
 pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
     if a.voice {
         // Before anything else: no microphone, no push-to-talk.
-        skillmesh_voice::push_to_talk::check_recorder()?;
+        skillmesh_voice_service::push_to_talk::check_recorder()?;
     }
     let session = a
         .session
@@ -253,7 +253,7 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
         // One speaker, so lines never overlap.
         tokio::task::spawn_blocking(move || {
             while let Some(u) = rx.blocking_recv() {
-                if let Err(e) = skillmesh_voice::client::speak_system(&u) {
+                if let Err(e) = skillmesh_voice_service::client::speak_system(&u) {
                     eprintln!("cannot speak: {e}");
                 }
             }
@@ -295,7 +295,7 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
             let mut input = stdin.lock();
             for n in 0.. {
                 let out = rec_dir.join(format!("turn{n}.wav"));
-                match skillmesh_voice::push_to_talk::record_turn(&mut input, &out) {
+                match skillmesh_voice_service::push_to_talk::record_turn(&mut input, &out) {
                     Ok(true) => {
                         if turn_tx.send(Ok(out)).is_err() {
                             break;
@@ -314,10 +314,10 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
             tokio::select! {
                 turn = turn_rx.recv(), if input_open => match turn {
                     Some(Ok(path)) => {
-                        let r = skillmesh_voice::client::recognize_file(
+                        let r = skillmesh_voice_service::client::recognize_file(
                             &bus, &path, Some(&session), Duration::from_secs(30),
                         ).await?;
-                        match skillmesh_voice::client::to_utterance(&r, a.lang.clone(), Some(a.at.clone())) {
+                        match skillmesh_voice_service::client::to_utterance(&r, a.lang.clone(), Some(a.at.clone())) {
                             Some(u) => {
                                 println!("(heard: {} — confidence {:.2})", u.text, r.confidence);
                                 bus.publish(&keys::dialogue_user(&session), &u).await?;
@@ -408,14 +408,14 @@ pub async fn run(a: ChatArgs) -> anyhow::Result<ExitCode> {
         if track.awaiting || idle {
             if let Some(mut text) = queue.pop_front() {
                 if let Some(path) = text.strip_prefix(WAV_PREFIX).map(std::path::PathBuf::from) {
-                    let r = skillmesh_voice::client::recognize_file(
+                    let r = skillmesh_voice_service::client::recognize_file(
                         &bus,
                         &path,
                         Some(&session),
                         Duration::from_secs(30),
                     )
                     .await?;
-                    match skillmesh_voice::client::to_utterance(
+                    match skillmesh_voice_service::client::to_utterance(
                         &r,
                         a.lang.clone(),
                         Some(a.at.clone()),

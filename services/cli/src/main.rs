@@ -8,6 +8,7 @@ static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 mod args;
 mod bench_cmd;
+mod bench_dialogue;
 mod bench_e2e;
 mod bench_exec;
 mod bench_nlu;

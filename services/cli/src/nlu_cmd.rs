@@ -142,14 +142,13 @@ pub async fn run(cmd: NluCommand) -> anyhow::Result<ExitCode> {
                     e.first().map(|e| e.to_string()).unwrap_or_default()
                 )
             })?;
-            let spec = skillmesh_nlu::corpus_spec(&lib, &kb);
-            let model =
-                skillmesh_nlu_engine::Model::train(&spec).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let spec = skillmesh_world::corpus_spec(&lib, &kb);
+            let model = skillmesh_nlu::Model::train(&spec).map_err(|e| anyhow::anyhow!("{e}"))?;
             let text = std::fs::read_to_string(&file)
                 .map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
-            let cases = skillmesh_nlu_engine::eval::load_cases(&text)
+            let cases = skillmesh_nlu::eval::load_cases(&text)
                 .map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
-            let report = skillmesh_nlu_engine::eval(&model, &cases);
+            let report = skillmesh_nlu::eval(&model, &cases);
             emit(json, &report, |r| {
                 let mut s = format!(
                     "{} sentences: intent accuracy {:.1} %, entity exact match {:.1} %\n",

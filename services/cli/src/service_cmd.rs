@@ -80,6 +80,51 @@ enum Service {
         #[command(flatten)]
         bus: ServiceBusArgs,
     },
+    /// The VDA 5050 adapter: master control of the KB's AGVs/AMRs over MQTT.
+    Vda5050 {
+        /// A VdaConfig (JSON; see services/adapters/vda5050/README.md). Without it the
+        /// defaults hold (broker mqtt://127.0.0.1:1883, robot type Vda5050Vehicle).
+        #[arg(long)]
+        config: Option<PathBuf>,
+        /// `mqtt://host:port` of the vehicles without a `vda_broker` in the KB; wins over
+        /// the config's `broker`.
+        #[arg(long, env = "SKILLMESH_VDA_BROKER")]
+        broker: Option<String>,
+        /// The KB concept whose robots are served; wins over the config's `robot_type`.
+        #[arg(long = "type")]
+        robot_type: Option<String>,
+        #[command(flatten)]
+        bus: ServiceBusArgs,
+    },
+}
+
+/// The adapter's configuration from `--config` (or the defaults), then the flags, then
+/// `SKILLMESH_INSTANCE` for the instance name when the file names none.
+pub fn vda_config(
+    config: Option<&std::path::Path>,
+    broker: Option<&str>,
+    robot_type: Option<&str>,
+) -> anyhow::Result<skillmesh_vda5050::VdaConfig> {
+    let mut cfg = match config {
+        Some(path) => skillmesh_vda5050::VdaConfig::load(path)?,
+        None => skillmesh_vda5050::VdaConfig::default(),
+    };
+    if let Some(b) = broker {
+        cfg.broker = b.to_string();
+    }
+    if let Some(t) = robot_type {
+        cfg.robot_type = t.to_string();
+    }
+    if cfg.instance.is_none() {
+        cfg.instance = std::env::var("SKILLMESH_INSTANCE")
+            .ok()
+            .filter(|i| !i.trim().is_empty());
+    }
+    cfg.validate().map_err(|e| match config {
+        Some(p) => anyhow::anyhow!("{e} (config {}, flags)", p.display()),
+        None => e,
+    })?;
+    Ok(cfg)
 }
 
 pub async fn run(args: ServiceArgs) -> anyhow::Result<ExitCode> {
@@ -89,8 +134,8 @@ pub async fn run(args: ServiceArgs) -> anyhow::Result<ExitCode> {
             let bus_cfg = bus.config();
             let bus = Bus::open(&bus_cfg).await?;
             let _span = tracing::info_span!("kb_service", kb = %kb.display()).entered();
-            let result = skillmesh_kb::run(
-                skillmesh_kb::KbServiceConfig {
+            let result = skillmesh_kb_service::run(
+                skillmesh_kb_service::KbServiceConfig {
                     kb_dir: kb,
                     state_dir,
                 },
@@ -108,22 +153,22 @@ pub async fn run(args: ServiceArgs) -> anyhow::Result<ExitCode> {
             bus,
         } => {
             let bus = Bus::open(&bus.config()).await?;
-            let cfg = skillmesh_executor::ExecutorConfig {
+            let cfg = skillmesh_executor_service::ExecutorConfig {
                 state_dir,
-                compaction: skillmesh_executor::commit::Compaction {
+                compaction: skillmesh_executor_service::commit::Compaction {
                     min_bytes: journal_compact_mib << 20,
                     keep_finished: keep_finished_jobs,
                 },
                 ..Default::default()
             };
-            let result = skillmesh_executor::run(cfg, bus.clone(), shutdown_signal()).await;
+            let result = skillmesh_executor_service::run(cfg, bus.clone(), shutdown_signal()).await;
             bus.close().await;
             result?;
         }
         Service::Nlu { tasks, bus } => {
             let bus = Bus::open(&bus.config()).await?;
-            let result = skillmesh_nlu::run(
-                skillmesh_nlu::NluConfig { tasks_dir: tasks },
+            let result = skillmesh_nlu_service::run(
+                skillmesh_nlu_service::NluConfig { tasks_dir: tasks },
                 bus.clone(),
                 shutdown_signal(),
             )
@@ -157,12 +202,12 @@ pub async fn run(args: ServiceArgs) -> anyhow::Result<ExitCode> {
                 None => Default::default(),
             };
             let bus = Bus::open(&bus.config()).await?;
-            let cfg = skillmesh_planner::PlannerConfig {
+            let cfg = skillmesh_planner_service::PlannerConfig {
                 tasks_dir: tasks,
                 cost,
                 robot_deadline: std::time::Duration::from_secs(1),
             };
-            let result = skillmesh_planner::run(cfg, bus.clone(), shutdown_signal()).await;
+            let result = skillmesh_planner_service::run(cfg, bus.clone(), shutdown_signal()).await;
             bus.close().await;
             result?;
         }
@@ -181,6 +226,24 @@ pub async fn run(args: ServiceArgs) -> anyhow::Result<ExitCode> {
             let result = skillmesh_sim_robots::run(cfg, bus.clone(), shutdown_signal()).await;
             bus.close().await;
             result.map_err(|e| anyhow::anyhow!("{e}"))?;
+        }
+        Service::Vda5050 {
+            config,
+            broker,
+            robot_type,
+            bus,
+        } => {
+            // Refuse a bad config before joining the bus.
+            let cfg = vda_config(config.as_deref(), broker.as_deref(), robot_type.as_deref())?;
+            let bus = Bus::open(&bus.config()).await?;
+            use tracing::Instrument;
+            let span = tracing::info_span!("vda5050", robot_type = %cfg.robot_type);
+            tracing::info!(parent: &span, broker = %cfg.broker, "VDA 5050 master control starting");
+            let result = skillmesh_vda5050::run(cfg, bus.clone(), shutdown_signal())
+                .instrument(span)
+                .await;
+            bus.close().await;
+            result?;
         }
     }
     Ok(ExitCode::SUCCESS)

@@ -42,6 +42,18 @@ pub struct UpArgs {
     /// Print one JSON object for the ready line.
     #[arg(long)]
     pub json: bool,
+    /// Config of the VDA 5050 adapter (a VdaConfig, JSON), started when the KB has robots
+    /// of its `robot_type` (default `Vda5050Vehicle`).
+    #[arg(long)]
+    pub vda_config: Option<PathBuf>,
+    /// The MQTT broker of the KB's VDA 5050 vehicles (`mqtt://host:port`) that name no
+    /// `vda_broker`; wins over the config's `broker`.
+    #[arg(long, env = "SKILLMESH_VDA_BROKER")]
+    pub vda_broker: Option<String>,
+    /// How long readiness waits for the VDA 5050 vehicles to report (s) once everything
+    /// else is up; a vehicle still silent then is named, and served when it reports.
+    #[arg(long, default_value_t = 15.0)]
+    pub vda_wait: f64,
 }
 
 #[derive(Args, Clone, Debug)]
@@ -73,13 +85,17 @@ struct ServiceSpec {
     args: Vec<String>,
 }
 
-/// What the mesh consists of for this KB: the services, and one simulated adapter
-/// process per robot type.
+/// The name (log file, `SKILLMESH_INSTANCE`) of the VDA 5050 adapter process.
+const VDA_SERVICE: &str = "vda5050";
+
+/// What the mesh consists of for this KB: the services, one simulated adapter process
+/// per robot type, and the VDA 5050 adapter when the KB has VDA 5050 vehicles.
 fn plan_services(
     a: &UpArgs,
     kb_dir: &Path,
     tasks_dir: &Path,
     robot_types: &[String],
+    vda: bool,
 ) -> Vec<ServiceSpec> {
     let state = a.state_dir.display().to_string();
     let s = |name: &str, args: &[&str]| ServiceSpec {
@@ -114,7 +130,7 @@ fn plan_services(
         ),
     ];
     // Speech input where the offline recognizer is installed (Debian pocketsphinx-en-us).
-    if skillmesh_voice::ModelPaths::en_us().check().is_ok() {
+    if skillmesh_voice_service::ModelPaths::en_us().check().is_ok() {
         out.push(s("voice", &["service", "voice"]));
     }
     for t in robot_types {
@@ -133,7 +149,39 @@ fn plan_services(
             .collect(),
         });
     }
+    if vda {
+        let mut args = vec!["service".to_string(), VDA_SERVICE.to_string()];
+        if let Some(c) = &a.vda_config {
+            args.extend(["--config".into(), resolve(c).display().to_string()]);
+        }
+        if let Some(b) = &a.vda_broker {
+            args.extend(["--broker".into(), b.clone()]);
+        }
+        out.push(ServiceSpec {
+            name: VDA_SERVICE.into(),
+            args,
+        });
+    }
     out
+}
+
+/// The robots of the KB the VDA 5050 adapter serves (instances of its robot type,
+/// transitively), and that type.
+fn vda_robots(
+    a: &UpArgs,
+    kb: &skillmesh_ontology::KnowledgeBase,
+) -> anyhow::Result<(String, Vec<String>)> {
+    let cfg = crate::service_cmd::vda_config(
+        a.vda_config.as_deref().map(resolve).as_deref(),
+        a.vda_broker.as_deref(),
+        None,
+    )?;
+    let robots = kb
+        .instances_of(&cfg.robot_type)
+        .into_iter()
+        .filter(|r| kb.isa(r, skillmesh_ontology::builtin::ROBOT))
+        .collect();
+    Ok((cfg.robot_type, robots))
 }
 
 /// Robot types (the concept each robot instance is declared with) and their robots.
@@ -247,7 +295,14 @@ pub async fn up(a: UpArgs) -> anyhow::Result<ExitCode> {
                 .join("\n  ")
         )
     })?;
-    let types = robot_types(&kb);
+    // VDA 5050 vehicles are driven by the VDA 5050 adapter, every other robot by the
+    // simulated adapter of its type.
+    let (vda_type, vehicles) = vda_robots(&a, &kb)?;
+    let mut types = robot_types(&kb);
+    for rs in types.values_mut() {
+        rs.retain(|r| !vehicles.contains(r));
+    }
+    types.retain(|_, rs| !rs.is_empty());
     std::fs::create_dir_all(a.state_dir.join("logs"))?;
 
     if a.detach {
@@ -269,6 +324,7 @@ pub async fn up(a: UpArgs) -> anyhow::Result<ExitCode> {
         &kb_dir,
         &tasks_dir,
         &types.keys().cloned().collect::<Vec<_>>(),
+        !vehicles.is_empty(),
     );
     let (stop_tx, stop_rx) = tokio::sync::watch::channel(false);
     let mut handles = Vec::new();
@@ -278,19 +334,60 @@ pub async fn up(a: UpArgs) -> anyhow::Result<ExitCode> {
         ));
     }
 
-    // Ready once every service and every robot holds its liveliness token.
-    let robots: Vec<String> = types.values().flatten().cloned().collect();
+    // Ready once every service, every simulated robot and the VDA 5050 adapter hold their
+    // liveliness tokens; then the VDA 5050 vehicles get `--vda-wait` to report (each is
+    // served only while its vehicle is healthy, which is the vehicle's business).
+    let mut robots: Vec<String> = types.values().flatten().cloned().collect();
     let services: Vec<String> = specs
         .iter()
-        .filter(|s| !s.name.starts_with("sim-"))
+        .filter(|s| !s.name.starts_with("sim-") && s.name != VDA_SERVICE)
         .map(|s| s.name.clone())
         .collect();
-    let ready = wait_ready(&router, &services, &robots, Duration::from_secs(120)).await;
+    let adapters: Vec<String> = if vehicles.is_empty() {
+        Vec::new()
+    } else {
+        vec![keys::adapter_alive(&vda_type, VDA_SERVICE)]
+    };
+    let mut ready = wait_ready(
+        &router,
+        &services,
+        &robots,
+        &adapters,
+        Duration::from_secs(120),
+    )
+    .await;
+    let mut not_served: Vec<String> = Vec::new();
+    if ready.is_ok() && !vehicles.is_empty() {
+        let wait = Duration::from_secs_f64(a.vda_wait.max(0.0));
+        if wait_ready(&router, &[], &vehicles, &[], wait)
+            .await
+            .is_err()
+        {
+            let alive = router
+                .alive(keys::ROBOT_ALIVE_ANY, Duration::from_millis(300))
+                .await
+                .unwrap_or_default();
+            not_served = vehicles
+                .iter()
+                .filter(|v| !alive.contains(&keys::robot_alive(v)))
+                .cloned()
+                .collect();
+        }
+        robots.extend(vehicles.iter().filter(|v| !not_served.contains(v)).cloned());
+    }
+    if ready.is_ok() && !adapters.is_empty() {
+        // The adapter process must still be there (a bad config ends it).
+        ready = wait_ready(&router, &[], &[], &adapters, Duration::from_secs(2)).await;
+    }
     match &ready {
         Ok(()) => {
             let line = serde_json::json!({
                 "ready": true, "endpoint": a.listen, "scenario": a.scenario,
-                "services": services, "robots": robots, "state_dir": a.state_dir.display().to_string(),
+                "services": services, "robots": robots,
+                "vda5050": if vehicles.is_empty() { serde_json::Value::Null } else {
+                    serde_json::json!({"vehicles": vehicles, "not_served": not_served})
+                },
+                "state_dir": a.state_dir.display().to_string(),
             });
             if a.json {
                 println!("{line}");
@@ -302,6 +399,14 @@ pub async fn up(a: UpArgs) -> anyhow::Result<ExitCode> {
                     robots.len(),
                     a.scenario,
                     a.state_dir.join("logs").display()
+                );
+            }
+            if !not_served.is_empty() {
+                eprintln!(
+                    "skillmesh: VDA 5050 vehicles not served yet (no healthy state within {} s): {}; see {}",
+                    a.vda_wait,
+                    not_served.join(", "),
+                    a.state_dir.join("logs").join(format!("{VDA_SERVICE}.log")).display()
                 );
             }
             let _ = std::fs::write(a.state_dir.join("mesh.ready"), line.to_string());
@@ -355,10 +460,13 @@ pub async fn up(a: UpArgs) -> anyhow::Result<ExitCode> {
     })
 }
 
+/// Waits until every service, robot and adapter process (full liveliness keys) holds
+/// its token; `Err("missing after N s: a, b")` names the missing ones.
 async fn wait_ready(
     bus: &Bus,
     services: &[String],
     robots: &[String],
+    adapters: &[String],
     within: Duration,
 ) -> Result<(), String> {
     let start = tokio::time::Instant::now();
@@ -381,14 +489,15 @@ async fn wait_ready(
                     .filter(|r| !alive.contains(&keys::robot_alive(r)))
                     .cloned(),
             )
+            .chain(adapters.iter().filter(|k| !alive.contains(*k)).cloned())
             .collect();
         if missing.is_empty() {
             return Ok(());
         }
         if start.elapsed() > within {
             return Err(format!(
-                "missing after {} s: {}",
-                within.as_secs(),
+                "missing after {:.0} s: {}",
+                within.as_secs_f64(),
                 missing.join(", ")
             ));
         }

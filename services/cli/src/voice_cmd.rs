@@ -37,14 +37,14 @@ pub async fn listen(a: ListenArgs) -> anyhow::Result<ExitCode> {
                 std::fs::read_to_string(g).map_err(|e| anyhow::anyhow!("{}: {e}", g.display()))?;
             let (file, param) = (a.file.clone(), a.parameter.clone());
             let r = tokio::task::spawn_blocking(move || {
-                skillmesh_voice::client::listen_local(&file, &jsgf, param.as_deref())
+                skillmesh_voice_service::client::listen_local(&file, &jsgf, param.as_deref())
             })
             .await??;
             serde_json::to_value(&r)?
         }
         None => {
             let bus = a.client.open().await?;
-            let r = skillmesh_voice::client::recognize_file(
+            let r = skillmesh_voice_service::client::recognize_file(
                 &bus,
                 &a.file,
                 a.session.as_deref(),
@@ -93,15 +93,15 @@ pub struct VoiceServiceArgs {
 
 /// `skillmesh service voice`: runs until SIGTERM/Ctrl-C.
 pub async fn service(a: VoiceServiceArgs) -> anyhow::Result<()> {
-    let mut cfg = skillmesh_voice::VoiceConfig::default();
+    let mut cfg = skillmesh_voice_service::VoiceConfig::default();
     if let Some(m) = a.model {
-        cfg.model = skillmesh_voice::ModelPaths {
+        cfg.model = skillmesh_voice_service::ModelPaths {
             hmm: m.join("en-us"),
             dict: m.join("cmudict-en-us.dict"),
         };
     }
     let bus = skillmesh_bus::Bus::open(&a.bus.config()).await?;
-    let result = skillmesh_voice::run(cfg, bus.clone(), shutdown_signal()).await;
+    let result = skillmesh_voice_service::run(cfg, bus.clone(), shutdown_signal()).await;
     bus.close().await;
     result
 }

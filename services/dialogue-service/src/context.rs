@@ -15,6 +15,9 @@ impl DialogueContext for KbContext {
     fn task(&self, id: &str) -> Option<TaskSpec> {
         self.tasks.get(id).cloned()
     }
+    fn callable_tasks(&self) -> Vec<String> {
+        self.tasks.keys().cloned().collect()
+    }
     /// Instances: their display label. Concepts: their first label in the language (else
     /// English), so "the finished watch" names `FinishedWristwatch`; a concept without labels
     /// has none (the dialogue then words its id itself).

@@ -3,7 +3,7 @@
 use crate::context::{task_specs, KbContext};
 use skillmesh_bus::{announce, Bus};
 use skillmesh_dialogue::{Action, Event, Lang, Session, TaskSpec};
-use skillmesh_kb_client::KbMirror;
+use skillmesh_kb_mirror::KbMirror;
 use skillmesh_proto::dialogue::{SystemUtterance, UserUtterance};
 use skillmesh_proto::executor::{
     ControlAction, JobControl, JobEvent, JobView, SubmitReply, SubmitRequest,
@@ -73,6 +73,7 @@ impl Shared {
                     entities: vec![],
                     alternatives: vec![],
                     model_version: 0,
+                    unknown: vec![],
                 }
             }
         }

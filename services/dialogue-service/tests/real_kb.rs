@@ -50,6 +50,7 @@ fn parse(text: &str, intent: &str, confidence: f64, entities: &[(&str, &str)]) -
                 .collect(),
             alternatives: vec![],
             model_version: 1,
+            unknown: vec![],
         },
         asr_confidence: None,
     }

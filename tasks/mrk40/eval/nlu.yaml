@@ -1,3 +1,5 @@
+# tuned: against — the engine and templates were revised while looking at these sentences;
+# their figures are not a measure of unseen phrasing (see nlu_blind.yaml).
 # Held-out NLU evaluation set for the MRK4.0 watch factory (thesis ch. 7, §7.5).
 # Written apart from the task templates: other verbs, other sentence shapes, both languages,
 # some out-of-domain sentences (intent `none`).

@@ -1,5 +1,7 @@
-# Second held-out set for MRK4.0, written after the template revision of Dec 2026 and never
-# used to tune templates or engine: a check that nlu.yaml's figures are not overfitted.
+# tuned: against — the engine and templates were revised while looking at these sentences;
+# their figures are not a measure of unseen phrasing (see nlu_blind.yaml).
+# Second held-out set for MRK4.0, written after the template revision of Dec 2026; held out at first,
+# looked at since (tuned-against).
 # Same format as nlu.yaml.
 - { text: "Yo, can you grab me the Berger Classic?", lang: en, intent: bring_object, entities: { object: berger_classic } }
 - { text: "I still need the Precise Clock B2 movement", lang: en, intent: bring_object, entities: { object: precise_clock_b2 } }

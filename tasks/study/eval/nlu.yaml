@@ -1,3 +1,5 @@
+# tuned: against — the engine and templates were revised while looking at these sentences;
+# their figures are not a measure of unseen phrasing (see nlu_blind.yaml).
 # Held-out NLU evaluation set for the study scenario (thesis ch. 8, Appendix A.1): balls and
 # cubes, painted, glued or screwed to the workpiece left/right/top/bottom, workpiece shipped.
 # Written apart from the task templates (other words and sentence shapes, both languages,

@@ -1,5 +1,7 @@
+# tuned: against — the engine and templates were revised while looking at these sentences;
+# their figures are not a measure of unseen phrasing (see nlu_blind.yaml).
 # Second held-out set for the study scenario, written after the template revision of Dec 2026
-# and never used to tune templates or engine. Same format as nlu.yaml.
+# and held out at first; looked at since, so now tuned-against. Same format as nlu.yaml.
 - { text: "Get me a cube please", lang: en, intent: bring_object, entities: { object: cube } }
 - { text: "I need another sphere", lang: en, intent: bring_object, entities: { object: ball } }
 - { text: "Could you bring a ball to the workbench?", lang: en, intent: bring_object, entities: { object: ball } }

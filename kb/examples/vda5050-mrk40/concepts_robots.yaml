@@ -1,0 +1,1 @@
+../../mrk40/concepts_robots.yaml

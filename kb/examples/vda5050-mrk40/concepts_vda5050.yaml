@@ -1,0 +1,1 @@
+../vda5050/concepts.yaml

@@ -1,0 +1,1 @@
+../../mrk40/inspection_aspects.yaml

@@ -1,0 +1,1 @@
+../../mrk40/instances_robots.yaml
