@@ -15,6 +15,7 @@ use serde_json::{json, Value};
 use skillmesh_integration_tests::*;
 use skillmesh_proto::executor::{ControlAction, JobControl, JobView};
 use skillmesh_proto::keys;
+use skillmesh_proto::robot::{CommandEvent, CommandState};
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -287,6 +288,12 @@ impl Drop for Agv {
 
 // --- the mesh ------------------------------------------------------------------------
 
+/// The KB's AMRs: robot, serial number, where they stand (node, x, y).
+const FLEET: [(&str, &str, (&str, f64, f64)); 2] = [
+    ("amr_1", "amr-0001", ("storage", 0.0, 0.0)),
+    ("amr_2", "amr-0002", ("shipping", 12.0, 2.5)),
+];
+
 /// Broker, the two AMRs (amr_1 at storage, amr_2 at shipping, as the KB says) and the
 /// mesh. Dropped in reverse: mesh down first, then the vehicles, then the broker.
 struct Factory {
@@ -299,18 +306,36 @@ impl Factory {
     /// `config_file`: the broker goes to the adapter in a VdaConfig file (`--vda-config`),
     /// else as `--vda-broker`.
     fn start(name: &str, config_file: bool) -> Factory {
+        let (f, ready) = Factory::start_with(name, config_file, &["amr_1", "amr_2"], &[]);
+        assert_eq!(
+            ready["vda5050"],
+            json!({"vehicles": ["amr_1", "amr_2"], "not_served": []}),
+            "{ready}"
+        );
+        for r in ["amr_1", "amr_2", "mobipick_1", "mir_toolbox_1"] {
+            assert!(
+                ready["robots"].as_array().unwrap().contains(&json!(r)),
+                "{r} not ready: {ready}"
+            );
+        }
+        f
+    }
+
+    /// Starts the vehicles of `robots` (of [`FLEET`]) and the mesh with `extra` arguments
+    /// for `skillmesh up`; returns the factory and the ready line.
+    fn start_with(
+        name: &str,
+        config_file: bool,
+        robots: &[&str],
+        extra: &[&str],
+    ) -> (Factory, Value) {
         let dir = scratch(name);
         let broker = Broker::start(&dir);
-        let agvs = vec![
-            (
-                "amr_1".to_string(),
-                Agv::start(&broker, "amr-0001", ("storage", 0.0, 0.0)),
-            ),
-            (
-                "amr_2".to_string(),
-                Agv::start(&broker, "amr-0002", ("shipping", 12.0, 2.5)),
-            ),
-        ];
+        let agvs = FLEET
+            .iter()
+            .filter(|(r, _, _)| robots.contains(r))
+            .map(|(r, serial, at)| (r.to_string(), Agv::start(&broker, serial, *at)))
+            .collect();
         let state_dir = dir.join("mesh");
         std::fs::create_dir_all(&state_dir).unwrap();
         let endpoint = free_tcp_endpoint();
@@ -338,6 +363,7 @@ impl Factory {
         } else {
             cmd.args(["--vda-broker", &broker.url()]);
         }
+        cmd.args(extra);
         let started = Instant::now();
         let out = cmd
             .current_dir(repo())
@@ -363,22 +389,11 @@ impl Factory {
                 String::from_utf8_lossy(&out.stdout)
             )
         });
-        assert_eq!(
-            ready["vda5050"],
-            json!({"vehicles": ["amr_1", "amr_2"], "not_served": []}),
-            "{ready}"
-        );
-        for r in ["amr_1", "amr_2", "mobipick_1", "mir_toolbox_1"] {
-            assert!(
-                ready["robots"].as_array().unwrap().contains(&json!(r)),
-                "{r} not ready: {ready}"
-            );
-        }
         eprintln!(
-            "[{name}] mesh with 2 VDA 5050 AMRs ready in {:.1} s",
+            "[{name}] mesh with VDA 5050 AMRs {robots:?} ready in {:.1} s",
             started.elapsed().as_secs_f64()
         );
-        Factory { mesh, agvs, broker }
+        (Factory { mesh, agvs, broker }, ready)
     }
 
     fn agv(&self, robot: &str) -> &Agv {
@@ -541,6 +556,58 @@ impl Drop for Run {
     }
 }
 
+/// Every command outcome the adapters publish (`skillmesh/robot/*/outcome`): when, command
+/// id, outcome, message.
+type Outcomes = Arc<Mutex<Vec<(Instant, String, String, String)>>>;
+
+async fn follow_outcomes(bus: &skillmesh_bus::Bus) -> Outcomes {
+    let sub = bus
+        .subscribe::<CommandEvent>(keys::ROBOT_OUTCOME_ANY)
+        .await
+        .unwrap();
+    let all: Outcomes = Arc::new(Mutex::new(Vec::new()));
+    let a = all.clone();
+    tokio::spawn(async move {
+        while let Some(i) = sub.recv().await {
+            if let Ok(CommandEvent {
+                command_id,
+                state: CommandState::Done { outcome, message },
+                ..
+            }) = i.msg
+            {
+                a.lock().unwrap().push((
+                    Instant::now(),
+                    command_id.to_string(),
+                    outcome,
+                    message.unwrap_or_default(),
+                ));
+            }
+        }
+    });
+    all
+}
+
+/// How command `id` ended (outcome, message), waiting for it.
+async fn outcome_of(outcomes: &Outcomes, id: &str, within: Duration) -> (String, String) {
+    let t = Instant::now();
+    loop {
+        let found = outcomes
+            .lock()
+            .unwrap()
+            .iter()
+            .find(|x| x.1 == id)
+            .map(|x| (x.2.clone(), x.3.clone()));
+        if let Some(x) = found {
+            return x;
+        }
+        assert!(
+            t.elapsed() < within,
+            "command {id} did not end within {within:?}"
+        );
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+}
+
 fn running(v: &Value, robot: Option<&str>, skill: &str) -> bool {
     v["event"] == "node"
         && v["state"] == "running"
@@ -648,6 +715,7 @@ async fn cancelling_a_job_mid_drive_sends_cancel_order_and_the_vehicle_stops() {
     // The pallet at the YuMi cell (6, 0): an AMR drives 6 m to it (3 s).
     f.kb_set("pallet_1", "location", "yumi_cell");
     let bus = f.mesh.bus().await;
+    let outcomes = follow_outcomes(&bus).await;
 
     let mut run = Run::start(&f, "bring_object(object=pallet_1)");
     let (_, ev) = run
@@ -656,6 +724,7 @@ async fn cancelling_a_job_mid_drive_sends_cancel_order_and_the_vehicle_stops() {
         })
         .await;
     let robot = ev["robot"].as_str().unwrap().to_string();
+    let cmd = ev["command_id"].as_str().unwrap().to_string();
     let job: uuid::Uuid = ev["job_id"].as_str().unwrap().parse().unwrap();
     let start = if robot == "amr_1" {
         (0.0, 0.0)
@@ -686,15 +755,14 @@ async fn cancelling_a_job_mid_drive_sends_cancel_order_and_the_vehicle_stops() {
     let ok = run.finish(Duration::from_secs(30)).await;
     assert!(!ok, "a cancelled job's `skillmesh run` exits non-zero");
     assert_eq!(run.job_state().as_deref(), Some("cancelled"));
-    let moved = run
-        .find(|v| {
-            v["event"] == "node"
-                && v["skill"] == "move"
-                && v["robot"] == robot.as_str()
-                && v["outcome"].is_string()
-        })
-        .expect("the drive ended");
-    assert_eq!(moved.1["outcome"], "cancelled", "{}", moved.1);
+    // The drive's command ended `cancelled` once the vehicle confirmed cancelOrder.
+    let (outcome, message) = outcome_of(&outcomes, &cmd, Duration::from_secs(10)).await;
+    assert_eq!(outcome, "cancelled", "{message}");
+    let log = f.mesh.log("vda5050");
+    assert!(
+        log.contains(&format!("the vehicle confirmed cancelOrder of order {cmd}")),
+        "the adapter did not see the vehicle confirm cancelOrder:\n{log}"
+    );
     assert!(
         agv.instant_actions("cancelOrder") >= 1,
         "{robot} got no cancelOrder"
@@ -759,6 +827,8 @@ async fn a_killed_amr_mid_order_is_replaced_by_the_other_within_two_seconds() {
     let _one = ONE_MESH_AT_A_TIME.lock().await;
     let mut f = Factory::start("vda-kill", false);
     f.kb_set("pallet_1", "location", "yumi_cell");
+    let bus = f.mesh.bus().await;
+    let outcomes = follow_outcomes(&bus).await;
 
     let mut run = Run::start(&f, "bring_object(object=pallet_1)");
     let (_, ev) = run
@@ -772,7 +842,7 @@ async fn a_killed_amr_mid_order_is_replaced_by_the_other_within_two_seconds() {
     tokio::time::sleep(Duration::from_millis(500)).await;
     assert_eq!(
         f.agv(&first).orders(),
-        [cmd.clone()],
+        std::slice::from_ref(&cmd),
         "the drive's order reached {first}"
     );
     let killed = Instant::now();
@@ -786,6 +856,9 @@ async fn a_killed_amr_mid_order_is_replaced_by_the_other_within_two_seconds() {
         )
         .await;
     assert_eq!(failed["outcome"], "robot_lost", "{failed}");
+    // In the vehicle's words: its last will on the connection topic.
+    let (_, message) = outcome_of(&outcomes, &cmd, Duration::from_secs(5)).await;
+    assert!(message.contains("CONNECTIONBROKEN"), "{message}");
     let (replanned_at, next) = run
         .wait_for("a command of the other AMR", Duration::from_secs(10), |v| {
             v["event"] == "node" && v["robot"] == other && v["state"] == "running"
@@ -829,6 +902,7 @@ async fn a_killed_amr_mid_order_is_replaced_by_the_other_within_two_seconds() {
         "{first} still listed: {robots:?}"
     );
     assert!(robots.iter().any(|r| r["robot"] == other));
+    bus.close().await;
 }
 
 /// The broker crashes and comes back while the AMR picks the pallet: the adapter and the
@@ -892,5 +966,44 @@ async fn a_broker_restart_mid_job_completes_without_an_order_sent_twice() {
     eprintln!(
         "job done {:.1} s after the broker restart",
         restarted.elapsed().as_secs_f64()
+    );
+}
+
+/// `skillmesh up` does not wait for ever for a vehicle that is off: after `--vda-wait` it
+/// is ready, names the silent vehicle, and serves it as soon as it reports.
+#[tokio::test(flavor = "multi_thread")]
+async fn up_names_a_silent_vehicle_and_serves_it_once_it_reports() {
+    let Some(()) = prerequisites("up_names_a_silent_vehicle_and_serves_it_once_it_reports") else {
+        return;
+    };
+    let _one = ONE_MESH_AT_A_TIME.lock().await;
+    let (mut f, ready) = Factory::start_with("vda-late", false, &["amr_1"], &["--vda-wait", "2"]);
+    assert_eq!(
+        ready["vda5050"],
+        json!({"vehicles": ["amr_1", "amr_2"], "not_served": ["amr_2"]}),
+        "{ready}"
+    );
+    let listed = ready["robots"].as_array().unwrap();
+    assert!(
+        listed.contains(&json!("amr_1")) && !listed.contains(&json!("amr_2")),
+        "{ready}"
+    );
+    assert!(!f.robots().iter().any(|r| r["robot"] == "amr_2"));
+
+    let (_, serial, at) = FLEET[1];
+    let agv = tokio::task::block_in_place(|| Agv::start(&f.broker, serial, at));
+    f.agvs.push(("amr_2".into(), agv));
+    let t = Instant::now();
+    while !f.robots().iter().any(|r| r["robot"] == "amr_2") {
+        assert!(
+            t.elapsed() < Duration::from_secs(10),
+            "amr_2 reported but is not served: {:?}",
+            f.robots()
+        );
+        tokio::time::sleep(Duration::from_millis(200)).await;
+    }
+    eprintln!(
+        "amr_2 served {:.2} s after its vehicle started",
+        t.elapsed().as_secs_f64()
     );
 }

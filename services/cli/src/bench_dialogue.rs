@@ -115,18 +115,6 @@ enum Heard {
     Job(JobEvent),
 }
 
-fn root(a: &Args) -> PathBuf {
-    if let Some(r) = &a.root {
-        return r.clone();
-    }
-    let checkout = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    if checkout.join("tasks").is_dir() {
-        checkout
-    } else {
-        PathBuf::from(".")
-    }
-}
-
 fn scripts(dir: &Path) -> anyhow::Result<Vec<(String, Script)>> {
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
         .map_err(|e| anyhow::anyhow!("{}: {e}", dir.display()))?
@@ -143,25 +131,6 @@ fn scripts(dir: &Path) -> anyhow::Result<Vec<(String, Script)>> {
             Ok((f.file_name().unwrap().to_string_lossy().into_owned(), s))
         })
         .collect()
-}
-
-/// A mesh on one world; stopped on drop.
-struct Mesh {
-    endpoint: String,
-    state_dir: PathBuf,
-}
-
-impl Drop for Mesh {
-    fn drop(&mut self) {
-        if let Ok(exe) = std::env::current_exe() {
-            let _ = std::process::Command::new(exe)
-                .arg("down")
-                .arg("--state-dir")
-                .arg(&self.state_dir)
-                .output();
-        }
-        let _ = std::fs::remove_dir_all(&self.state_dir);
-    }
 }
 
 /// The session lines and job events of the mesh, as one stream.
@@ -189,156 +158,135 @@ async fn listen(bus: &Bus) -> anyhow::Result<mpsc::UnboundedReceiver<Heard>> {
     Ok(rx)
 }
 
-fn start_mesh(root: &Path, world: &str, sim_speed: f64) -> anyhow::Result<Mesh> {
-    let endpoint = skillmesh_bus::free_tcp_endpoint();
-    let state_dir = std::env::temp_dir().join(format!(
-        "skillmesh-bench-dialogue-{}-{world}",
-        std::process::id()
-    ));
-    let _ = std::fs::remove_dir_all(&state_dir);
-    let out = std::process::Command::new(std::env::current_exe()?)
-        .current_dir(root)
-        .args(["up", "--detach", "--scenario", world, "--listen", &endpoint])
-        .arg("--sim-speed")
-        .arg(sim_speed.to_string())
-        .arg("--state-dir")
-        .arg(&state_dir)
-        .env("SKILLMESH_LOG", "warn,zenoh=warn")
-        .output()?;
-    let mesh = Mesh {
-        endpoint,
-        state_dir,
-    };
-    anyhow::ensure!(
-        out.status.success(),
-        "the mesh for {world} did not start: {}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    Ok(mesh)
+/// One scripted worker session on the bus.
+struct Conversation<'a> {
+    bus: &'a Bus,
+    session: String,
+    lang: String,
+    rx: &'a mut mpsc::UnboundedReceiver<Heard>,
+    timeout: Duration,
+    /// Jobs of this session seen so far.
+    known: std::collections::BTreeSet<uuid::Uuid>,
 }
 
-/// Sends one utterance and reads the reaction: the first decisive line of the session, and
-/// for a started job its call (waiting, untimed, until the job has ended).
-async fn turn(
-    bus: &Bus,
-    session: &str,
-    text: &str,
-    lang: &str,
-    rx: &mut mpsc::UnboundedReceiver<Heard>,
-    timeout: Duration,
-    known_jobs: &mut std::collections::BTreeSet<uuid::Uuid>,
-    wait_end: bool,
-) -> anyhow::Result<Reaction> {
-    while rx.try_recv().is_ok() {}
-    bus.publish(
-        &keys::dialogue_user(session),
-        &UserUtterance {
-            text: text.to_string(),
-            lang: Some(lang.to_string()),
-            asr_confidence: None,
-            worker_location: None,
-            utterance_id: None,
-        },
-    )
-    .await?;
-    let deadline = Instant::now() + timeout;
-    let mut lines = vec![];
-    let mut act = Act::Rephrase;
-    let mut job_id = None;
-    let mut announced = false;
-    let mut cancelled = false;
-    let mut last_line = None;
-    loop {
-        // A started job ends the turn once both its announcement and its id are in; after
-        // another line that ends the turn, wait a little for more lines of the same turn.
-        if announced && job_id.is_some() {
-            break;
-        }
-        let until = match last_line {
-            Some(t) => deadline.min(t + Duration::from_millis(700)),
-            None => deadline,
-        };
-        let heard = match tokio::time::timeout_at(until, rx.recv()).await {
-            Ok(Some(h)) => h,
-            _ => break,
-        };
-        match heard {
-            Heard::System(u) if u.session == session => {
-                lines.push(u.text.clone());
-                let a = match u.kind {
-                    SystemKind::Announce => {
-                        announced = true;
-                        job_id = job_id.or(u.job_id);
-                        Some(Act::Run)
-                    }
-                    SystemKind::Question => Some(Act::Ask),
-                    SystemKind::Confirm => Some(Act::Confirm),
-                    SystemKind::Failure if u.job_id.is_none() => Some(Act::Refuse),
-                    SystemKind::Info => Some(Act::Answer),
-                    SystemKind::Rephrase => Some(Act::Rephrase),
-                    _ => None,
-                };
-                if let Some(a) = a {
-                    if act == Act::Rephrase || a == Act::Run {
-                        act = a;
-                    }
-                    last_line = Some(Instant::now());
-                }
-            }
-            Heard::Job(e) if e.session.as_deref() == Some(session) => {
-                let is_cancel = matches!(
-                    e.kind,
-                    JobEventKind::Job {
-                        state: JobState::Cancelled,
-                        ..
-                    }
-                );
-                if is_cancel && known_jobs.contains(&e.job_id) {
-                    cancelled = true;
-                    last_line = Some(Instant::now());
-                } else if job_id.is_none() && !known_jobs.contains(&e.job_id) {
-                    // A job of this session that did not exist before this utterance.
-                    job_id = Some(e.job_id);
-                    act = Act::Run;
-                    last_line = Some(Instant::now());
-                }
-            }
-            _ => {}
-        }
-    }
-    if cancelled && act != Act::Run {
-        act = Act::Cancel;
-    }
-    let mut job = None;
-    if let Some(id) = job_id {
-        known_jobs.insert(id);
-        let view: JobView = bus
-            .query(
-                &keys::executor_job(&id.to_string()),
-                &Empty {},
-                Duration::from_secs(5),
+impl Conversation<'_> {
+    /// Sends one utterance and reads the reaction: the first decisive line of the session,
+    /// and for a started job its call (waiting, untimed, until the job has ended unless
+    /// `wait_end` is false).
+    async fn turn(&mut self, text: &str, wait_end: bool) -> anyhow::Result<Reaction> {
+        while self.rx.try_recv().is_ok() {}
+        self.bus
+            .publish(
+                &keys::dialogue_user(&self.session),
+                &UserUtterance {
+                    text: text.to_string(),
+                    lang: Some(self.lang.clone()),
+                    asr_confidence: None,
+                    worker_location: None,
+                    utterance_id: None,
+                },
             )
             .await?;
-        job = TaskCall::parse(&view.call).ok();
-        // Let it end before the next turn (sim speed 0: seconds at most), unless the next
-        // turn is meant to cancel it.
-        let end = Instant::now() + Duration::from_secs(if wait_end { 30 } else { 0 });
-        while Instant::now() < end {
-            let v: JobView = bus
+        let deadline = Instant::now() + self.timeout;
+        let mut lines = vec![];
+        let mut act = Act::Rephrase;
+        let mut job_id = None;
+        let mut announced = false;
+        let mut cancelled = false;
+        let mut last_line = None;
+        loop {
+            // A started job ends the turn once both its announcement and its id are in; after
+            // another line that ends the turn, wait a little for more lines of the same turn.
+            if announced && job_id.is_some() {
+                break;
+            }
+            let until = match last_line {
+                Some(t) => deadline.min(t + Duration::from_millis(700)),
+                None => deadline,
+            };
+            let heard = match tokio::time::timeout_at(until, self.rx.recv()).await {
+                Ok(Some(h)) => h,
+                _ => break,
+            };
+            match heard {
+                Heard::System(u) if u.session == self.session => {
+                    lines.push(u.text.clone());
+                    let a = match u.kind {
+                        SystemKind::Announce => {
+                            announced = true;
+                            job_id = job_id.or(u.job_id);
+                            Some(Act::Run)
+                        }
+                        SystemKind::Question => Some(Act::Ask),
+                        SystemKind::Confirm => Some(Act::Confirm),
+                        SystemKind::Failure if u.job_id.is_none() => Some(Act::Refuse),
+                        SystemKind::Info => Some(Act::Answer),
+                        SystemKind::Rephrase => Some(Act::Rephrase),
+                        _ => None,
+                    };
+                    if let Some(a) = a {
+                        if act == Act::Rephrase || a == Act::Run {
+                            act = a;
+                        }
+                        last_line = Some(Instant::now());
+                    }
+                }
+                Heard::Job(e) if e.session.as_deref() == Some(self.session.as_str()) => {
+                    let is_cancel = matches!(
+                        e.kind,
+                        JobEventKind::Job {
+                            state: JobState::Cancelled,
+                            ..
+                        }
+                    );
+                    if is_cancel && self.known.contains(&e.job_id) {
+                        cancelled = true;
+                        last_line = Some(Instant::now());
+                    } else if job_id.is_none() && !self.known.contains(&e.job_id) {
+                        // A job of this session that did not exist before this utterance.
+                        job_id = Some(e.job_id);
+                        act = Act::Run;
+                        last_line = Some(Instant::now());
+                    }
+                }
+                _ => {}
+            }
+        }
+        if cancelled && act != Act::Run {
+            act = Act::Cancel;
+        }
+        let mut job = None;
+        if let Some(id) = job_id {
+            self.known.insert(id);
+            let view: JobView = self
+                .bus
                 .query(
                     &keys::executor_job(&id.to_string()),
                     &Empty {},
                     Duration::from_secs(5),
                 )
                 .await?;
-            if v.state.is_final() {
-                break;
+            job = TaskCall::parse(&view.call).ok();
+            // Let it end before the next turn (sim speed 0: seconds at most), unless the next
+            // turn is meant to cancel it.
+            let end = Instant::now() + Duration::from_secs(if wait_end { 30 } else { 0 });
+            while Instant::now() < end {
+                let v: JobView = self
+                    .bus
+                    .query(
+                        &keys::executor_job(&id.to_string()),
+                        &Empty {},
+                        Duration::from_secs(5),
+                    )
+                    .await?;
+                if v.state.is_final() {
+                    break;
+                }
+                tokio::time::sleep(Duration::from_millis(100)).await;
             }
-            tokio::time::sleep(Duration::from_millis(100)).await;
         }
+        Ok(Reaction { act, lines, job })
     }
-    Ok(Reaction { act, lines, job })
 }
 
 fn value_text(v: &Value) -> String {
@@ -459,7 +407,7 @@ impl Tally {
 }
 
 pub async fn run(a: Args) -> anyhow::Result<Value> {
-    let root = root(&a);
+    let root = crate::bench_mesh::checkout_root(a.root.as_ref());
     let mut worlds: Vec<String> = std::fs::read_dir(root.join("tasks"))?
         .filter_map(|e| e.ok())
         .filter(|e| e.path().join("eval/sessions").is_dir())
@@ -488,7 +436,7 @@ pub async fn run(a: Args) -> anyhow::Result<Value> {
             );
             // Every script starts on the world as the KB files describe it: its own mesh
             // (a KB reload keeps acknowledged changes, as it must).
-            let mesh = start_mesh(&root, &world, a.sim_speed)?;
+            let mesh = crate::bench_mesh::OwnMesh::start(&root, &world, a.sim_speed)?;
             let bus = Bus::open(&BusConfig::client(&mesh.endpoint)).await?;
             for s in ["dialogue", "nlu", "planner", "executor", "kb"] {
                 bus.wait_alive(&keys::service_alive(s, "*"), Duration::from_secs(90))
@@ -497,26 +445,22 @@ pub async fn run(a: Args) -> anyhow::Result<Value> {
             }
             let mut rx = listen(&bus).await?;
 
-            let session = format!("bench-{}", uuid::Uuid::new_v4().simple());
+            let mut talk = Conversation {
+                bus: &bus,
+                session: format!("bench-{}", uuid::Uuid::new_v4().simple()),
+                lang: script.lang.clone(),
+                rx: &mut rx,
+                timeout,
+                known: Default::default(),
+            };
             let mut turns = vec![];
             let mut tally = Tally::default();
-            let mut known = std::collections::BTreeSet::new();
             for (ti, t) in script.turns.iter().enumerate() {
                 let wait_end = script
                     .turns
                     .get(ti + 1)
                     .is_none_or(|n| n.expect.act != Act::Cancel);
-                let mut r = turn(
-                    &bus,
-                    &session,
-                    &t.say,
-                    &script.lang,
-                    &mut rx,
-                    timeout,
-                    &mut known,
-                    wait_end,
-                )
-                .await?;
+                let mut r = talk.turn(&t.say, wait_end).await?;
                 let e = &t.expect;
                 // A reply that runs nothing acknowledges as well as it answers.
                 let mut first = r.act == e.act || (e.act == Act::Ack && r.act == Act::Answer);
@@ -536,17 +480,7 @@ pub async fn run(a: Args) -> anyhow::Result<Value> {
                 let mut confirmed = false;
                 if !first && e.act == Act::Run && r.act == Act::Confirm {
                     let yes = if script.lang == "de" { "ja" } else { "yes" };
-                    let again = turn(
-                        &bus,
-                        &session,
-                        yes,
-                        &script.lang,
-                        &mut rx,
-                        timeout,
-                        &mut known,
-                        wait_end,
-                    )
-                    .await?;
+                    let again = talk.turn(yes, wait_end).await?;
                     end = again.act == Act::Run && job_matches(&bus, e, &again.job).await;
                     r.lines.extend(again.lines);
                     if again.job.is_some() {

@@ -19,7 +19,6 @@ use skillmesh_proto::keys;
 use skillmesh_proto::nlu::{ParseReply, ParseRequest};
 use skillmesh_proto::robot::{CommandEvent, CommandState};
 use std::collections::HashMap;
-use std::path::PathBuf;
 use std::time::{Duration, Instant};
 use tokio::sync::mpsc;
 use uuid::Uuid;
@@ -65,55 +64,6 @@ enum Heard {
     System(SystemUtterance),
     Job(JobEvent),
     Command(CommandEvent),
-}
-
-/// A mesh this bench started; stopped on drop.
-struct OwnMesh {
-    state_dir: PathBuf,
-}
-
-impl Drop for OwnMesh {
-    fn drop(&mut self) {
-        if let Ok(exe) = std::env::current_exe() {
-            let _ = std::process::Command::new(exe)
-                .arg("down")
-                .arg("--state-dir")
-                .arg(&self.state_dir)
-                .output();
-        }
-        let _ = std::fs::remove_dir_all(&self.state_dir);
-    }
-}
-
-fn start_mesh() -> anyhow::Result<(String, OwnMesh)> {
-    let endpoint = skillmesh_bus::free_tcp_endpoint();
-    let state_dir =
-        std::env::temp_dir().join(format!("skillmesh-bench-e2e-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&state_dir);
-    let out = std::process::Command::new(std::env::current_exe()?)
-        .args([
-            "up",
-            "--detach",
-            "--scenario",
-            "mrk40",
-            "--sim-speed",
-            "0",
-            "--listen",
-            &endpoint,
-        ])
-        .arg("--state-dir")
-        .arg(&state_dir)
-        .env("SKILLMESH_LOG", "warn,zenoh=warn")
-        .output()?;
-    let mesh = OwnMesh { state_dir };
-    if !out.status.success() {
-        anyhow::bail!(
-            "the mesh did not start: {}{}",
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        );
-    }
-    Ok((endpoint, mesh))
 }
 
 /// Percentile of sorted values (nearest rank).
@@ -294,8 +244,12 @@ pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
     let (endpoint, _own) = match &a.mesh {
         Some(ep) => (ep.clone(), None),
         None => {
-            let (ep, m) = start_mesh()?;
-            (ep, Some(m))
+            let m = crate::bench_mesh::OwnMesh::start(
+                &crate::bench_mesh::checkout_root(None),
+                "mrk40",
+                0.0,
+            )?;
+            (m.endpoint.clone(), Some(m))
         }
     };
     let bus = Bus::open(&BusConfig::client(&endpoint)).await?;

@@ -50,18 +50,6 @@ fn worlds(root: &Path) -> Vec<String> {
     out
 }
 
-fn root(a: &Args) -> PathBuf {
-    if let Some(r) = &a.root {
-        return r.clone();
-    }
-    let checkout = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    if checkout.join("tasks").is_dir() {
-        checkout
-    } else {
-        PathBuf::from(".")
-    }
-}
-
 /// p50/p99/max/mean of latencies in microseconds.
 fn percentiles(mut us: Vec<f64>) -> serde_json::Value {
     if us.is_empty() {
@@ -335,7 +323,7 @@ async fn over_the_bus(root: &Path, a: &Args) -> anyhow::Result<serde_json::Value
 }
 
 pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
-    let root = root(&a);
+    let root = crate::bench_mesh::checkout_root(a.root.as_ref());
     let rss_start = proc_status_kib("VmRSS");
     let mut scenarios = serde_json::Map::new();
     let mut models = vec![];

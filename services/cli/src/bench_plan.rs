@@ -3,7 +3,7 @@
 //! factories of 10 to 1,000 robots over 5 to 100 locations, default search vs exhaustive
 //! (capped). See `skillmesh_planner::bench`.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -27,20 +27,8 @@ pub struct Args {
     pub exhaustive_ms: u64,
 }
 
-fn root(a: &Args) -> PathBuf {
-    if let Some(r) = &a.root {
-        return r.clone();
-    }
-    let checkout = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    if checkout.join("tasks").is_dir() {
-        checkout
-    } else {
-        PathBuf::from(".")
-    }
-}
-
 pub async fn run(a: Args) -> anyhow::Result<serde_json::Value> {
-    let root = root(&a);
+    let root = crate::bench_mesh::checkout_root(a.root.as_ref());
     let kb = skillmesh_ontology::load_dir(root.join("kb/mrk40")).map_err(|errs| {
         anyhow::anyhow!(
             "kb/mrk40 does not load:\n{}",

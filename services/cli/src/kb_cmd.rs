@@ -161,17 +161,23 @@ fn check(dir: &std::path::Path, json: bool) -> anyhow::Result<ExitCode> {
         Ok(kb) => {
             let snap = kb.snapshot();
             let robots = kb.robots().len();
+            let warnings = skillmesh_world::planning_gaps(&kb);
             let summary = serde_json::json!({
                 "ok": true, "dir": dir.display().to_string(),
                 "concepts": snap.concepts.len(), "instances": snap.instances.len(), "robots": robots,
+                "warnings": warnings,
             });
             emit(json, &summary, |_| {
-                format!(
+                let mut text = format!(
                     "{}: ok — {} concepts, {} instances, {robots} robots",
                     dir.display(),
                     snap.concepts.len(),
                     snap.instances.len()
-                )
+                );
+                for w in &warnings {
+                    text.push_str(&format!("\nwarning: {w}"));
+                }
+                text
             });
             Ok(ExitCode::SUCCESS)
         }

@@ -11,6 +11,7 @@ mod bench_cmd;
 mod bench_dialogue;
 mod bench_e2e;
 mod bench_exec;
+mod bench_mesh;
 mod bench_nlu;
 mod bench_plan;
 mod bench_voice;

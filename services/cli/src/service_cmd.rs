@@ -80,6 +80,29 @@ enum Service {
         #[command(flatten)]
         bus: ServiceBusArgs,
     },
+    /// The live web dashboard for a shift lead (reads the bus; serves one page over HTTP).
+    Dashboard {
+        #[arg(long, default_value = "127.0.0.1:8080")]
+        listen_http: std::net::SocketAddr,
+        /// Task library the job graphs are drawn from.
+        #[arg(long, default_value = "tasks/mrk40")]
+        tasks: PathBuf,
+        /// Offer no pause/resume/cancel.
+        #[arg(long)]
+        read_only: bool,
+        /// Require `Authorization: Bearer TOKEN` (or `?token=TOKEN` once).
+        #[arg(long, env = "SKILLMESH_DASHBOARD_TOKEN")]
+        http_token: Option<String>,
+        /// Require HTTP basic auth, USER:PASSWORD.
+        #[arg(long, env = "SKILLMESH_DASHBOARD_BASIC", conflicts_with = "http_token")]
+        http_basic: Option<String>,
+        /// If --listen-http is taken, listen on a free port (the URL is in the log and the
+        /// service info).
+        #[arg(long)]
+        any_free_port: bool,
+        #[command(flatten)]
+        bus: ServiceBusArgs,
+    },
     /// The VDA 5050 adapter: master control of the KB's AGVs/AMRs over MQTT.
     Vda5050 {
         /// A VdaConfig (JSON; see services/adapters/vda5050/README.md). Without it the
@@ -227,6 +250,34 @@ pub async fn run(args: ServiceArgs) -> anyhow::Result<ExitCode> {
             bus.close().await;
             result.map_err(|e| anyhow::anyhow!("{e}"))?;
         }
+        Service::Dashboard {
+            listen_http,
+            tasks,
+            read_only,
+            http_token,
+            http_basic,
+            any_free_port,
+            bus,
+        } => {
+            let auth = match (http_token, http_basic) {
+                (Some(t), _) => Some(skillmesh_dashboard_service::HttpAuth::Token(t)),
+                (None, Some(b)) => Some(skillmesh_dashboard_service::HttpAuth::basic(&b)?),
+                (None, None) => None,
+            };
+            let bus = Bus::open(&bus.config()).await?;
+            let cfg = skillmesh_dashboard_service::DashboardConfig {
+                listen_http,
+                tasks_dir: tasks,
+                allow_control: !read_only,
+                auth,
+                fallback_to_free_port: any_free_port,
+                ..Default::default()
+            };
+            let result =
+                skillmesh_dashboard_service::run(cfg, bus.clone(), shutdown_signal()).await;
+            bus.close().await;
+            result?;
+        }
         Service::Vda5050 {
             config,
             broker,
@@ -247,4 +298,46 @@ pub async fn run(args: ServiceArgs) -> anyhow::Result<ExitCode> {
         }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn vda_flags_win_over_the_config_file() {
+        let dir = std::env::temp_dir().join(format!("skillmesh-vda-cfg-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("vda5050.json");
+        std::fs::write(
+            &file,
+            r#"{"broker": "mqtt://fleet:1883", "robot_type": "FleetAmr", "instance": "hall-2"}"#,
+        )
+        .unwrap();
+        let c = vda_config(Some(&file), None, None).unwrap();
+        assert_eq!(
+            (
+                c.broker.as_str(),
+                c.robot_type.as_str(),
+                c.instance.as_deref()
+            ),
+            ("mqtt://fleet:1883", "FleetAmr", Some("hall-2"))
+        );
+        let c = vda_config(
+            Some(&file),
+            Some("mqtt://10.0.0.9:1884"),
+            Some("Vda5050Vehicle"),
+        )
+        .unwrap();
+        assert_eq!(
+            (c.broker.as_str(), c.robot_type.as_str()),
+            ("mqtt://10.0.0.9:1884", "Vda5050Vehicle")
+        );
+        let e = vda_config(Some(&file), Some("mqtts://x"), None).unwrap_err();
+        assert!(e.to_string().contains("broker"), "{e}");
+        std::fs::write(&file, r#"{"brokr": "mqtt://fleet:1883"}"#).unwrap();
+        let e = vda_config(Some(&file), None, None).unwrap_err();
+        assert!(e.to_string().contains("brokr"), "{e}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }

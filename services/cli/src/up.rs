@@ -54,6 +54,13 @@ pub struct UpArgs {
     /// else is up; a vehicle still silent then is named, and served when it reports.
     #[arg(long, default_value_t = 15.0)]
     pub vda_wait: f64,
+    /// Where the dashboard listens (a free port is taken when this one is in use; the ready
+    /// line names the URL).
+    #[arg(long, default_value = "127.0.0.1:8080")]
+    pub dashboard_http: String,
+    /// Start no dashboard.
+    #[arg(long)]
+    pub no_dashboard: bool,
 }
 
 #[derive(Args, Clone, Debug)]
@@ -129,6 +136,20 @@ fn plan_services(
             ],
         ),
     ];
+    if !a.no_dashboard {
+        out.push(s(
+            "dashboard",
+            &[
+                "service",
+                "dashboard",
+                "--tasks",
+                &tasks,
+                "--listen-http",
+                &a.dashboard_http,
+                "--any-free-port",
+            ],
+        ));
+    }
     // Speech input where the offline recognizer is installed (Debian pocketsphinx-en-us).
     if skillmesh_voice_service::ModelPaths::en_us().check().is_ok() {
         out.push(s("voice", &["service", "voice"]));
@@ -166,22 +187,26 @@ fn plan_services(
 }
 
 /// The robots of the KB the VDA 5050 adapter serves (instances of its robot type,
-/// transitively), and that type.
+/// transitively), and the liveliness key of the adapter process.
 fn vda_robots(
     a: &UpArgs,
     kb: &skillmesh_ontology::KnowledgeBase,
 ) -> anyhow::Result<(String, Vec<String>)> {
-    let cfg = crate::service_cmd::vda_config(
-        a.vda_config.as_deref().map(resolve).as_deref(),
-        a.vda_broker.as_deref(),
-        None,
-    )?;
+    let file = a.vda_config.as_deref().map(resolve);
+    let cfg = crate::service_cmd::vda_config(file.as_deref(), a.vda_broker.as_deref(), None)?;
+    // The adapter names itself by the config's `instance`, else by the name the
+    // supervisor gives it (`SKILLMESH_INSTANCE`).
+    let instance = match &file {
+        Some(f) => skillmesh_vda5050::VdaConfig::load(f)?.instance,
+        None => None,
+    }
+    .unwrap_or_else(|| VDA_SERVICE.to_string());
     let robots = kb
         .instances_of(&cfg.robot_type)
         .into_iter()
         .filter(|r| kb.isa(r, skillmesh_ontology::builtin::ROBOT))
         .collect();
-    Ok((cfg.robot_type, robots))
+    Ok((keys::adapter_alive(&cfg.robot_type, &instance), robots))
 }
 
 /// Robot types (the concept each robot instance is declared with) and their robots.
@@ -195,6 +220,23 @@ fn robot_types(kb: &skillmesh_ontology::KnowledgeBase) -> BTreeMap<String, Vec<S
         }
     }
     types
+}
+
+/// VDA 5050 vehicles are driven by the VDA 5050 adapter, every other robot by the
+/// simulated adapter of its type: (simulated robot types and their robots, the VDA 5050
+/// adapter's liveliness key, the vehicles).
+#[allow(clippy::type_complexity)]
+fn split_robots(
+    a: &UpArgs,
+    kb: &skillmesh_ontology::KnowledgeBase,
+) -> anyhow::Result<(BTreeMap<String, Vec<String>>, String, Vec<String>)> {
+    let (vda_token, vehicles) = vda_robots(a, kb)?;
+    let mut types = robot_types(kb);
+    for rs in types.values_mut() {
+        rs.retain(|r| !vehicles.contains(r));
+    }
+    types.retain(|_, rs| !rs.is_empty());
+    Ok((types, vda_token, vehicles))
 }
 
 struct Supervisor {
@@ -295,14 +337,7 @@ pub async fn up(a: UpArgs) -> anyhow::Result<ExitCode> {
                 .join("\n  ")
         )
     })?;
-    // VDA 5050 vehicles are driven by the VDA 5050 adapter, every other robot by the
-    // simulated adapter of its type.
-    let (vda_type, vehicles) = vda_robots(&a, &kb)?;
-    let mut types = robot_types(&kb);
-    for rs in types.values_mut() {
-        rs.retain(|r| !vehicles.contains(r));
-    }
-    types.retain(|_, rs| !rs.is_empty());
+    let (types, vda_token, vehicles) = split_robots(&a, &kb)?;
     std::fs::create_dir_all(a.state_dir.join("logs"))?;
 
     if a.detach {
@@ -346,7 +381,7 @@ pub async fn up(a: UpArgs) -> anyhow::Result<ExitCode> {
     let adapters: Vec<String> = if vehicles.is_empty() {
         Vec::new()
     } else {
-        vec![keys::adapter_alive(&vda_type, VDA_SERVICE)]
+        vec![vda_token]
     };
     let mut ready = wait_ready(
         &router,
@@ -381,9 +416,10 @@ pub async fn up(a: UpArgs) -> anyhow::Result<ExitCode> {
     }
     match &ready {
         Ok(()) => {
+            let dashboard = dashboard_url(&router).await;
             let line = serde_json::json!({
                 "ready": true, "endpoint": a.listen, "scenario": a.scenario,
-                "services": services, "robots": robots,
+                "services": services, "robots": robots, "dashboard": dashboard,
                 "vda5050": if vehicles.is_empty() { serde_json::Value::Null } else {
                     serde_json::json!({"vehicles": vehicles, "not_served": not_served})
                 },
@@ -400,6 +436,9 @@ pub async fn up(a: UpArgs) -> anyhow::Result<ExitCode> {
                     a.scenario,
                     a.state_dir.join("logs").display()
                 );
+                if let Some(url) = &dashboard {
+                    println!("dashboard: {url}");
+                }
             }
             if !not_served.is_empty() {
                 eprintln!(
@@ -462,6 +501,19 @@ pub async fn up(a: UpArgs) -> anyhow::Result<ExitCode> {
 
 /// Waits until every service, robot and adapter process (full liveliness keys) holds
 /// its token; `Err("missing after N s: a, b")` names the missing ones.
+/// The dashboard's URL from its service info (it may have taken a free port).
+async fn dashboard_url(bus: &Bus) -> Option<String> {
+    let info: skillmesh_proto::service::ServiceInfo = bus
+        .query(
+            &keys::service_info("dashboard", "*"),
+            &skillmesh_proto::Empty {},
+            Duration::from_secs(5),
+        )
+        .await
+        .ok()?;
+    info.details.get("url")?.as_str().map(str::to_string)
+}
+
 async fn wait_ready(
     bus: &Bus,
     services: &[String],
@@ -538,6 +590,10 @@ async fn detach(a: &UpArgs) -> anyhow::Result<ExitCode> {
                     child.id(),
                     a.state_dir.display()
                 );
+                let ready: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
+                if let Some(url) = ready["dashboard"].as_str() {
+                    println!("dashboard: {url}");
+                }
             }
             return Ok(ExitCode::SUCCESS);
         }
@@ -584,4 +640,96 @@ pub async fn down(a: DownArgs) -> anyhow::Result<ExitCode> {
     let _ = std::fs::remove_file(&pid_file);
     println!("skillmesh stopped (pid {pid})");
     Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Parser)]
+    struct Cli {
+        #[command(flatten)]
+        up: UpArgs,
+    }
+
+    fn args(extra: &[&str]) -> UpArgs {
+        Cli::parse_from(std::iter::once("up").chain(extra.iter().copied())).up
+    }
+
+    fn kb(dir: &str) -> skillmesh_ontology::KnowledgeBase {
+        skillmesh_ontology::fs::load_dir(resolve(Path::new(dir))).unwrap()
+    }
+
+    fn specs(a: &UpArgs, kb: &skillmesh_ontology::KnowledgeBase) -> Vec<ServiceSpec> {
+        let (types, _, vehicles) = split_robots(a, kb).unwrap();
+        plan_services(
+            a,
+            Path::new("kb"),
+            Path::new("tasks"),
+            &types.keys().cloned().collect::<Vec<_>>(),
+            !vehicles.is_empty(),
+        )
+    }
+
+    #[test]
+    fn vda_vehicles_get_the_vda_adapter_and_no_simulated_one() {
+        let a = args(&["--vda-broker", "mqtt://10.0.0.5:1884"]);
+        let kb = kb("kb/examples/vda5050-mrk40");
+        let (types, vda_token, vehicles) = split_robots(&a, &kb).unwrap();
+        assert_eq!(vda_token, "skillmesh/adapter/Vda5050Vehicle/vda5050");
+        assert_eq!(vehicles, ["amr_1", "amr_2"]);
+        assert!(!types.contains_key("VirtualAgv"), "{types:?}");
+        assert!(types.contains_key("MobiPick"), "{types:?}");
+        let all = specs(&a, &kb);
+        let vda: Vec<&ServiceSpec> = all.iter().filter(|s| s.name == VDA_SERVICE).collect();
+        assert_eq!(vda.len(), 1);
+        assert_eq!(
+            vda[0].args,
+            ["service", "vda5050", "--broker", "mqtt://10.0.0.5:1884"]
+        );
+        assert!(!all.iter().any(|s| s.name == "sim-VirtualAgv"));
+    }
+
+    #[test]
+    fn readiness_waits_for_the_adapter_by_the_configs_instance_name() {
+        let dir = std::env::temp_dir().join(format!("skillmesh-up-vda-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("vda5050.json");
+        std::fs::write(
+            &file,
+            r#"{"broker": "mqtt://fleet:1883", "instance": "hall-2"}"#,
+        )
+        .unwrap();
+        let a = args(&["--vda-config", file.to_str().unwrap()]);
+        let kb = kb("kb/examples/vda5050-mrk40");
+        let (_, token, _) = split_robots(&a, &kb).unwrap();
+        assert_eq!(token, "skillmesh/adapter/Vda5050Vehicle/hall-2");
+        let vda = specs(&a, &kb)
+            .into_iter()
+            .find(|s| s.name == VDA_SERVICE)
+            .unwrap();
+        assert_eq!(
+            vda.args,
+            ["service", "vda5050", "--config", file.to_str().unwrap()]
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_kb_without_vehicles_starts_no_vda_adapter() {
+        let a = args(&[]);
+        let kb = kb("kb/mrk40");
+        assert!(split_robots(&a, &kb).unwrap().2.is_empty());
+        assert!(!specs(&a, &kb).iter().any(|s| s.name == VDA_SERVICE));
+    }
+
+    #[test]
+    fn a_bad_vda_broker_or_config_is_refused_before_anything_starts() {
+        let kb = kb("kb/examples/vda5050-mrk40");
+        let e = split_robots(&args(&["--vda-broker", "ws://x"]), &kb).unwrap_err();
+        assert!(e.to_string().contains("broker"), "{e}");
+        let e = split_robots(&args(&["--vda-config", "/nonexistent/vda.json"]), &kb).unwrap_err();
+        assert!(e.to_string().contains("/nonexistent/vda.json"), "{e}");
+    }
 }

@@ -84,14 +84,13 @@ impl Feed {
     /// The newest entries (oldest first) whose key contains `filter`.
     pub fn recent(&self, filter: &str, limit: usize) -> Vec<FeedEntry> {
         let g = self.recent.lock().unwrap_or_else(|p| p.into_inner());
-        let mut v: Vec<FeedEntry> = g
-            .1
-            .iter()
-            .rev()
-            .filter(|e| e.key.contains(filter))
-            .take(limit)
-            .cloned()
-            .collect();
+        let mut v: Vec<FeedEntry> =
+            g.1.iter()
+                .rev()
+                .filter(|e| e.key.contains(filter))
+                .take(limit)
+                .cloned()
+                .collect();
         v.reverse();
         v
     }
@@ -106,7 +105,9 @@ pub async fn start(s: Arc<Shared>) -> anyhow::Result<Vec<JoinHandle<()>>> {
     // Robots: liveliness first (with history), then states and command progress.
     let alive = bus.watch_alive(keys::ROBOT_ALIVE_ANY).await?;
     let states = bus.subscribe::<RobotState>(keys::ROBOT_STATE_ANY).await?;
-    let outcomes = bus.subscribe::<CommandEvent>(keys::ROBOT_OUTCOME_ANY).await?;
+    let outcomes = bus
+        .subscribe::<CommandEvent>(keys::ROBOT_OUTCOME_ANY)
+        .await?;
     let (ask_state, mut state_asks) = mpsc::unbounded_channel::<String>();
     {
         let s = s.clone();
@@ -198,6 +199,7 @@ pub async fn start(s: Arc<Shared>) -> anyhow::Result<Vec<JoinHandle<()>>> {
                 }
                 let s = s.clone();
                 let pending = pending.clone();
+                let seq = s.model.job_seq(id);
                 tokio::spawn(async move {
                     let r = s
                         .bus
@@ -209,8 +211,10 @@ pub async fn start(s: Arc<Shared>) -> anyhow::Result<Vec<JoinHandle<()>>> {
                         .await;
                     pending.lock().unwrap().remove(&id);
                     match r {
-                        Ok(v) => s.model.job_view(&v),
-                        Err(e) => tracing::warn!(job = %id, "cannot read the job from the executor: {e}"),
+                        Ok(v) => s.model.job_view_since(&v, seq),
+                        Err(e) => {
+                            tracing::warn!(job = %id, "cannot read the job from the executor: {e}")
+                        }
                     }
                 });
             }

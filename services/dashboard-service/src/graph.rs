@@ -198,14 +198,17 @@ pub fn layout(task: &TaskGraph) -> Drawing {
         }
     }
     let mut layers: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
-    for v in 0..n {
-        layers.entry(layer[v]).or_default().push(v);
+    for (v, &l) in layer.iter().enumerate() {
+        layers.entry(l).or_default().push(v);
     }
+    for vs in layers.values_mut() {
+        vs.sort_by_key(|&v| (seen_at[v], v));
+    }
+    reduce_crossings(&mut layers, &forward, n);
     let widest = layers.values().map(Vec::len).max().unwrap_or(1) as f64;
     let width = widest * (NODE_W + GAP_X) + GAP_X;
     let mut height = GAP_Y;
-    for (depth, vs) in layers.iter_mut() {
-        vs.sort_by_key(|&v| (seen_at[v], v));
+    for (depth, vs) in layers.iter() {
         let row_w = vs.len() as f64 * (NODE_W + GAP_X) - GAP_X;
         let x0 = (width - row_w) / 2.0;
         let y = GAP_Y + *depth as f64 * (NODE_H + GAP_Y);
@@ -223,6 +226,55 @@ pub fn layout(task: &TaskGraph) -> Drawing {
         edges,
         width,
         height,
+    }
+}
+
+/// Orders each layer by the mean position of its neighbours in the layer above, then in
+/// the layer below (a few barycentre sweeps): fewer crossing edges.
+fn reduce_crossings(layers: &mut BTreeMap<usize, Vec<usize>>, forward: &[Vec<usize>], n: usize) {
+    let mut up: Vec<Vec<usize>> = vec![vec![]; n];
+    for (v, ws) in forward.iter().enumerate() {
+        for &w in ws {
+            up[w].push(v);
+        }
+    }
+    let depths: Vec<usize> = layers.keys().copied().collect();
+    let mut pos = vec![0f64; n];
+    let index = |layers: &BTreeMap<usize, Vec<usize>>, pos: &mut Vec<f64>| {
+        for vs in layers.values() {
+            for (i, &v) in vs.iter().enumerate() {
+                pos[v] = i as f64;
+            }
+        }
+    };
+    index(layers, &mut pos);
+    for sweep in 0..4 {
+        let order: Vec<usize> = if sweep % 2 == 0 {
+            depths.iter().skip(1).copied().collect()
+        } else {
+            depths.iter().rev().skip(1).copied().collect()
+        };
+        for d in order {
+            let neighbours = if sweep % 2 == 0 { &up } else { forward };
+            let vs = layers.get_mut(&d).expect("a layer");
+            let mut keyed: Vec<(f64, usize)> = vs
+                .iter()
+                .map(|&v| {
+                    let ns = &neighbours[v];
+                    let k = if ns.is_empty() {
+                        pos[v]
+                    } else {
+                        ns.iter().map(|&u| pos[u]).sum::<f64>() / ns.len() as f64
+                    };
+                    (k, v)
+                })
+                .collect();
+            keyed.sort_by(|a, b| a.0.total_cmp(&b.0).then(pos[a.1].total_cmp(&pos[b.1])));
+            *vs = keyed.into_iter().map(|(_, v)| v).collect();
+            for (i, &v) in vs.iter().enumerate() {
+                pos[v] = i as f64;
+            }
+        }
     }
 }
 

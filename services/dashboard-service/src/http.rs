@@ -19,6 +19,7 @@ use skillmesh_proto::executor::{ControlAction, JobControl, JobView};
 use skillmesh_proto::planner::{PlanReply, PlanRequest};
 use skillmesh_proto::{keys, Empty, ErrorCode, TaskCall};
 use std::convert::Infallible;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
 use std::time::Duration;
 use tokio::sync::broadcast;
@@ -50,7 +51,9 @@ impl ApiError {
     /// A bus request that failed: the remote service's refusal stays a 4xx, silence is 504.
     fn bus(what: &str, e: BusError) -> Self {
         match &e {
-            BusError::NoReply { .. } => ApiError(StatusCode::GATEWAY_TIMEOUT, format!("{what}: {e}")),
+            BusError::NoReply { .. } => {
+                ApiError(StatusCode::GATEWAY_TIMEOUT, format!("{what}: {e}"))
+            }
             BusError::Remote { error, .. } => {
                 let status = match error.code {
                     ErrorCode::NotFound => StatusCode::NOT_FOUND,
@@ -155,7 +158,10 @@ async fn guard(State(s): S, req: Request, next: Next) -> Response {
     }
     let mut r = next.run(req).await;
     let h = r.headers_mut();
-    h.insert(header::X_CONTENT_TYPE_OPTIONS, HeaderValue::from_static("nosniff"));
+    h.insert(
+        header::X_CONTENT_TYPE_OPTIONS,
+        HeaderValue::from_static("nosniff"),
+    );
     h.insert(header::X_FRAME_OPTIONS, HeaderValue::from_static("DENY"));
     h.insert(
         header::CONTENT_SECURITY_POLICY,
@@ -232,7 +238,9 @@ fn base64(data: &[u8]) -> String {
     const T: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     let mut out = String::with_capacity(data.len().div_ceil(3) * 4);
     for c in data.chunks(3) {
-        let n = (c[0] as u32) << 16 | (*c.get(1).unwrap_or(&0) as u32) << 8 | *c.get(2).unwrap_or(&0) as u32;
+        let n = (c[0] as u32) << 16
+            | (*c.get(1).unwrap_or(&0) as u32) << 8
+            | *c.get(2).unwrap_or(&0) as u32;
         for i in 0..4 {
             if i <= c.len() {
                 out.push(T[(n >> (18 - 6 * i) & 63) as usize] as char);
@@ -263,7 +271,10 @@ fn percent_decode(s: &str) -> String {
     while i < b.len() {
         match b[i] {
             b'+' => out.push(b' '),
-            b'%' => match (b.get(i + 1).and_then(|&c| hex(c)), b.get(i + 2).and_then(|&c| hex(c))) {
+            b'%' => match (
+                b.get(i + 1).and_then(|&c| hex(c)),
+                b.get(i + 2).and_then(|&c| hex(c)),
+            ) {
                 (Some(h), Some(l)) => {
                     out.push(h << 4 | l);
                     i += 2;
@@ -388,10 +399,14 @@ fn json_body<T: serde::de::DeserializeOwned>(body: &Bytes) -> Result<T, ApiError
     if body.len() > MAX_BODY {
         return Err(ApiError(
             StatusCode::PAYLOAD_TOO_LARGE,
-            format!("the body has {} bytes; at most {MAX_BODY} are accepted", body.len()),
+            format!(
+                "the body has {} bytes; at most {MAX_BODY} are accepted",
+                body.len()
+            ),
         ));
     }
-    serde_json::from_slice(body).map_err(|e| ApiError::bad(format!("the body is not the expected JSON: {e}")))
+    serde_json::from_slice(body)
+        .map_err(|e| ApiError::bad(format!("the body is not the expected JSON: {e}")))
 }
 
 #[derive(serde::Deserialize)]
@@ -413,6 +428,7 @@ async fn control(State(s): S, Path(id): Path<String>, body: Bytes) -> ApiResult 
         return Err(ApiError::not_found(format!("no job {id} is known")));
     }
     tracing::info!(job = %id, action = ?body.action, "job control from the dashboard");
+    let seq = s.model.job_seq(id);
     let view: JobView = s
         .bus
         .query(
@@ -424,8 +440,17 @@ async fn control(State(s): S, Path(id): Path<String>, body: Bytes) -> ApiResult 
             Duration::from_secs(5),
         )
         .await
-        .map_err(|e| ApiError::bus(&format!("job {id}: the executor did not take it"), e))?;
-    s.model.job_view(&view);
+        .map_err(|e| {
+            ApiError::bus(
+                &format!(
+                    "job {id}: the executor did not take it (with the secure deploy configs a \
+                     denied query goes unanswered: may the dashboard's user send \
+                     `skillmesh/executor/control`?)"
+                ),
+                e,
+            )
+        })?;
+    s.model.job_view_since(&view, seq);
     match s.model.job(id) {
         Some(j) => ok(j),
         None => ok(view),
@@ -563,12 +588,42 @@ async fn bus_recent(State(s): S, uri: axum::http::Uri) -> ApiResult {
 
 type EventStream = std::pin::Pin<Box<dyn Stream<Item = Result<Event, Infallible>> + Send>>;
 
-/// Ends a live stream when the dashboard stops.
-fn until_stopped(s: &Shared, st: EventStream) -> EventStream {
+/// One open live stream, counted while it lives.
+struct Slot(Arc<AtomicUsize>);
+
+impl Drop for Slot {
+    fn drop(&mut self) {
+        self.0.fetch_sub(1, Ordering::SeqCst);
+    }
+}
+
+fn take_slot(s: &Shared) -> Result<Slot, ApiError> {
+    let n = s.live_streams.fetch_add(1, Ordering::SeqCst);
+    let slot = Slot(s.live_streams.clone());
+    if n >= s.cfg.max_live_streams {
+        return Err(ApiError(
+            StatusCode::SERVICE_UNAVAILABLE,
+            format!(
+                "{} live streams are open already, the most this dashboard serves",
+                s.cfg.max_live_streams
+            ),
+        ));
+    }
+    Ok(slot)
+}
+
+/// Ends a live stream when the dashboard stops; holds its slot until then.
+fn until_stopped(s: &Shared, st: EventStream, slot: Slot) -> EventStream {
     let mut stop = s.stop.clone();
-    Box::pin(st.take_until(async move {
-        let _ = stop.wait_for(|x| *x).await;
-    }))
+    Box::pin(
+        st.take_until(async move {
+            let _ = stop.wait_for(|x| *x).await;
+        })
+        .map(move |e| {
+            let _held = &slot;
+            e
+        }),
+    )
 }
 
 fn live<T: Clone + Send + 'static>(
@@ -595,17 +650,20 @@ fn live<T: Clone + Send + 'static>(
 }
 
 /// Live updates: `robot`, `job`, `line`, `kb` (each a full row) and `resync`.
-async fn events(State(s): S) -> impl IntoResponse {
+async fn events(State(s): S) -> Result<impl IntoResponse, ApiError> {
+    let slot = take_slot(&s)?;
     let rx = s.model.subscribe();
     let hello = stream::once(async { Ok(Event::default().event("hello").data("{}")) });
     let st: EventStream = Box::pin(hello.chain(live(rx, |u: Update| {
         Some(Event::default().event(u.event).data(u.data.to_string()))
     })));
-    Sse::new(until_stopped(&s, st)).keep_alive(KeepAlive::new().interval(Duration::from_secs(15)))
+    Ok(Sse::new(until_stopped(&s, st, slot))
+        .keep_alive(KeepAlive::new().interval(Duration::from_secs(15))))
 }
 
 /// Live bus traffic whose key contains `filter`.
-async fn bus_stream(State(s): S, uri: axum::http::Uri) -> impl IntoResponse {
+async fn bus_stream(State(s): S, uri: axum::http::Uri) -> Result<impl IntoResponse, ApiError> {
+    let slot = take_slot(&s)?;
     let filter = query_param(uri.query().unwrap_or(""), "filter").unwrap_or_default();
     let rx = s.feed.live.subscribe();
     let hello = stream::once(async { Ok(Event::default().event("hello").data("{}")) });
@@ -613,9 +671,14 @@ async fn bus_stream(State(s): S, uri: axum::http::Uri) -> impl IntoResponse {
         if !e.key.contains(&filter) {
             return None;
         }
-        Some(Event::default().event("bus").data(serde_json::to_string(&e).unwrap_or_default()))
+        Some(
+            Event::default()
+                .event("bus")
+                .data(serde_json::to_string(&e).unwrap_or_default()),
+        )
     })));
-    Sse::new(until_stopped(&s, st)).keep_alive(KeepAlive::new().interval(Duration::from_secs(15)))
+    Ok(Sse::new(until_stopped(&s, st, slot))
+        .keep_alive(KeepAlive::new().interval(Duration::from_secs(15))))
 }
 
 #[cfg(test)]
@@ -634,7 +697,10 @@ mod tests {
 
     #[test]
     fn query_parameters_are_decoded() {
-        assert_eq!(query_param("a=1&filter=robot%2Fx+y", "filter").as_deref(), Some("robot/x y"));
+        assert_eq!(
+            query_param("a=1&filter=robot%2Fx+y", "filter").as_deref(),
+            Some("robot/x y")
+        );
         assert_eq!(query_param("flag", "flag").as_deref(), Some(""));
         assert_eq!(query_param("a=1", "b"), None);
         assert_eq!(query_param("t=%zz%4", "t").as_deref(), Some("%zz%4"));

@@ -36,6 +36,23 @@ pub enum HttpAuth {
     Basic { user: String, password: String },
 }
 
+impl HttpAuth {
+    /// `USER:PASSWORD` (as `--http-basic` takes it) as basic authentication.
+    pub fn basic(user_password: &str) -> anyhow::Result<HttpAuth> {
+        match user_password.split_once(':') {
+            Some((user, password)) if !user.is_empty() && !password.is_empty() => {
+                Ok(HttpAuth::Basic {
+                    user: user.to_string(),
+                    password: password.to_string(),
+                })
+            }
+            _ => anyhow::bail!(
+                "dashboard: basic authentication must be given as USER:PASSWORD, both non-empty"
+            ),
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct DashboardConfig {
     /// Where the HTTP server listens; loopback by default. Port 0 picks a free port.
@@ -48,6 +65,12 @@ pub struct DashboardConfig {
     pub auth: Option<HttpAuth>,
     /// Bus samples kept for the traffic view.
     pub bus_feed_len: usize,
+    /// When `listen_http` is taken, listen on a free port of the same address instead of
+    /// failing (for `skillmesh up`, where several meshes may run side by side); the URL
+    /// is then in the log and in the service's `info` (`details.url`).
+    pub fallback_to_free_port: bool,
+    /// Live streams (`/api/events`, `/api/bus/stream`) open at once; more get 503.
+    pub max_live_streams: usize,
 }
 
 impl Default for DashboardConfig {
@@ -58,6 +81,8 @@ impl Default for DashboardConfig {
             allow_control: true,
             auth: None,
             bus_feed_len: 500,
+            fallback_to_free_port: false,
+            max_live_streams: 64,
         }
     }
 }
@@ -74,6 +99,7 @@ pub(crate) struct Shared {
     pub kb: tokio::sync::RwLock<Option<skillmesh_kb_mirror::KbMirror>>,
     pub cfg: DashboardConfig,
     pub stop: tokio::sync::watch::Receiver<bool>,
+    pub live_streams: Arc<std::sync::atomic::AtomicUsize>,
 }
 
 /// A dashboard that is following the bus and has bound its HTTP port, not yet serving.
@@ -82,20 +108,40 @@ pub struct Dashboard {
     addr: SocketAddr,
     shared: Arc<Shared>,
     stop: tokio::sync::watch::Sender<bool>,
-    followers: Vec<tokio::task::JoinHandle<()>>,
+    followers: Followers,
+}
+
+/// The bus followers; stopped when the dashboard is dropped or has served.
+struct Followers(Vec<tokio::task::JoinHandle<()>>);
+
+impl Drop for Followers {
+    fn drop(&mut self) {
+        for f in &self.0 {
+            f.abort();
+        }
+    }
 }
 
 impl Dashboard {
     /// Binds the HTTP port, loads the task library and starts following the bus.
     pub async fn start(config: DashboardConfig, bus: Bus) -> anyhow::Result<Dashboard> {
-        let listener = tokio::net::TcpListener::bind(config.listen_http)
-            .await
-            .with_context(|| {
-                format!(
+        let listener = match tokio::net::TcpListener::bind(config.listen_http).await {
+            Ok(l) => l,
+            Err(e) if config.fallback_to_free_port && e.kind() == std::io::ErrorKind::AddrInUse => {
+                let free = SocketAddr::new(config.listen_http.ip(), 0);
+                let l = tokio::net::TcpListener::bind(free).await.with_context(|| {
+                    format!("dashboard: {} is in use and no free port on {} is left", config.listen_http, free.ip())
+                })?;
+                tracing::warn!(wanted = %config.listen_http, "HTTP address in use, listening on a free port instead");
+                l
+            }
+            Err(e) => {
+                return Err(anyhow::Error::new(e).context(format!(
                     "dashboard: cannot listen for HTTP on {} (in use? choose another with --listen-http)",
                     config.listen_http
-                )
-            })?;
+                )))
+            }
+        };
         let addr = listener
             .local_addr()
             .context("dashboard: the HTTP listener has no local address")?;
@@ -125,6 +171,7 @@ impl Dashboard {
             kb: Default::default(),
             cfg: config,
             stop: stop_rx,
+            live_streams: Default::default(),
         });
         let followers = follow::start(shared.clone())
             .await
@@ -134,7 +181,7 @@ impl Dashboard {
             addr,
             shared,
             stop,
-            followers,
+            followers: Followers(followers),
         })
     }
 
@@ -167,18 +214,24 @@ impl Dashboard {
             let _ = stop_rx.wait_for(|s| *s).await;
         });
         let stop = self.stop;
+        let mut server = std::pin::pin!(server.into_future());
         let result = tokio::select! {
-            r = server.into_future() => r.context("dashboard: the HTTP server failed"),
+            r = &mut server => r.context("dashboard: the HTTP server failed"),
             _ = shutdown => {
-                // Ends the live streams too, so the graceful shutdown does not wait on them.
+                // Ends the live streams too, so the graceful shutdown does not wait on them;
+                // requests under way get a moment to finish.
                 let _ = stop.send(true);
-                Ok(())
+                match tokio::time::timeout(std::time::Duration::from_secs(3), &mut server).await {
+                    Ok(r) => r.context("dashboard: the HTTP server failed"),
+                    Err(_) => {
+                        tracing::warn!("HTTP connections still open 3 s after shutdown: closed");
+                        Ok(())
+                    }
+                }
             }
         };
         let _ = stop.send(true);
-        for f in self.followers {
-            f.abort();
-        }
+        drop(self.followers);
         drop(presence);
         tracing::info!("dashboard stopped");
         result
@@ -198,6 +251,54 @@ pub async fn run(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn basic_auth_is_read_from_user_colon_password() {
+        assert_eq!(
+            HttpAuth::basic("lead:pa:ss").unwrap(),
+            HttpAuth::Basic {
+                user: "lead".into(),
+                password: "pa:ss".into()
+            }
+        );
+        for bad in ["lead", ":x", "lead:"] {
+            let e = HttpAuth::basic(bad).unwrap_err().to_string();
+            assert!(e.contains("USER:PASSWORD"), "{e}");
+        }
+    }
+
+    #[tokio::test(flavor = "multi_thread")]
+    async fn a_taken_port_is_an_error_naming_it_or_a_free_port_when_allowed() {
+        let ep = skillmesh_bus::free_tcp_endpoint();
+        let router = Bus::open(&skillmesh_bus::BusConfig::router(&ep))
+            .await
+            .unwrap();
+        let taken = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+        let addr = taken.local_addr().unwrap();
+        let cfg = DashboardConfig {
+            listen_http: addr,
+            tasks_dir: "/nonexistent".into(),
+            ..Default::default()
+        };
+        let e = Dashboard::start(cfg.clone(), router.clone())
+            .await
+            .err()
+            .unwrap();
+        assert!(format!("{e:#}").contains(&addr.to_string()), "{e:#}");
+        let d = Dashboard::start(
+            DashboardConfig {
+                fallback_to_free_port: true,
+                ..cfg
+            },
+            router.clone(),
+        )
+        .await
+        .unwrap();
+        assert_ne!(d.local_addr(), addr);
+        assert!(d.url().starts_with("http://127.0.0.1:"));
+        drop(d);
+        router.close().await;
+    }
 
     /// The CLI spawns `run` on a multi-thread runtime: its future must be `Send`.
     #[allow(dead_code)]

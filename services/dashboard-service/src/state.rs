@@ -6,7 +6,9 @@
 use serde::Serialize;
 use serde_json::{json, Value};
 use skillmesh_proto::dialogue::{SystemUtterance, UserUtterance};
-use skillmesh_proto::executor::{JobEvent, JobEventKind, JobException, JobState, JobView, NodeState};
+use skillmesh_proto::executor::{
+    JobEvent, JobEventKind, JobException, JobState, JobView, NodeState,
+};
 use skillmesh_proto::kb::KbEvent;
 use skillmesh_proto::robot::{CommandEvent, CommandState, RobotState};
 use std::collections::{BTreeMap, VecDeque};
@@ -154,17 +156,28 @@ impl JobRow {
 
     /// Takes the executor's view of the job (authoritative for everything it lists).
     fn merge_view(&mut self, v: &JobView) {
+        self.merge(v, true);
+    }
+
+    /// Takes a view; where `states` is false (events newer than the view were applied
+    /// meanwhile) the job's and nodes' states stay as those events left them.
+    fn merge(&mut self, v: &JobView, states: bool) {
         self.call = v.call.clone();
-        self.state = v.state;
-        self.reason = v.reason.clone();
+        if states {
+            self.state = v.state;
+            self.reason = v.reason.clone();
+            self.replans = v.replans;
+            self.finished_ms = v.finished_ms;
+        }
         self.session = v.session.clone();
         self.robots = v.robots.clone();
-        self.replans = v.replans;
         self.created_ms = v.created_ms;
-        self.finished_ms = v.finished_ms;
         for n in &v.nodes {
+            let known = self.nodes.iter().any(|x| x.node_id == n.node_id);
             let row = self.node_mut(&n.node_id);
-            row.state = n.state;
+            if states || !known {
+                row.state = n.state;
+            }
             if n.robot.is_some() {
                 row.robot = n.robot.clone();
             }
@@ -298,10 +311,15 @@ impl Model {
     pub fn kb_robot(&self, id: &str, robot_type: &str, location: &str, battery: Option<f64>) {
         let row = {
             let mut g = self.lock();
+            let known = g.robots.get(id).cloned();
             let r = g
                 .robots
                 .entry(id.to_string())
                 .or_insert_with(|| RobotRow::new(id));
+            let before = known.map(|mut k| {
+                k.updated_ms = 0;
+                k
+            });
             if r.robot_type.is_empty() {
                 r.robot_type = robot_type.to_string();
             }
@@ -310,6 +328,12 @@ impl Model {
             }
             if battery.is_some() {
                 r.battery = battery;
+            }
+            let mut after = r.clone();
+            after.updated_ms = 0;
+            if before.as_ref() == Some(&after) {
+                // Every KB change lists the robots again: only changes are news.
+                return;
             }
             r.settle();
             r.clone()
@@ -421,6 +445,33 @@ impl Model {
             };
             prune_jobs(&mut g.jobs);
             row
+        };
+        self.send("job", row);
+    }
+
+    /// The sequence number of the last event applied to a job (0: none or unknown).
+    pub fn job_seq(&self, id: Uuid) -> u64 {
+        self.lock().jobs.get(&id).map(|j| j.seq).unwrap_or(0)
+    }
+
+    /// A view asked for when the job was at event `seq`: events applied since then are
+    /// newer than the view and win over its states.
+    pub fn job_view_since(&self, v: &JobView, seq: u64) {
+        let row = {
+            let mut g = self.lock();
+            match g.jobs.get_mut(&v.job_id) {
+                Some(r) => {
+                    let states = r.seq <= seq;
+                    r.merge(v, states);
+                    r.updated_ms = now_ms();
+                    r.clone()
+                }
+                None => {
+                    let r = JobRow::from_view(v);
+                    g.jobs.insert(v.job_id, r.clone());
+                    r
+                }
+            }
         };
         self.send("job", row);
     }
@@ -680,6 +731,7 @@ mod tests {
         let mut rx = m.subscribe();
         m.kb_robot("kuka_1", "KukaArm", "kuka_cell", None);
         assert_eq!(m.robots()[0].state, "offline");
+        m.kb_robot("kuka_1", "KukaArm", "kuka_cell", None); // no news, no update
         m.robot_alive("kuka_1", true);
         assert_eq!(m.robots()[0].state, "idle");
         let cmd = Uuid::new_v4();
@@ -728,6 +780,28 @@ mod tests {
             m.job_event(&node(job, 2, "grab", NodeState::Finished)),
             Followup::None
         );
+        // A view asked for at event 1 arrives after event 2: it does not undo it.
+        m.job_view_since(
+            &JobView {
+                job_id: job,
+                call: "bring_object(object=x)".into(),
+                state: JobState::Running,
+                reason: None,
+                session: None,
+                robots: vec!["kuka_1".into()],
+                nodes: vec![skillmesh_proto::executor::NodeStatus {
+                    node_id: "grab".into(),
+                    state: NodeState::Running,
+                    robot: None,
+                    skill: None,
+                }],
+                replans: 0,
+                created_ms: 1,
+                finished_ms: None,
+            },
+            1,
+        );
+        assert_eq!(m.job(job).unwrap().nodes[0].state, NodeState::Finished);
         assert_eq!(
             m.job_event(&node(job, 5, "place", NodeState::Running)),
             Followup::Refresh(job)

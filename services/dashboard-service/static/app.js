@@ -23,7 +23,7 @@ const TEXT = {
     asked: "asked for", confidence: "confidence", planning: "planning…", refused: "refused",
     requirements: "Requirements", candidates: "Candidates", rejected: "Rejected", chosen: "Chosen",
     cost: "cost", explanation: "Explanation", no_control: "This dashboard may not control jobs.",
-    inherited: "from concept", own: "on the instance",
+    inherited: "from concept", own: "on the instance", last: "last:", concept: "concept", instances: "instances",
   },
   de: {
     fleet: "Flotte", jobs: "Aufträge", plans: "Pläne", talk: "Gespräche", kb: "Wissensbasis", bus: "Bus",
@@ -45,7 +45,7 @@ const TEXT = {
     asked: "fragt nach", confidence: "Konfidenz", planning: "plane…", refused: "abgelehnt",
     requirements: "Anforderungen", candidates: "Kandidaten", rejected: "Verworfen", chosen: "Gewählt",
     cost: "Kosten", explanation: "Erklärung", no_control: "Dieses Dashboard darf keine Aufträge steuern.",
-    inherited: "vom Konzept", own: "an der Instanz",
+    inherited: "vom Konzept", own: "an der Instanz", last: "zuletzt:", concept: "Konzept", instances: "Instanzen",
   },
 };
 const LANG = /^de\b/i.test(navigator.language || "en") ? "de" : "en";
@@ -162,8 +162,8 @@ function drawFleet() {
   tb.replaceChildren(...rows.map(r => el("tr", { "data-robot": r.id, "data-state": r.state },
     el("td", {}, el("b", { text: r.id })), el("td", { text: r.robot_type }), el("td", { text: r.location }),
     el("td", {}, chip(r.state)),
-    el("td", { class: "muted", text: short(r.command) }),
-    el("td", {}, r.job ? el("a", { href: "#/job/" + r.job, text: short(r.job) + (r.node ? " · " + r.node : "") }) : ""),
+    el("td", { class: "cmd", text: commandText(r) }),
+    el("td", { class: r.command ? "" : "muted" }, r.job ? el("a", { href: "#/job/" + r.job, text: (r.command ? "" : T.last + " ") + short(r.job) + (r.node ? " · " + r.node : "") }) : ""),
     el("td", { text: r.progress != null && r.command ? Math.round(r.progress * 100) + " %" : "" }),
     el("td", { text: r.battery != null ? Math.round(r.battery) + " %" : "—" }),
     el("td", { class: "muted", text: time(r.updated_ms) }))));
@@ -171,6 +171,12 @@ function drawFleet() {
   $("#fleet-summary").textContent = T.fleet_summary(rows.length, on, busy);
 }
 
+function commandText(r) {
+  if (!r.command) return "";
+  const j = r.job && dash.jobs.get(r.job);
+  const n = j && j.nodes.find(x => x.node_id === r.node);
+  return (n && n.skill ? n.skill + " " : "") + short(r.command);
+}
 function jobProgress(j) {
   const robotNodes = j.nodes.filter(n => n.skill || n.robot);
   if (!robotNodes.length) return "";
@@ -200,7 +206,7 @@ function drawJob(id) {
   $("#job-reason").textContent = j.reason || "";
   $("#job-robots").textContent = j.robots.join(", ") || "—";
   $("#job-replans").textContent = j.replans;
-  $("#job-session").textContent = j.session || "—";
+  $("#job-session").replaceChildren(j.session ? el("a", { href: "#/talk", text: j.session }) : "—");
   const final = ["succeeded", "failed", "cancelled", "exception"].includes(j.state);
   $("#btn-pause").disabled = !dash.allowControl || final || j.state === "paused";
   $("#btn-resume").disabled = !dash.allowControl || j.state !== "paused";
@@ -257,9 +263,17 @@ function drawGraph(d) {
 function clip(s, n) { s = String(s); return s.length > n ? s.slice(0, n - 1) + "…" : s; }
 function colourGraph(j) {
   const st = new Map(j.nodes.map(n => [n.node_id, n.state]));
+  let running = null;
   for (const g of document.querySelectorAll("#graph g.node[data-state]")) {
     const s = st.get(g.dataset.node) || "waiting";
-    if (g.dataset.state !== s) g.dataset.state = s;
+    if (g.dataset.state !== s) { g.dataset.state = s; if (s === "running") running = g; }
+  }
+  // Keep the node that just started in view.
+  if (running) {
+    const box = $("#graph-box"), r = running.querySelector("rect");
+    const y = +r.getAttribute("y"), x = +r.getAttribute("x");
+    if (y < box.scrollTop || y + 44 > box.scrollTop + box.clientHeight) box.scrollTop = Math.max(0, y - box.clientHeight / 3);
+    if (x < box.scrollLeft || x + 180 > box.scrollLeft + box.clientWidth) box.scrollLeft = Math.max(0, x - box.clientWidth / 3);
   }
 }
 async function control(action) {
@@ -319,7 +333,10 @@ async function drawKb() {
   }
   const f = $("#kb-filter").value.toLowerCase();
   const items = kbIndex.instances.filter(i => !f || i.id.toLowerCase().includes(f) || i.concepts.join(" ").toLowerCase().includes(f));
-  $("#kb-list").replaceChildren(...items.slice(0, 500).map(i => el("li", { "data-id": i.id, onclick: () => showInstance(i.id) }, i.id, el("span", { class: "c", text: i.concepts.join(", ") }))));
+  const concepts = kbIndex.concepts.filter(c => !f || c.toLowerCase().includes(f));
+  $("#kb-list").replaceChildren(
+    ...items.slice(0, 500).map(i => el("li", { "data-id": i.id, onclick: () => showInstance(i.id) }, i.id, el("span", { class: "c", text: i.concepts.join(", ") }))),
+    ...concepts.slice(0, 300).map(c => el("li", { "data-concept": c, onclick: () => showConcept(c) }, el("i", { text: c }), el("span", { class: "c", text: T.concept }))));
   $("#kb-log").replaceChildren(...dash.kbLog.map(e => el("li", {}, el("span", { class: "t", text: time(e.at_ms) + " r" + e.revision }), e.changes.map(describeChange).join("; "))));
 }
 function describeChange(c) {
@@ -335,6 +352,17 @@ async function showInstance(id) {
     const v = await api("api/kb/instance/" + encodeURIComponent(id));
     if (kbShown !== id) return;
     $("#kb-title").textContent = `${v.id} (${(v.concepts || []).join(", ")})`;
+    $("#kb-props tbody").replaceChildren(...(v.properties || []).map(p => el("tr", {},
+      el("td", { text: (p.declared_by ? p.declared_by + "." : "") + p.name }), el("td", {}, el("code", { text: JSON.stringify(p.value) })),
+      el("td", { class: "muted", text: originText(p.value_from) }))));
+  } catch (e) { $("#kb-title").textContent = e.message; }
+}
+async function showConcept(name) {
+  kbShown = name;
+  try {
+    const v = await api("api/kb/concept/" + encodeURIComponent(name));
+    if (kbShown !== name) return;
+    $("#kb-title").textContent = `${v.name} ⊂ ${(v.parents || []).join(", ") || "—"} · ${v.instances.length} ${T.instances}`;
     $("#kb-props tbody").replaceChildren(...(v.properties || []).map(p => el("tr", {},
       el("td", { text: (p.declared_by ? p.declared_by + "." : "") + p.name }), el("td", {}, el("code", { text: JSON.stringify(p.value) })),
       el("td", { class: "muted", text: originText(p.value_from) }))));

@@ -12,7 +12,9 @@ use serde_json::json;
 use skillmesh_bus::{free_tcp_endpoint, Bus, BusConfig};
 use skillmesh_dashboard_service::{Dashboard, DashboardConfig, HttpAuth};
 use skillmesh_proto::dialogue::UserUtterance;
-use skillmesh_proto::executor::{JobEvent, JobEventKind, JobState, JobView, NodeState, SubmitReply, SubmitRequest};
+use skillmesh_proto::executor::{
+    JobEvent, JobEventKind, JobState, JobView, NodeState, SubmitReply, SubmitRequest,
+};
 use skillmesh_proto::planner::{PlanReply, PlanRequest};
 use skillmesh_proto::{keys, Empty, TaskCall};
 use std::collections::{BTreeMap, HashMap};
@@ -27,10 +29,8 @@ fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-fn until(mut rx: watch::Receiver<bool>) -> impl std::future::Future<Output = ()> + Send {
-    async move {
-        let _ = rx.wait_for(|s| *s).await;
-    }
+async fn until(mut rx: watch::Receiver<bool>) {
+    let _ = rx.wait_for(|s| *s).await;
 }
 
 /// A whole mesh in this process.
@@ -112,6 +112,26 @@ impl Mesh {
         tasks.push(tokio::spawn(async move {
             if let Err(e) = skillmesh_executor_service::run(exec, b, s).await {
                 eprintln!("executor: {e:#}");
+            }
+        }));
+
+        let nlu = skillmesh_nlu_service::NluConfig {
+            tasks_dir: root().join("tasks/mrk40"),
+        };
+        let (b, s) = (open().await, until(stopped.clone()));
+        tasks.push(tokio::spawn(async move {
+            if let Err(e) = skillmesh_nlu_service::run(nlu, b, s).await {
+                eprintln!("nlu: {e:#}");
+            }
+        }));
+        let dialogue = skillmesh_dialogue_service::DialogueConfig {
+            tasks_dir: root().join("tasks/mrk40"),
+            default_worker_location: "workbench".into(),
+        };
+        let (b, s) = (open().await, until(stopped.clone()));
+        tasks.push(tokio::spawn(async move {
+            if let Err(e) = skillmesh_dialogue_service::run(dialogue, b, s).await {
+                eprintln!("dialogue: {e:#}");
             }
         }));
 
@@ -221,8 +241,15 @@ impl Mesh {
     }
 }
 
+/// The browser tests measure timings: one at a time.
+static BROWSER: tokio::sync::Mutex<()> = tokio::sync::Mutex::const_new(());
+
 fn state_name(s: NodeState) -> String {
-    serde_json::to_value(s).unwrap().as_str().unwrap().to_string()
+    serde_json::to_value(s)
+        .unwrap()
+        .as_str()
+        .unwrap()
+        .to_string()
 }
 
 fn browser_or_skip(test: &str) -> Option<(PathBuf, PathBuf)> {
@@ -232,7 +259,12 @@ fn browser_or_skip(test: &str) -> Option<(PathBuf, PathBuf)> {
             if std::env::var_os("SKILLMESH_DASHBOARD_REQUIRE").is_some() {
                 panic!("{test}: SKILLMESH_DASHBOARD_REQUIRE is set but {why}");
             }
-            eprintln!("SKIPPED {test}: {why}");
+            // Straight to stderr: the test harness would swallow `eprintln!` of a passing test.
+            use std::io::Write;
+            let _ = writeln!(
+                std::io::stderr(),
+                "SKIPPED {test}: {why}; set SKILLMESH_DASHBOARD_REQUIRE=1 to make this a failure"
+            );
             None
         }
     }
@@ -248,13 +280,16 @@ return {job: document.querySelector('#job-state').dataset.state || null, nodes,
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 4)]
 async fn a_shift_lead_sees_the_fleet_jobs_and_conversations_live() {
-    let Some((chromium, driver)) = browser_or_skip("a_shift_lead_sees_the_fleet_jobs_and_conversations_live") else {
+    let Some((chromium, driver)) =
+        browser_or_skip("a_shift_lead_sees_the_fleet_jobs_and_conversations_live")
+    else {
         return;
     };
     let mut mesh = Mesh::start("e2e", 10.0).await;
     let url = format!("http://{}/", mesh.dashboard);
     let artifacts = support::target_dir().join("dashboard-artifacts");
-    let browser = Browser::start(&chromium, &driver).await;
+    let _one_browser_test_at_a_time = BROWSER.lock().await;
+    let browser = Browser::start(&chromium, &driver, "en-US").await;
 
     // The fleet: every robot of the KB, online and idle.
     let robots = mesh.robots();
@@ -315,11 +350,20 @@ async fn a_shift_lead_sees_the_fleet_jobs_and_conversations_live() {
                 _ => {}
             }
         }
-        if !shot && v["nodes"].as_object().unwrap().values().any(|s| s == "running") {
+        if !shot
+            && v["nodes"]
+                .as_object()
+                .unwrap()
+                .values()
+                .any(|s| s == "running")
+        {
             browser.screenshot(&artifacts.join("job-running.png")).await;
             shot = true;
         }
-        if matches!(v["job"].as_str(), Some("succeeded" | "failed" | "cancelled" | "exception")) {
+        if matches!(
+            v["job"].as_str(),
+            Some("succeeded" | "failed" | "cancelled" | "exception")
+        ) {
             break v;
         }
         assert!(
@@ -381,10 +425,19 @@ async fn a_shift_lead_sees_the_fleet_jobs_and_conversations_live() {
         );
     }
     assert!(shot, "a running node was seen on the page");
-    browser.screenshot(&artifacts.join("job-finished.png")).await;
+    browser
+        .screenshot(&artifacts.join("job-finished.png"))
+        .await;
 
-    // A worker's line, as `skillmesh chat` publishes it, appears in the transcript.
-    let said = "Please bring me the EdelGold B-";
+    // A worker's line, as `skillmesh chat` publishes it, appears in the transcript with
+    // the dialogue's answer: what it asks for.
+    for svc in ["nlu", "dialogue"] {
+        mesh.client
+            .wait_alive(&keys::service_alive(svc, "*"), Duration::from_secs(120))
+            .await
+            .unwrap_or_else(|e| panic!("{svc} did not start: {e}"));
+    }
+    let said = "Please bring me";
     mesh.client
         .publish(
             &keys::dialogue_user("worker-7"),
@@ -406,6 +459,21 @@ async fn a_shift_lead_sees_the_fleet_jobs_and_conversations_live() {
             &format!("return [...document.querySelectorAll('.session[data-session=\"worker-7\"] .line[data-who=worker] .text')].some(t => t.textContent === {});", json!(said)),
         )
         .await;
+    let answer = browser
+        .wait_for(
+            "the dialogue's answer",
+            Duration::from_secs(60),
+            "const l = document.querySelector('.session[data-session=\"worker-7\"] .line[data-who=system]'); return l && l.textContent;",
+        )
+        .await;
+    eprintln!("transcript: {said} → {answer}");
+    assert!(
+        answer.as_str().unwrap().contains("asked for object"),
+        "the page says what the dialogue asked for: {answer}"
+    );
+    browser
+        .screenshot(&artifacts.join("conversation.png"))
+        .await;
 
     // The planner's explanation of a dry plan.
     browser.goto(&format!("{url}#/plans")).await;
@@ -422,6 +490,60 @@ async fn a_shift_lead_sees_the_fleet_jobs_and_conversations_live() {
         .await;
     assert!(plan.as_str().unwrap().contains("Chosen"), "{plan}");
 
+    // The KB: an instance's resolved properties with where each comes from; the live
+    // change log has the effects the job wrote.
+    browser.goto(&format!("{url}#/kb")).await;
+    browser
+        .wait_for(
+            "the KB's instances",
+            Duration::from_secs(10),
+            "return !!document.querySelector('#kb-list li[data-id=crystalclear_45mm]');",
+        )
+        .await;
+    browser
+        .click("#kb-list li[data-id=crystalclear_45mm]")
+        .await;
+    let props = browser
+        .wait_for(
+            "the instance's properties",
+            Duration::from_secs(10),
+            "const rows = [...document.querySelectorAll('#kb-props tbody tr')].map(r => [...r.children].map(c => c.textContent)); return rows.length > 0 && rows;",
+        )
+        .await;
+    let location = props
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r[0].as_str().unwrap().ends_with("location"))
+        .unwrap_or_else(|| panic!("a location row: {props}"));
+    assert_eq!(location[1], "\"workbench\"", "{props}");
+    assert_eq!(location[2], "on the instance", "{props}");
+    assert!(
+        props
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|r| r[2].as_str().unwrap().starts_with("from concept")),
+        "{props}"
+    );
+    browser
+        .wait_for(
+            "the KB change log",
+            Duration::from_secs(5),
+            "return [...document.querySelectorAll('#kb-log li')].some(l => l.textContent.includes('crystalclear_45mm'));",
+        )
+        .await;
+
+    // The bus: live traffic, filtered by key.
+    browser.goto(&format!("{url}#/bus")).await;
+    browser
+        .wait_for(
+            "bus traffic",
+            Duration::from_secs(10),
+            "return [...document.querySelectorAll('#bus tbody tr td:nth-child(3)')].some(k => k.textContent.startsWith('skillmesh/executor/events/'));",
+        )
+        .await;
+
     // Cancel from the page cancels the job at the executor.
     let job2 = mesh.run("inspect_object(object=edelgold_b_minus)").await;
     browser.goto(&format!("{url}#/job/{job2}")).await;
@@ -430,6 +552,23 @@ async fn a_shift_lead_sees_the_fleet_jobs_and_conversations_live() {
             "a running node of the second job",
             Duration::from_secs(30),
             "return !!document.querySelector('#graph g.node[data-state=running]');",
+        )
+        .await;
+    browser.click("#btn-pause").await;
+    browser
+        .wait_for(
+            "the job paused",
+            Duration::from_secs(15),
+            "return document.querySelector('#job-state').dataset.state === 'paused' && !document.querySelector('#btn-resume').disabled;",
+        )
+        .await;
+    assert_eq!(mesh.job(job2).await.state, JobState::Paused);
+    browser.click("#btn-resume").await;
+    browser
+        .wait_for(
+            "the job resumed",
+            Duration::from_secs(15),
+            "return document.querySelector('#job-state').dataset.state === 'running';",
         )
         .await;
     browser.click("#btn-cancel").await;
@@ -455,7 +594,10 @@ async fn a_shift_lead_sees_the_fleet_jobs_and_conversations_live() {
     let victim = mesh
         .adapters
         .iter()
-        .find(|(_, (_, _, r))| !r.iter().any(|x| view2.robots.contains(x) || view.robots.contains(x)))
+        .find(|(_, (_, _, r))| {
+            !r.iter()
+                .any(|x| view2.robots.contains(x) || view.robots.contains(x))
+        })
         .map(|(t, _)| t.clone())
         .unwrap();
     let t0 = Instant::now();
@@ -468,15 +610,45 @@ async fn a_shift_lead_sees_the_fleet_jobs_and_conversations_live() {
         .wait_for(
             "the killed adapter's robots offline",
             Duration::from_secs(5),
-            &format!("return document.querySelectorAll({}).length === {};", json!(sel.join(",")), gone.len()),
+            &format!(
+                "return document.querySelectorAll({}).length === {};",
+                json!(sel.join(",")),
+                gone.len()
+            ),
         )
         .await;
     let took = t0.elapsed();
-    assert!(took < Duration::from_secs(2), "offline shown after {took:?}");
+    assert!(
+        took < Duration::from_secs(2),
+        "offline shown after {took:?}"
+    );
     eprintln!("adapter {victim} killed: its robots {gone:?} shown offline after {took:?}");
-    browser.screenshot(&artifacts.join("fleet-offline.png")).await;
+    browser
+        .screenshot(&artifacts.join("fleet-offline.png"))
+        .await;
 
     browser.close().await;
+
+    // German UI text for a browser that prefers German.
+    let de = Browser::start(&chromium, &driver, "de-DE").await;
+    de.goto(&format!("{url}#/fleet")).await;
+    let nav = de
+        .wait_for(
+            "the German page",
+            Duration::from_secs(10),
+            "return document.documentElement.lang === 'de' && document.querySelectorAll('#robots tbody tr').length > 0 && document.querySelector('#nav-fleet').textContent;",
+        )
+        .await;
+    assert_eq!(nav, "Flotte");
+    let offline = de
+        .eval("return document.querySelector('#robots tr[data-state=offline] .state').textContent;")
+        .await;
+    assert_eq!(offline, "offline");
+    let idle = de
+        .eval("return document.querySelector('#robots tr[data-state=idle] .state').textContent;")
+        .await;
+    assert_eq!(idle, "frei");
+    de.close().await;
     mesh.stop().await;
 }
 
@@ -567,6 +739,23 @@ async fn bad_http_input_gets_a_clear_4xx_and_changes_nothing() {
     let sse = read_until(a, "/api/events", "event: hello", Duration::from_secs(5)).await;
     assert!(sse.contains("text/event-stream"), "{sse}");
 
+    // Live streams are bounded.
+    let one = dashboard(
+        open().await,
+        DashboardConfig {
+            max_live_streams: 1,
+            ..cfg()
+        },
+        &stopped,
+    )
+    .await;
+    let (held, _) =
+        support::open_until(&one, "/api/events", "event: hello", Duration::from_secs(5)).await;
+    let r = http(&one, "GET", "/api/bus/stream", &[], None).await;
+    assert_eq!(r.status, 503);
+    assert!(err(&r).contains("live streams"), "{}", r.body);
+    drop(held);
+
     // A dashboard without control refuses it; one with a token or basic auth asks for it.
     let ro = dashboard(
         open().await,
@@ -588,15 +777,34 @@ async fn bad_http_input_gets_a_clear_4xx_and_changes_nothing() {
         &stopped,
     )
     .await;
-    assert_eq!(http(&tok, "GET", "/api/robots", &[], None).await.status, 401);
-    let r = http(&tok, "GET", "/api/robots", &[("Authorization", "Bearer s3cret")], None).await;
+    assert_eq!(
+        http(&tok, "GET", "/api/robots", &[], None).await.status,
+        401
+    );
+    let r = http(
+        &tok,
+        "GET",
+        "/api/robots",
+        &[("Authorization", "Bearer s3cret")],
+        None,
+    )
+    .await;
     assert_eq!(r.status, 200);
     let r = http(&tok, "GET", "/?token=s3cret", &[], None).await;
     assert_eq!(r.status, 200);
-    let cookie = r.header("set-cookie").expect("a cookie").split(';').next().unwrap().to_string();
+    let cookie = r
+        .header("set-cookie")
+        .expect("a cookie")
+        .split(';')
+        .next()
+        .unwrap()
+        .to_string();
     let r = http(&tok, "GET", "/api/robots", &[("Cookie", &cookie)], None).await;
     assert_eq!(r.status, 200);
-    assert_eq!(http(&tok, "GET", "/?token=wrong", &[], None).await.status, 401);
+    assert_eq!(
+        http(&tok, "GET", "/?token=wrong", &[], None).await.status,
+        401
+    );
     let basic = dashboard(
         open().await,
         DashboardConfig {
@@ -612,7 +820,14 @@ async fn bad_http_input_gets_a_clear_4xx_and_changes_nothing() {
     let r = http(&basic, "GET", "/", &[], None).await;
     assert_eq!(r.status, 401);
     assert!(r.header("www-authenticate").unwrap().starts_with("Basic"));
-    let r = http(&basic, "GET", "/", &[("Authorization", "Basic bGVhZDpzM2NyZXQ=")], None).await;
+    let r = http(
+        &basic,
+        "GET",
+        "/",
+        &[("Authorization", "Basic bGVhZDpzM2NyZXQ=")],
+        None,
+    )
+    .await;
     assert_eq!(r.status, 200);
 
     let _ = stop.send(true);
@@ -620,3 +835,247 @@ async fn bad_http_input_gets_a_clear_4xx_and_changes_nothing() {
     router.close().await;
 }
 
+fn percentile(sorted: &[f64], p: f64) -> f64 {
+    if sorted.is_empty() {
+        return f64::NAN;
+    }
+    let i = ((sorted.len() as f64 - 1.0) * p).round() as usize;
+    sorted[i]
+}
+
+/// CPU seconds this process has used (user + system).
+fn cpu_s() -> f64 {
+    let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    let after = stat.rsplit(')').next().unwrap_or("");
+    let f: Vec<f64> = after
+        .split_whitespace()
+        .map(|x| x.parse().unwrap_or(0.0))
+        .collect();
+    // Fields 14 and 15 of the whole line; `after` starts at field 3.
+    (f.get(11).unwrap_or(&0.0) + f.get(12).unwrap_or(&0.0)) / 100.0
+}
+
+fn epoch_ms() -> f64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .unwrap()
+        .as_secs_f64()
+        * 1000.0
+}
+
+/// The bench of issue 19: 50 robots and 20 running jobs publishing at 200 messages/s
+/// for 10 s, with the page open. Measures the latency of robot updates from the bus to
+/// the browser (p50/p99) and the CPU of this process (router, publishers and dashboard
+/// together, an upper bound of the dashboard's). Written to
+/// `target/dashboard-artifacts/load.json`.
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn the_page_stays_live_with_50_robots_and_20_running_jobs() {
+    let Some((chromium, driver)) =
+        browser_or_skip("the_page_stays_live_with_50_robots_and_20_running_jobs")
+    else {
+        return;
+    };
+    let _one_browser_test_at_a_time = BROWSER.lock().await;
+    let ep = free_tcp_endpoint();
+    let router = Bus::open(&BusConfig::router(&ep)).await.unwrap();
+    let open = || async { Bus::open(&BusConfig::client(&ep)).await.unwrap() };
+    let (stop, stopped) = watch::channel(false);
+    let robots: Vec<String> = (0..50).map(|i| format!("load_{i:02}")).collect();
+    let jobs: Vec<Uuid> = (0..20).map(|_| Uuid::new_v4()).collect();
+
+    // The executor's job views (what the dashboard reads once per new job).
+    let exec = open().await;
+    let known = jobs.clone();
+    let _served = exec
+        .serve(&keys::executor_job("*"), move |ctx, _: Empty| {
+            let known = known.clone();
+            async move {
+                let id = Uuid::parse_str(ctx.last_chunk())
+                    .map_err(|e| skillmesh_proto::ErrorReply::bad_request(e.to_string()))?;
+                if !known.contains(&id) {
+                    return Err(skillmesh_proto::ErrorReply::new(
+                        skillmesh_proto::ErrorCode::NotFound,
+                        "no such job",
+                    ));
+                }
+                Ok(JobView {
+                    job_id: id,
+                    call: "bring_object(object=crystalclear_45mm)".into(),
+                    state: JobState::Running,
+                    reason: None,
+                    session: None,
+                    robots: vec![],
+                    nodes: vec![],
+                    replans: 0,
+                    created_ms: epoch_ms() as u64,
+                    finished_ms: None,
+                })
+            }
+        })
+        .await
+        .unwrap();
+    let adapters = open().await;
+    let mut tokens = vec![];
+    for r in &robots {
+        tokens.push(adapters.token(&keys::robot_alive(r)).await.unwrap());
+    }
+    let addr = dashboard(
+        open().await,
+        DashboardConfig {
+            listen_http: "127.0.0.1:0".parse().unwrap(),
+            tasks_dir: root().join("tasks/mrk40"),
+            ..Default::default()
+        },
+        &stopped,
+    )
+    .await;
+    let url = format!("http://{addr}/");
+    let browser = Browser::start(&chromium, &driver, "en-US").await;
+    browser.goto(&format!("{url}#/fleet")).await;
+    browser
+        .wait_for(
+            "50 robots",
+            Duration::from_secs(20),
+            "return document.querySelectorAll('#robots tbody tr[data-state=idle]').length === 50;",
+        )
+        .await;
+    // A second listener on the page's own origin notes when each robot update arrives.
+    browser
+        .eval(
+            "window.lat = []; const es = new EventSource('api/events'); \
+             es.addEventListener('robot', e => { const r = JSON.parse(e.data); \
+               if (r.commands_executed > 0) window.lat.push([r.id, r.commands_executed, Date.now()]); }); \
+             window.latReady = new Promise(ok => es.addEventListener('hello', ok)); return true;",
+        )
+        .await;
+    browser
+        .wait_for(
+            "the listener",
+            Duration::from_secs(5),
+            "return window.lat !== undefined;",
+        )
+        .await;
+    tokio::time::sleep(Duration::from_millis(500)).await;
+
+    let mut sent: HashMap<(String, u64), f64> = HashMap::new();
+    let mut seq: HashMap<Uuid, u64> = HashMap::new();
+    let cpu0 = cpu_s();
+    let t0 = Instant::now();
+    let mut tick = tokio::time::interval(Duration::from_millis(50));
+    let mut n = 0u64;
+    let mut published = 0u64;
+    while t0.elapsed() < Duration::from_secs(10) {
+        tick.tick().await;
+        n += 1;
+        // 5 robot states and 5 job events per 50 ms: 100 + 100 messages/s.
+        for k in 0..5 {
+            let i = ((n * 5 + k) % 50) as usize;
+            let count = n * 5 + k;
+            let st = skillmesh_proto::robot::RobotState {
+                robot: robots[i].clone(),
+                robot_type: "LoadBot".into(),
+                location: format!("cell_{}", count % 7),
+                busy: count & 1 == 0,
+                current_command: None,
+                commands_executed: count,
+            };
+            sent.insert((robots[i].clone(), count), epoch_ms());
+            adapters
+                .publish(&keys::robot_state(&robots[i]), &st)
+                .await
+                .unwrap();
+            let j = jobs[((n * 5 + k) % 20) as usize];
+            let s = seq.entry(j).or_insert(0);
+            *s += 1;
+            let ev = JobEvent {
+                job_id: j,
+                seq: *s,
+                session: None,
+                kind: JobEventKind::Node {
+                    node_id: format!("fetch/step_{}", *s % 12),
+                    state: if *s & 1 == 0 {
+                        NodeState::Finished
+                    } else {
+                        NodeState::Running
+                    },
+                    robot: Some(robots[(*s % 50) as usize].clone()),
+                    skill: Some("move".into()),
+                    outcome: None,
+                    command_id: None,
+                },
+            };
+            exec.publish(&keys::executor_events(&j.to_string()), &ev)
+                .await
+                .unwrap();
+            published += 2;
+        }
+    }
+    let wall = t0.elapsed().as_secs_f64();
+    let cpu = cpu_s() - cpu0;
+    tokio::time::sleep(Duration::from_secs(1)).await;
+    let got = browser.eval("return window.lat;").await;
+    let mut lat: Vec<f64> = got
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|x| {
+            let key = (x[0].as_str()?.to_string(), x[1].as_u64()?);
+            Some(x[2].as_f64()? - sent.get(&key)?)
+        })
+        .collect();
+    lat.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    let robot_updates = sent.len();
+    let received = lat.len();
+    let (p50, p99, max) = (
+        percentile(&lat, 0.5),
+        percentile(&lat, 0.99),
+        lat.last().copied().unwrap_or(f64::NAN),
+    );
+
+    // Still live and right: every job shown running, the table holds every robot.
+    browser.goto(&format!("{url}#/jobs")).await;
+    browser
+        .wait_for(
+            "20 running jobs",
+            Duration::from_secs(10),
+            "return document.querySelectorAll('#jobs tbody tr[data-state=running]').length === 20;",
+        )
+        .await;
+    browser.goto(&format!("{url}#/job/{}", jobs[0])).await;
+    browser
+        .wait_for(
+            "a job's graph under load",
+            Duration::from_secs(10),
+            "return document.querySelectorAll('#graph g.node').length > 3;",
+        )
+        .await;
+    let report = json!({
+        "robots": 50, "running_jobs": 20,
+        "messages_per_s": (published as f64 / wall).round(),
+        "robot_updates_sent": robot_updates, "robot_updates_seen_by_browser": received,
+        "bus_to_browser_ms": {"p50": p50, "p99": p99, "max": max},
+        "process_cpu_percent_of_one_core": (cpu / wall * 100.0).round(),
+        "note": "CPU is of the whole test process: router, publishers and dashboard",
+    });
+    eprintln!("dashboard load: {report}");
+    let artifacts = support::target_dir().join("dashboard-artifacts");
+    std::fs::create_dir_all(&artifacts).unwrap();
+    std::fs::write(
+        artifacts.join("load.json"),
+        serde_json::to_string_pretty(&report).unwrap(),
+    )
+    .unwrap();
+    browser.screenshot(&artifacts.join("load-job.png")).await;
+    browser.close().await;
+
+    assert!(
+        received as f64 >= robot_updates as f64 * 0.99,
+        "the browser saw {received} of {robot_updates} robot updates"
+    );
+    assert!(p99 < 1000.0, "bus → browser p99 {p99:.0} ms");
+    let _ = stop.send(true);
+    drop(tokens);
+    adapters.close().await;
+    exec.close().await;
+    router.close().await;
+}

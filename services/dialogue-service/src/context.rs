@@ -15,6 +15,12 @@ impl DialogueContext for KbContext {
     fn task(&self, id: &str) -> Option<TaskSpec> {
         self.tasks.get(id).cloned()
     }
+    fn own_properties(&self, id: &str) -> Vec<String> {
+        self.kb
+            .instance(id)
+            .map(|i| i.properties.keys().cloned().collect())
+            .unwrap_or_default()
+    }
     fn callable_tasks(&self) -> Vec<String> {
         self.tasks.keys().cloned().collect()
     }

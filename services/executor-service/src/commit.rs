@@ -406,4 +406,52 @@ mod tests {
         assert_eq!(ids, want);
         assert!(latest.values().all(|r| r.plan.is_some()));
     }
+
+    #[tokio::test(flavor = "multi_thread")]
+    async fn a_failed_records_plan_goes_with_the_jobs_next_record() {
+        use skillmesh_journal::faults::{self, Fault};
+        let dir = std::env::temp_dir().join(format!("exec-unwritten-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let (j, _) = Journal::open::<JournalLine>(&dir, "j").unwrap();
+        let g = GroupJournal::start(j, vec![], Compaction::default()).unwrap();
+        let job = uuid::Uuid::new_v4();
+        g.queue(record(job, 1, "running", true)).await.unwrap();
+        let full = faults::inject(&dir, Fault::DiskFull);
+        // A re-plan's record (with the new plan) fails; so does a refused new job's.
+        let err = g.queue(record(job, 2, "running", true)).await.unwrap_err();
+        assert!(
+            err.contains("j.jsonl") && err.contains("No space left"),
+            "{err}"
+        );
+        let refused = uuid::Uuid::new_v4();
+        assert!(g
+            .queue_first(record(refused, 1, "running", true))
+            .await
+            .is_err());
+        drop(full);
+        // The next record leaves the plan out (it went with the failed one) ...
+        g.queue(record(job, 3, "running", false)).await.unwrap();
+        drop(g);
+        let (_, rec) = Journal::open::<JournalLine>(&dir, "j").unwrap();
+        let records: Vec<JobRecord> = rec
+            .entries
+            .into_iter()
+            .flat_map(JournalLine::into_records)
+            .collect();
+        // ... but carries it on disk; nothing of the refused job is there.
+        assert_eq!(
+            records
+                .iter()
+                .map(|r| (r.seq, r.plan.is_some()))
+                .collect::<Vec<_>>(),
+            vec![(1, true), (3, true)]
+        );
+        assert!(records.iter().all(|r| r.job_id == job));
+        // A start whose compaction fails uses the journal as it is.
+        let (j, _) = Journal::open::<JournalLine>(&dir, "j").unwrap();
+        let full = faults::inject(&dir, Fault::DiskFull);
+        let g = GroupJournal::start(j, records, Compaction::default()).unwrap();
+        drop(full);
+        g.queue(record(job, 4, "running", false)).await.unwrap();
+    }
 }

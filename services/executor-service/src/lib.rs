@@ -3,6 +3,7 @@
 //! failures. It is the only component that sends robot commands.
 
 pub mod commit;
+mod handlers;
 pub mod job;
 pub mod robots;
 pub mod service;

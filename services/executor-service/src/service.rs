@@ -1,19 +1,19 @@
 //! Bus wiring and the job loop.
 
 use crate::commit::{GroupJournal, JournalLine};
+use crate::handlers;
 use crate::job::{now_ms, InFlight, Job, JobRecord};
 use crate::robots::{Outcome, RobotPool};
-use skillmesh_bus::{announce, Bus, QueryCtx};
+use skillmesh_bus::{announce, Bus, BusError, QueryCtx, Served};
 use skillmesh_journal::Journal;
 use skillmesh_kb_mirror::KbMirror;
 use skillmesh_proto::executor::{
-    ControlAction, JobControl, JobEvent, JobEventKind, JobException, JobList, JobState, JobView,
-    NodeState, NodeStatus, QueueReply, SubmitReply, SubmitRequest,
+    JobEvent, JobEventKind, JobException, JobState, JobView, NodeState, NodeStatus,
 };
 use skillmesh_proto::kb::ChangeSet;
 use skillmesh_proto::planner::{PlanReply, PlanRequest};
 use skillmesh_proto::robot::{CommandRequest, RobotAction as WireAction};
-use skillmesh_proto::{keys, Empty, ErrorReply};
+use skillmesh_proto::{keys, ErrorReply};
 use skillmesh_taskmodel::{Completion, Step};
 use skillmesh_world::{action_objects, effects_to_changes, OntologyView};
 use std::collections::{BTreeMap, HashMap};
@@ -87,18 +87,19 @@ impl NodeDetail {
     }
 }
 
-struct JobHandle {
-    job: Arc<Mutex<Job>>,
-    wake: Arc<Notify>,
+pub(crate) struct JobHandle {
+    pub(crate) job: Arc<Mutex<Job>>,
+    pub(crate) wake: Arc<Notify>,
 }
 
-struct Exec {
+/// The running executor: what every job loop and handler shares.
+pub(crate) struct Exec {
     bus: Bus,
     kb: KbMirror,
-    robots: RobotPool,
-    journal: GroupJournal,
-    jobs: Mutex<HashMap<Uuid, JobHandle>>,
-    graphs: crate::job::GraphCache,
+    pub(crate) robots: RobotPool,
+    pub(crate) journal: GroupJournal,
+    pub(crate) jobs: Mutex<HashMap<Uuid, JobHandle>>,
+    pub(crate) graphs: crate::job::GraphCache,
     cfg: ExecutorConfig,
 }
 
@@ -165,7 +166,11 @@ impl Exec {
         };
         job.lock().unwrap().held = None;
         if written {
-            let text = "the journal is written again; dispatch resumes".to_string();
+            let text = if job.lock().unwrap().state.is_final() {
+                "the journal is written again".to_string()
+            } else {
+                "the journal is written again; dispatch resumes".to_string()
+            };
             tracing::info!("{text}");
             self.publish(job, JobEventKind::Log { text }).await;
         }
@@ -260,7 +265,7 @@ impl Exec {
 
     /// [`Self::set_state`], returning whether the change is journaled (`Err`: the change
     /// holds in this process, but is not acknowledged).
-    async fn try_set_state(
+    pub(crate) async fn try_set_state(
         &self,
         job: &Arc<Mutex<Job>>,
         state: JobState,
@@ -286,7 +291,7 @@ impl Exec {
     }
 
     /// Moves every node in state `from` to `to` (pause and resume), publishing each.
-    async fn mark_waiting(&self, job: &Arc<Mutex<Job>>, from: NodeState, to: NodeState) {
+    pub(crate) async fn mark_waiting(&self, job: &Arc<Mutex<Job>>, from: NodeState, to: NodeState) {
         let nodes: Vec<NodeStatus> = job
             .lock()
             .unwrap()
@@ -356,53 +361,7 @@ impl Exec {
     /// The job loop: step the interpreter, send commands, feed back outcomes.
     async fn drive(self: Arc<Self>, job: Arc<Mutex<Job>>, wake: Arc<Notify>) {
         let (tx, mut rx) = mpsc::unbounded_channel::<Msg>();
-        let fresh = job.lock().unwrap().state == JobState::Queued;
-        if fresh {
-            // Not journaled: a restarted executor resumes a queued job the same way.
-            job.lock().unwrap().state = JobState::Running;
-            self.publish(
-                &job,
-                JobEventKind::Job {
-                    state: JobState::Running,
-                    reason: None,
-                },
-            )
-            .await;
-        }
-        let journaled: Vec<InFlight> = job.lock().unwrap().in_flight.values().cloned().collect();
-        if fresh {
-            // Commands journaled with the job (see `prime`): send them.
-            self.send_all(&job, journaled, &tx).await;
-        } else {
-            // Commands in flight when we restarted: ask about them by id (never a new id).
-            for f in journaled {
-                tracing::info!(command = %f.command_id, robot = %f.robot, "asking about a command in flight before the restart");
-                self.dispatch(&job, f, tx.clone());
-            }
-        }
-        // Actions the interpreter issued whose commands were never journaled (a crash
-        // between the two, or a problem found while priming): they were never sent, so
-        // they get their command now.
-        let unsent: Vec<skillmesh_taskmodel::RobotAction> = {
-            let j = job.lock().unwrap();
-            j.run
-                .pending()
-                .into_iter()
-                .filter(|a| !j.in_flight.contains_key(&a.action_id))
-                .collect()
-        };
-        let interrupted = {
-            let j = job.lock().unwrap();
-            (j.state == JobState::Replanning).then(|| j.reason.clone().unwrap_or_default())
-        };
-        if let Some(reason) = interrupted {
-            // The executor stopped while re-planning: finish that first.
-            self.replan(&job, reason, None, &mut rx).await;
-        } else if !unsent.is_empty() {
-            if let Err(reason) = self.issue_all(&job, &unsent, &tx).await {
-                self.replan(&job, reason, None, &mut rx).await;
-            }
-        }
+        self.begin(&job, &tx, &mut rx).await;
         loop {
             // Nothing moves on while the journal is behind (a failed write).
             self.hold_if_unsaved(&job, true).await;
@@ -444,70 +403,140 @@ impl Exec {
                 Step::Choose {
                     selector,
                     alternatives,
-                } => {
-                    let chosen = {
-                        let mut j = job.lock().unwrap();
-                        let choice = j
-                            .plan
-                            .selector_choices
-                            .get(&selector)
-                            .cloned()
-                            .unwrap_or_else(|| alternatives[0].clone());
-                        j.run.choose(&selector, &choice)
-                    };
-                    if let Err(e) = chosen {
-                        self.set_state(
-                            &job,
-                            JobState::Failed,
-                            Some(format!("selector {selector}: {e}")),
-                        )
-                        .await;
-                    }
-                }
+                } => self.choose(&job, &selector, &alternatives).await,
                 Step::Waiting { .. } => {
                     tokio::select! {
                         Some(msg) = rx.recv() => { self.handle_msg(&job, msg, &mut rx).await; }
                         _ = wake.notified() => {}
                     }
                 }
-                Step::Exception(ctx) => {
-                    let (id, context) = {
-                        let j = job.lock().unwrap();
-                        let mut context = BTreeMap::new();
-                        context.insert("task".to_string(), j.plan.call.to_string().into());
-                        context.insert(
-                            "robots".to_string(),
-                            serde_json::json!(j.plan.chosen.robots),
-                        );
-                        context.insert(
-                            "pending".to_string(),
-                            serde_json::to_value(&ctx.pending).unwrap_or_default(),
-                        );
-                        if let Some(s) = &j.plan.call.session {
-                            context.insert("session".to_string(), s.clone().into());
-                        }
-                        (j.id, context)
-                    };
-                    let ex = JobException {
-                        job_id: id,
-                        node_id: ctx.node_id.clone(),
-                        message: ctx.message.clone(),
-                        context,
-                    };
-                    if let Err(e) = self.bus.publish(keys::EXECUTOR_EXCEPTIONS, &ex).await {
-                        tracing::warn!("could not publish exception: {e}");
-                    }
-                    self.set_node(&job, &ctx.node_id, NodeState::Failed, NodeDetail::default())
-                        .await;
-                    self.set_state(&job, JobState::Exception, Some(ctx.message))
-                        .await;
-                }
+                Step::Exception(ctx) => self.raise_exception(&job, ctx).await,
                 Step::Done => self.set_state(&job, JobState::Succeeded, None).await,
                 Step::Error { message } => {
                     self.set_state(&job, JobState::Failed, Some(message)).await
                 }
             }
         }
+    }
+
+    /// Starts a new job (sending the commands journaled with it) or resumes a recovered
+    /// one (asking about its commands in flight by id, finishing an interrupted re-plan,
+    /// and issuing actions whose commands were never journaled).
+    async fn begin(
+        self: &Arc<Self>,
+        job: &Arc<Mutex<Job>>,
+        tx: &mpsc::UnboundedSender<Msg>,
+        rx: &mut mpsc::UnboundedReceiver<Msg>,
+    ) {
+        let fresh = job.lock().unwrap().state == JobState::Queued;
+        if fresh {
+            // Not journaled: a restarted executor resumes a queued job the same way.
+            job.lock().unwrap().state = JobState::Running;
+            self.publish(
+                job,
+                JobEventKind::Job {
+                    state: JobState::Running,
+                    reason: None,
+                },
+            )
+            .await;
+        }
+        let journaled: Vec<InFlight> = job.lock().unwrap().in_flight.values().cloned().collect();
+        if fresh {
+            // Commands journaled with the job (see `prime`): send them.
+            self.send_all(job, journaled, tx).await;
+        } else {
+            // Commands in flight when we restarted: ask about them by id (never a new id).
+            for f in journaled {
+                tracing::info!(command = %f.command_id, robot = %f.robot, "asking about a command in flight before the restart");
+                self.dispatch(job, f, tx.clone());
+            }
+        }
+        // Actions the interpreter issued whose commands were never journaled (a crash
+        // between the two, or a problem found while priming): they were never sent, so
+        // they get their command now.
+        let unsent: Vec<skillmesh_taskmodel::RobotAction> = {
+            let j = job.lock().unwrap();
+            j.run
+                .pending()
+                .into_iter()
+                .filter(|a| !j.in_flight.contains_key(&a.action_id))
+                .collect()
+        };
+        let interrupted = {
+            let j = job.lock().unwrap();
+            (j.state == JobState::Replanning).then(|| j.reason.clone().unwrap_or_default())
+        };
+        if let Some(reason) = interrupted {
+            // The executor stopped while re-planning: finish that first.
+            self.replan(job, reason, None, rx).await;
+        } else if !unsent.is_empty() {
+            if let Err(reason) = self.issue_all(job, &unsent, tx).await {
+                self.replan(job, reason, None, rx).await;
+            }
+        }
+    }
+
+    /// Takes the plan's choice at a skill selector (the first alternative if it made
+    /// none); a choice the run refuses fails the job.
+    async fn choose(&self, job: &Arc<Mutex<Job>>, selector: &str, alternatives: &[String]) {
+        let chosen = {
+            let mut j = job.lock().unwrap();
+            let choice = j
+                .plan
+                .selector_choices
+                .get(selector)
+                .cloned()
+                .unwrap_or_else(|| alternatives[0].clone());
+            j.run.choose(selector, &choice)
+        };
+        if let Err(e) = chosen {
+            self.set_state(
+                job,
+                JobState::Failed,
+                Some(format!("selector {selector}: {e}")),
+            )
+            .await;
+        }
+    }
+
+    /// An exception node was reached: hands the job to a transfer-of-control handler
+    /// (§6.4.3) and ends it in `exception`.
+    async fn raise_exception(
+        &self,
+        job: &Arc<Mutex<Job>>,
+        ctx: skillmesh_taskmodel::run::ExceptionContext,
+    ) {
+        let (id, context) = {
+            let j = job.lock().unwrap();
+            let mut context = BTreeMap::new();
+            context.insert("task".to_string(), j.plan.call.to_string().into());
+            context.insert(
+                "robots".to_string(),
+                serde_json::json!(j.plan.chosen.robots),
+            );
+            context.insert(
+                "pending".to_string(),
+                serde_json::to_value(&ctx.pending).unwrap_or_default(),
+            );
+            if let Some(s) = &j.plan.call.session {
+                context.insert("session".to_string(), s.clone().into());
+            }
+            (j.id, context)
+        };
+        let ex = JobException {
+            job_id: id,
+            node_id: ctx.node_id.clone(),
+            message: ctx.message.clone(),
+            context,
+        };
+        if let Err(e) = self.bus.publish(keys::EXECUTOR_EXCEPTIONS, &ex).await {
+            tracing::warn!("could not publish exception: {e}");
+        }
+        self.set_node(job, &ctx.node_id, NodeState::Failed, NodeDetail::default())
+            .await;
+        self.set_state(job, JobState::Exception, Some(ctx.message))
+            .await;
     }
 
     /// Actions a handled exception cancelled (their branch was inside the failed call):
@@ -644,7 +673,7 @@ impl Exec {
     /// only selector choices lie before them, so the job's first journal line carries
     /// those commands too and one fsync (instead of two) precedes the first command.
     /// Anything else (speech, a deviation, a lost robot) is left to the job loop.
-    fn prime(&self, job: &mut Job) {
+    pub(crate) fn prime(&self, job: &mut Job) {
         let kb = self.kb.current();
         for _ in 0..64 {
             match job.run.step(&OntologyView(&kb)) {
@@ -764,13 +793,7 @@ impl Exec {
         match effects {
             Ok(effects) => {
                 if !effects.is_empty() {
-                    let cs = ChangeSet {
-                        expected_revision: None,
-                        changes: effects_to_changes(&effects),
-                    };
-                    if let Err(e) = self.kb.update(cs).await {
-                        tracing::error!(node = %f.node_id, "could not write the effects of {} to the KB: {e}", f.action.skill);
-                    }
+                    self.write_effects(job, &f, &effects).await;
                 }
                 let state = if run_outcome == "success" {
                     NodeState::Finished
@@ -804,18 +827,68 @@ impl Exec {
         }
     }
 
-    /// Re-plans the rest of the job from the current world, without `exclude`.
-    async fn replan(
-        self: &Arc<Self>,
+    /// Writes a finished command's skill effects to the KB. While the KB cannot journal
+    /// them (it answers `internal`: its journal cannot be written) the job waits and
+    /// tries again, backing off up to 2 s, since its next steps would read a KB that does
+    /// not show what the robot did; it stops trying once the job has ended (cancelled). A
+    /// change set the KB refuses on its merits, or a KB that does not answer, is logged
+    /// and the job goes on, as before.
+    async fn write_effects(
+        &self,
         job: &Arc<Mutex<Job>>,
-        reason: String,
-        exclude: Option<String>,
-        rx: &mut mpsc::UnboundedReceiver<Msg>,
+        f: &InFlight,
+        effects: &[skillmesh_taskmodel::Effect],
     ) {
-        tracing::warn!(reason = %reason, "re-planning the rest of the job");
-        self.set_state(job, JobState::Replanning, Some(reason.clone()))
-            .await;
-        // Let commands still running end first, so the KB shows where things are.
+        let cs = ChangeSet {
+            expected_revision: None,
+            changes: effects_to_changes(effects),
+        };
+        let mut delay = Duration::from_millis(100);
+        let mut held = false;
+        loop {
+            let e = match self.kb.update(cs.clone()).await {
+                Ok(_) => break,
+                Err(e) => e,
+            };
+            let journal_full = e
+                .remote()
+                .is_some_and(|r| r.code == skillmesh_proto::ErrorCode::Internal);
+            if !journal_full {
+                tracing::error!(node = %f.node_id, "could not write the effects of {} to the KB: {e}", f.action.skill);
+                break;
+            }
+            if job.lock().unwrap().state.is_final() {
+                tracing::error!(node = %f.node_id, "the job ended before the KB took the effects of {}: {e}", f.action.skill);
+                break;
+            }
+            if !held {
+                held = true;
+                let text = format!(
+                    "dispatch held: the effects of {} at {} are not in the KB yet ({e}); trying again",
+                    f.action.skill, f.node_id
+                );
+                tracing::error!("{text}");
+                job.lock().unwrap().held = Some(text.clone());
+                self.publish(job, JobEventKind::Log { text }).await;
+            }
+            tokio::time::sleep(delay).await;
+            delay = (delay * 2).min(Duration::from_secs(2));
+        }
+        if held {
+            job.lock().unwrap().held = None;
+            let text = format!(
+                "the KB took the effects of {} at {}; dispatch resumes",
+                f.action.skill, f.node_id
+            );
+            tracing::info!("{text}");
+            self.publish(job, JobEventKind::Log { text }).await;
+        }
+    }
+
+    /// While re-planning: waits for the job's commands still running (up to 120 s
+    /// between outcomes), feeding their outcomes to the run and their effects to the KB;
+    /// a robot that failed on its own is excluded from the new plan.
+    async fn let_running_end(&self, job: &Arc<Mutex<Job>>, rx: &mut mpsc::UnboundedReceiver<Msg>) {
         while !job.lock().unwrap().in_flight.is_empty() {
             match tokio::time::timeout(Duration::from_secs(120), rx.recv()).await {
                 Ok(Some(Msg::Completed {
@@ -855,13 +928,7 @@ impl Exec {
                         NodeState::Failed
                     };
                     if let Some(effects) = effects.filter(|e| !e.is_empty()) {
-                        let cs = ChangeSet {
-                            expected_revision: None,
-                            changes: effects_to_changes(&effects),
-                        };
-                        if let Err(e) = self.kb.update(cs).await {
-                            tracing::error!(node = %f.node_id, "could not write effects to the KB: {e}");
-                        }
+                        self.write_effects(job, &f, &effects).await;
                     }
                     self.set_node(
                         job,
@@ -878,6 +945,89 @@ impl Exec {
                 }
             }
         }
+    }
+
+    /// Continues the job on a new plan for its rest (or fails it if the plan does not
+    /// start).
+    async fn adopt(
+        &self,
+        job: &Arc<Mutex<Job>>,
+        plan: skillmesh_proto::planner::Plan,
+        reason: &str,
+    ) {
+        let started = crate::job::start_run_with(&plan, &self.graphs);
+        let saved = {
+            let mut j = job.lock().unwrap();
+            match started {
+                Ok(run) => {
+                    j.run = run;
+                    j.plan = plan;
+                    j.plan_dirty = true;
+                    j.replans += 1;
+                    j.state = if j.paused {
+                        JobState::Paused
+                    } else {
+                        JobState::Running
+                    };
+                    for a in j.plan.actions.clone() {
+                        let n = j.nodes.entry(a.node_id.clone()).or_insert(NodeStatus {
+                            node_id: a.node_id.clone(),
+                            state: NodeState::Waiting,
+                            robot: None,
+                            skill: None,
+                        });
+                        n.robot = Some(a.robot.clone());
+                        n.skill = Some(a.skill.clone());
+                        if n.state != NodeState::Finished {
+                            n.state = NodeState::Waiting;
+                        }
+                    }
+                    tracing::info!(robots = ?j.plan.chosen.robots, "re-planned");
+                    Ok(self.persist(job, &mut j))
+                }
+                Err(e) => Err(e),
+            }
+        };
+        match saved {
+            // A failed write leaves the job unsaved: the loop holds before its
+            // next step (the new plan goes with the next record that is written).
+            Ok(saved) => {
+                let _unsaved = saved.await;
+            }
+            Err(e) => {
+                self.set_state(
+                    job,
+                    JobState::Failed,
+                    Some(format!("{reason}; the new plan does not start: {e}")),
+                )
+                .await;
+                return;
+            }
+        }
+        let state = job.lock().unwrap().state;
+        self.publish(
+            job,
+            JobEventKind::Job {
+                state,
+                reason: Some(format!("re-planned after: {reason}")),
+            },
+        )
+        .await;
+    }
+
+    /// Re-plans the rest of the job from the current world, without `exclude`.
+    async fn replan(
+        self: &Arc<Self>,
+        job: &Arc<Mutex<Job>>,
+        reason: String,
+        exclude: Option<String>,
+        rx: &mut mpsc::UnboundedReceiver<Msg>,
+    ) {
+        tracing::warn!(reason = %reason, "re-planning the rest of the job");
+        self.set_state(job, JobState::Replanning, Some(reason.clone()))
+            .await;
+        // Let commands still running end first, so the KB shows where things are.
+        self.let_running_end(job, rx).await;
         let (call, excluded, replans, state) = {
             let mut j = job.lock().unwrap();
             if let Some(r) = exclude {
@@ -914,66 +1064,7 @@ impl Exec {
             return; // cancelled while the planner thought
         }
         match reply {
-            Ok(PlanReply::Planned { plan, .. }) => {
-                let started = crate::job::start_run_with(&plan, &self.graphs);
-                let saved = {
-                    let mut j = job.lock().unwrap();
-                    match started {
-                        Ok(run) => {
-                            j.run = run;
-                            j.plan = *plan;
-                            j.plan_dirty = true;
-                            j.replans += 1;
-                            j.state = if j.paused {
-                                JobState::Paused
-                            } else {
-                                JobState::Running
-                            };
-                            for a in j.plan.actions.clone() {
-                                let n = j.nodes.entry(a.node_id.clone()).or_insert(NodeStatus {
-                                    node_id: a.node_id.clone(),
-                                    state: NodeState::Waiting,
-                                    robot: None,
-                                    skill: None,
-                                });
-                                n.robot = Some(a.robot.clone());
-                                n.skill = Some(a.skill.clone());
-                                if n.state != NodeState::Finished {
-                                    n.state = NodeState::Waiting;
-                                }
-                            }
-                            tracing::info!(robots = ?j.plan.chosen.robots, "re-planned");
-                            Ok(self.persist(job, &mut j))
-                        }
-                        Err(e) => Err(e),
-                    }
-                };
-                match saved {
-                    // A failed write leaves the job unsaved: the loop holds before its
-                    // next step (the new plan goes with the next record that is written).
-                    Ok(saved) => {
-                        let _unsaved = saved.await;
-                    }
-                    Err(e) => {
-                        self.set_state(
-                            job,
-                            JobState::Failed,
-                            Some(format!("{reason}; the new plan does not start: {e}")),
-                        )
-                        .await;
-                        return;
-                    }
-                }
-                let state = job.lock().unwrap().state;
-                self.publish(
-                    job,
-                    JobEventKind::Job {
-                        state,
-                        reason: Some(format!("re-planned after: {reason}")),
-                    },
-                )
-                .await;
-            }
+            Ok(PlanReply::Planned { plan, .. }) => self.adopt(job, *plan, &reason).await,
             Ok(PlanReply::Refused { refusal }) => {
                 self.set_state(
                     job,
@@ -992,7 +1083,7 @@ impl Exec {
             }
         }
     }
-    fn start(self: &Arc<Self>, job: Job) -> Uuid {
+    pub(crate) fn start(self: &Arc<Self>, job: Job) -> Uuid {
         let id = job.id;
         let span = tracing::info_span!("job", job = %id, session = job.plan.call.session.as_deref().unwrap_or(""), task = %job.plan.call.task);
         let job = Arc::new(Mutex::new(job));
@@ -1011,7 +1102,7 @@ impl Exec {
         id
     }
 
-    fn view(&self, id: &Uuid) -> Option<JobView> {
+    pub(crate) fn view(&self, id: &Uuid) -> Option<JobView> {
         self.jobs
             .lock()
             .unwrap()
@@ -1043,6 +1134,15 @@ fn forget_old_finished(jobs: &mut HashMap<Uuid, JobHandle>, keep: usize) {
 
 fn recover(journal_dir: &std::path::Path) -> anyhow::Result<(Journal, Vec<Job>)> {
     let (journal, rec) = Journal::open::<JournalLine>(journal_dir, "executor-journal")?;
+    if rec.truncated_bytes > 0 {
+        tracing::warn!(
+            bytes = rec.truncated_bytes,
+            "cut a torn, unacknowledged write off the job journal"
+        );
+    }
+    if let Some(q) = &rec.quarantined {
+        tracing::error!(file = %q.display(), "the job journal had a corrupt line; it and the lines after it were moved aside");
+    }
     let mut by_job: BTreeMap<Uuid, Vec<JobRecord>> = BTreeMap::new();
     for r in rec.entries.into_iter().flat_map(JournalLine::into_records) {
         by_job.entry(r.job_id).or_default().push(r);
@@ -1055,6 +1155,24 @@ fn recover(journal_dir: &std::path::Path) -> anyhow::Result<(Journal, Vec<Job>)>
         }
     }
     Ok((journal, jobs))
+}
+
+/// Serves `key` with `handler`, handing it the executor.
+async fn serve<Req, Rep, F, Fut>(
+    bus: &Bus,
+    exec: &Arc<Exec>,
+    key: &str,
+    handler: F,
+) -> Result<Served, BusError>
+where
+    Req: serde::de::DeserializeOwned + Send + 'static,
+    Rep: serde::Serialize + Send + 'static,
+    F: Fn(Arc<Exec>, QueryCtx, Req) -> Fut + Send + Sync + 'static,
+    Fut: Future<Output = Result<Rep, ErrorReply>> + Send + 'static,
+{
+    let exec = exec.clone();
+    bus.serve(key, move |ctx, req| handler(exec.clone(), ctx, req))
+        .await
 }
 
 /// Runs the executor until `shutdown` resolves.
@@ -1105,189 +1223,14 @@ pub async fn run(
         }
     }
 
+    // One handler per key (`handlers`), each answering with the executor it is given.
+    let _submit = serve(&bus, &exec, keys::EXECUTOR_SUBMIT, handlers::submit).await?;
+    let _job = serve(&bus, &exec, &keys::executor_job("*"), handlers::job).await?;
+    let _jobs = serve(&bus, &exec, keys::EXECUTOR_JOBS, handlers::jobs).await?;
+    let _control = serve(&bus, &exec, keys::EXECUTOR_CONTROL, handlers::control).await?;
+    let _queue = serve(&bus, &exec, keys::EXECUTOR_QUEUE, handlers::queue).await?;
     let e = exec.clone();
-    let _submit = bus
-        .serve(keys::EXECUTOR_SUBMIT, move |_ctx, req: SubmitRequest| {
-            let e = e.clone();
-            async move {
-                let t = std::time::Instant::now();
-                let mut job = Job::new_with(req.plan, &e.graphs).map_err(|m| {
-                    ErrorReply::invalid(format!("plan refused: {m}")).with_field("plan")
-                })?;
-                let built = t.elapsed();
-                e.prime(&mut job);
-                let primed = t.elapsed();
-                // Answer only once the job is on disk; if it cannot be written, the job
-                // is dropped (nothing was sent) and the submit refused.
-                if let Err(problem) = e.journal.queue_first(job.record()).await {
-                    tracing::error!(plan = %job.plan.plan_id, "submit refused: {problem}");
-                    return Err(ErrorReply::internal(format!(
-                        "job not accepted: {problem}; nothing was started or acknowledged, submit again once the journal can be written"
-                    ))
-                    .with_details(vec![
-                        format!("journal: {}", e.journal.path().display()),
-                        problem,
-                    ]));
-                }
-                let persisted = t.elapsed();
-                let id = e.start(job);
-                tracing::debug!(job = %id, build_us = built.as_micros() as u64, prime_us = (primed - built).as_micros() as u64, persist_us = (persisted - primed).as_micros() as u64, "timing: submit");
-                Ok(SubmitReply { job_id: id })
-            }
-        })
-        .await?;
-    let e = exec.clone();
-    let _job = bus
-        .serve(
-            &keys::executor_job("*"),
-            move |ctx: QueryCtx, _req: Empty| {
-                let e = e.clone();
-                async move {
-                    let id: Uuid = ctx.last_chunk().parse().map_err(|_| {
-                        ErrorReply::bad_request(format!("`{}` is not a job id", ctx.last_chunk()))
-                    })?;
-                    e.view(&id)
-                        .ok_or_else(|| ErrorReply::not_found(format!("no job {id}")))
-                }
-            },
-        )
-        .await?;
-    let e = exec.clone();
-    let _jobs = bus
-        .serve(keys::EXECUTOR_JOBS, move |_ctx, _req: Empty| {
-            let e = e.clone();
-            async move {
-                let mut jobs: Vec<JobView> = e
-                    .jobs
-                    .lock()
-                    .unwrap()
-                    .values()
-                    .map(|h| h.job.lock().unwrap().view())
-                    .collect();
-                jobs.sort_by_key(|j| j.created_ms);
-                Ok(JobList { jobs })
-            }
-        })
-        .await?;
-    let e = exec.clone();
-    let _control = bus
-        .serve(keys::EXECUTOR_CONTROL, move |_ctx, c: JobControl| {
-            let e = e.clone();
-            async move {
-                let (job, wake) = {
-                    let jobs = e.jobs.lock().unwrap();
-                    let h = jobs
-                        .get(&c.job_id)
-                        .ok_or_else(|| ErrorReply::not_found(format!("no job {}", c.job_id)))?;
-                    (h.job.clone(), h.wake.clone())
-                };
-                let state = { job.lock().unwrap().state };
-                if state.is_final() {
-                    return Err(ErrorReply::new(
-                        skillmesh_proto::ErrorCode::Conflict,
-                        format!("job {} already ended ({state:?})", c.job_id),
-                    ));
-                }
-                let journaled = match c.action {
-                    ControlAction::Pause => {
-                        job.lock().unwrap().paused = true;
-                        let saved = e.try_set_state(&job, JobState::Paused, None).await;
-                        // Fig. 105: nodes not started yet show as paused.
-                        e.mark_waiting(&job, NodeState::Waiting, NodeState::Paused)
-                            .await;
-                        saved
-                    }
-                    ControlAction::Resume => {
-                        let was_paused = std::mem::replace(&mut job.lock().unwrap().paused, false);
-                        // Resuming a job that is not paused changes nothing (it may be
-                        // re-planning).
-                        if was_paused {
-                            e.mark_waiting(&job, NodeState::Paused, NodeState::Waiting)
-                                .await;
-                            e.try_set_state(&job, JobState::Running, None).await
-                        } else {
-                            Ok(())
-                        }
-                    }
-                    ControlAction::Cancel => {
-                        let saved = e
-                            .try_set_state(
-                                &job,
-                                JobState::Cancelled,
-                                Some("cancelled by request".into()),
-                            )
-                            .await;
-                        // Robots stop what the job had them do.
-                        let running: Vec<(String, Uuid)> = job
-                            .lock()
-                            .unwrap()
-                            .in_flight
-                            .values()
-                            .map(|f| (f.robot.clone(), f.command_id))
-                            .collect();
-                        for (robot, command) in running {
-                            e.robots.stop(&robot, command, "its job was cancelled");
-                        }
-                        saved
-                    }
-                };
-                wake.notify_one();
-                if let Err(problem) = journaled {
-                    // In effect here (a cancelled job's robots are stopped regardless), but
-                    // not acknowledged: the job loop writes it with the job's next record.
-                    return Err(ErrorReply::internal(format!(
-                        "{:?} of job {} is not journaled: {problem}; it holds in this executor, which keeps writing it, but a restart before that succeeds would not know it",
-                        c.action, c.job_id
-                    ))
-                    .with_details(vec![format!("journal: {}", e.journal.path().display())]));
-                }
-                let v = job.lock().unwrap().view();
-                Ok(v)
-            }
-        })
-        .await?;
-    let e = exec.clone();
-    let _queue = bus
-        .serve(keys::EXECUTOR_QUEUE, move |_ctx, _req: Empty| {
-            let e = e.clone();
-            async move {
-                let jobs: Vec<Arc<Mutex<Job>>> = e
-                    .jobs
-                    .lock()
-                    .unwrap()
-                    .values()
-                    .map(|h| h.job.clone())
-                    .collect();
-                let mut queued_s = e.robots.queued();
-                let mut plans = vec![];
-                let recent = crate::job::now_ms().saturating_sub(60_000);
-                for j in jobs {
-                    let j = j.lock().unwrap();
-                    for (robot, s) in j.remaining_work() {
-                        *queued_s.entry(robot).or_default() += s;
-                    }
-                    if j.created_ms >= recent {
-                        plans.push(j.plan.plan_id);
-                    }
-                }
-                Ok(QueueReply { queued_s, plans })
-            }
-        })
-        .await?;
-    let e = exec.clone();
-    let _presence = announce(&bus, "executor", move || {
-        let jobs = e.jobs.lock().unwrap();
-        let running = jobs
-            .values()
-            .filter(|h| !h.job.lock().unwrap().state.is_final())
-            .count();
-        let mut m = serde_json::Map::new();
-        m.insert("jobs".into(), jobs.len().into());
-        m.insert("running".into(), running.into());
-        m.insert("robots_alive".into(), e.robots.alive().len().into());
-        m
-    })
-    .await?;
+    let _presence = announce(&bus, "executor", move || handlers::presence(&e)).await?;
     shutdown.await;
     tracing::info!("executor stopping");
     Ok(())

@@ -5,6 +5,8 @@
 //! whether the failed write was a finished command's or the next command's own), and
 //! pause/resume are not acknowledged. Once the disk has room again the held job goes on
 //! and new submits are accepted; after a restart exactly the acknowledged jobs are there.
+//! A KB that cannot journal a command's effects holds the job the same way; a job
+//! cancelled while held never sends its command and stays cancelled after a restart.
 
 use skillmesh_adapter_sdk::{
     Adapter, AdapterConfig, Execution, Outcome, RobotCtx, RobotDriver, RobotInfo,
@@ -84,14 +86,24 @@ const SKILLS: &str = r#"
 skills:
   move:
     outcomes: [success, error]
+  park:
+    outcomes: [success, error]
+    effects:
+      success:
+        - {instance: robot, set: location, value: location}
 "#;
 
 /// Two robot nodes one after the other (`a`, `b`); with `say_first`, a speech node
 /// before them (so the first command is not journaled with the job's first record).
 fn plan(id: &str, say_first: bool, robot: &str) -> Plan {
+    plan_with(id, say_first, robot, "move")
+}
+
+/// [`plan`] with another skill on both robot nodes.
+fn plan_with(id: &str, say_first: bool, robot: &str, skill: &str) -> Plan {
     let first = if say_first { "hello" } else { "a" };
     let text = format!(
-        "id: {id}\ndescription: t\ncallable: true\nnodes:\n  - {{id: start, type: entry, next: {first}}}\n  - {{id: hello, type: say, text: {{en: \"hello\"}}, next: a}}\n  - {{id: a, type: robot, skill: move, location: \"'storage'\", on: {{success: b, error: done}}}}\n  - {{id: b, type: robot, skill: move, location: \"'storage'\", on: {{success: done, error: done}}}}\n  - {{id: done, type: end}}\n"
+        "id: {id}\ndescription: t\ncallable: true\nnodes:\n  - {{id: start, type: entry, next: {first}}}\n  - {{id: hello, type: say, text: {{en: \"hello\"}}, next: a}}\n  - {{id: a, type: robot, skill: {skill}, location: \"'storage'\", on: {{success: b, error: done}}}}\n  - {{id: b, type: robot, skill: {skill}, location: \"'storage'\", on: {{success: done, error: done}}}}\n  - {{id: done, type: end}}\n"
     );
     let lib = TaskLibrary::from_sources(Some(("s.yaml", SKILLS)), &[("t.yaml", &text)]);
     assert!(lib.load_problems.is_empty(), "{:?}", lib.load_problems);
@@ -99,7 +111,7 @@ fn plan(id: &str, say_first: bool, robot: &str) -> Plan {
     let action = |node: &str| PlannedAction {
         node_id: node.into(),
         robot: robot.into(),
-        skill: "move".into(),
+        skill: skill.into(),
         location: "storage".into(),
         inputs: Default::default(),
         estimate_s: 100.0,
@@ -266,6 +278,11 @@ async fn a_full_disk_refuses_submits_holds_dispatch_and_recovers() {
             .await
             .unwrap();
     }
+    // A robot the KB knows, so that its skill's effect (its location) applies.
+    adapter
+        .add_robot(RobotInfo::new("mavic_1", "Gate", "storage").with_skill("park", &["storage"]))
+        .await
+        .unwrap();
     let bus = open().await;
     bus.wait_alive(&keys::robot_alive("gate_2"), Duration::from_secs(10))
         .await
@@ -371,7 +388,65 @@ async fn a_full_disk_refuses_submits_holds_dispatch_and_recovers() {
     );
     assert_eq!(gate.received().len(), 4);
 
-    // 4. After a restart: exactly the two accepted jobs, ended, and no command again.
+    // 4. The KB's disk is full when a command's effects are to be written: the job waits
+    // (the KB would not show what the robot did) and goes on once the KB takes them.
+    let kb_full = faults::inject(&dir.join("kb"), Fault::DiskFull);
+    let job3 = submit(&bus, plan_with("fx", false, "mavic_1", "park"))
+        .await
+        .unwrap();
+    assert_eq!(gate.wait_received(5).await[4], "a");
+    gate.release.add_permits(1);
+    wait_event(&events, job3, "KB held", log_says("not in the KB yet")).await;
+    tokio::time::sleep(Duration::from_millis(800)).await;
+    assert_eq!(
+        gate.received().len(),
+        5,
+        "nothing sent while the KB is behind"
+    );
+    drop(kb_full);
+    wait_event(
+        &events,
+        job3,
+        "KB took",
+        log_says("the KB took the effects"),
+    )
+    .await;
+    assert_eq!(gate.wait_received(6).await[5], "b");
+    gate.release.add_permits(1);
+    let end = wait_event(&events, job3, "job 3 ends", ended).await;
+    assert!(
+        matches!(
+            end,
+            JobEventKind::Job {
+                state: JobState::Succeeded,
+                ..
+            }
+        ),
+        "{end:?}"
+    );
+
+    // 5. A job cancelled while its dispatch is held: the cancel is not acknowledged
+    // (not journaled) but holds; its command is never sent, and its end is written once
+    // the disk has room, so a restart does not resume it.
+    let full = faults::inject_after(&exec_dir, Fault::DiskFull, 1);
+    let job4 = submit(&bus, plan("say", true, "gate_2")).await.unwrap();
+    wait_event(&events, job4, "dispatch held", log_says("dispatch held")).await;
+    let refused = control(&bus, job4, ControlAction::Cancel)
+        .await
+        .unwrap_err();
+    assert_journal_error(&refused, &exec_dir, "not journaled");
+    assert_eq!(view(&bus, job4).await.state, JobState::Cancelled);
+    drop(full);
+    wait_event(
+        &events,
+        job4,
+        "end written",
+        log_says("journal is written again"),
+    )
+    .await;
+    assert_eq!(gate.received().len(), 6, "the held command was never sent");
+
+    // 6. After a restart: exactly the accepted jobs, ended, and no command again.
     stop(exec).await;
     let exec = start_executor(&ep, &exec_dir).await;
     let mut listed = vec![];
@@ -388,11 +463,16 @@ async fn a_full_disk_refuses_submits_holds_dispatch_and_recovers() {
     }
     let mut got: Vec<(Uuid, JobState)> = listed.iter().map(|j| (j.job_id, j.state)).collect();
     got.sort_by_key(|(id, _)| *id);
-    let mut want = vec![(job1, JobState::Succeeded), (job2, JobState::Succeeded)];
+    let mut want = vec![
+        (job1, JobState::Succeeded),
+        (job2, JobState::Succeeded),
+        (job3, JobState::Succeeded),
+        (job4, JobState::Cancelled),
+    ];
     want.sort_by_key(|(id, _)| *id);
     assert_eq!(got, want);
     tokio::time::sleep(Duration::from_millis(500)).await;
-    assert_eq!(gate.received().len(), 4, "no command sent twice");
+    assert_eq!(gate.received().len(), 6, "no command sent twice");
 
     stop(exec).await;
     adapter.shutdown().await;

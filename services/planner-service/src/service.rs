@@ -71,6 +71,8 @@ const PROMISE_TTL: Duration = Duration::from_secs(5);
 enum Reply {
     Check((usize, u32), Result<(), String>),
     Estimate((usize, u32), f64),
+    /// The robot gave no estimate, and why.
+    NoEstimate((usize, u32), String),
 }
 
 /// One robot's share of a plan's questions.
@@ -167,6 +169,9 @@ pub async fn ask_robots(
                         Reply::Estimate(k, v) => {
                             answers.estimates.insert(k, v);
                         }
+                        Reply::NoEstimate(k, why) => {
+                            answers.estimate_errors.insert(k, why);
+                        }
                     }
                 }
             }
@@ -204,7 +209,9 @@ fn assessed(r: usize, rq: &RobotQuestions, rep: AssessReply) -> Vec<Reply> {
                 out.push(Reply::Estimate((r, s), secs))
             }
             _ => {
-                tracing::debug!(robot = %rep.robot, "no estimate: {}", e.error.unwrap_or_default())
+                let why = e.error.unwrap_or_else(|| "no estimate given".into());
+                tracing::debug!(robot = %rep.robot, "no estimate: {why}");
+                out.push(Reply::NoEstimate((r, s), why));
             }
         }
     }
@@ -258,7 +265,14 @@ async fn one_by_one(
                 }
                 Ok(rep) => {
                     tracing::debug!(robot = %robot, "unusable estimate {}", rep.seconds);
-                    None
+                    Some(Reply::NoEstimate(
+                        (r, s),
+                        format!("it estimated {} s", rep.seconds),
+                    ))
+                }
+                Err(BusError::Remote { error, .. }) => {
+                    tracing::debug!(robot = %robot, "no estimate: {error}");
+                    Some(Reply::NoEstimate((r, s), error.message))
                 }
                 Err(e) => {
                     tracing::debug!(robot = %robot, "no estimate: {e}");

@@ -1,4 +1,4 @@
-//! skillmesh-adapter: the robot adapter SDK (thesis §6.4.2, Fig. 68).
+//! skillmesh-adapter-sdk: the robot adapter SDK (thesis §6.4.2, Fig. 68).
 //!
 //! A robot type implements [`RobotDriver`] — "can you do this?", "how long?", "do it" —
 //! and the SDK does all bus work for every robot it serves: one liveliness token per

@@ -29,12 +29,27 @@ impl Shutdown {
 }
 
 /// Timings of the MQTT side.
-#[derive(Clone, Debug)]
+#[derive(Clone)]
 pub struct LinkConfig {
     pub client_id: String,
     pub keep_alive: Duration,
     pub reconnect_min: Duration,
     pub reconnect_max: Duration,
+    /// MQTT user name and password; `None`: anonymous.
+    pub credentials: Option<(String, String)>,
+}
+
+/// Debug without the password.
+impl std::fmt::Debug for LinkConfig {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("LinkConfig")
+            .field("client_id", &self.client_id)
+            .field("keep_alive", &self.keep_alive)
+            .field("reconnect_min", &self.reconnect_min)
+            .field("reconnect_max", &self.reconnect_max)
+            .field("username", &self.credentials.as_ref().map(|c| &c.0))
+            .finish()
+    }
 }
 
 /// Whether the link is connected, and how many times it has connected.
@@ -401,6 +416,9 @@ impl Fleet {
         let mut opts = MqttOptions::new(client_id, host, port);
         opts.set_keep_alive(self.config.keep_alive.max(Duration::from_secs(1)));
         opts.set_clean_session(true);
+        if let Some((user, password)) = &self.config.credentials {
+            opts.set_credentials(user.clone(), password.clone());
+        }
         opts.set_max_packet_size(1 << 20, 1 << 20);
         let (client, mut events) = AsyncClient::new(opts, 256);
         let link = Arc::new(Link {
@@ -416,6 +434,9 @@ impl Fleet {
         let mut stop = Shutdown(self.shutdown.1.clone());
         let task = tokio::spawn(async move {
             let mut backoff = cfg.reconnect_min;
+            // A broker that refuses us (wrong password, ACL) or is not there is said at
+            // warn level, once per 30 s, not only at debug.
+            let mut warned: Option<Instant> = None;
             loop {
                 let ev = tokio::select! {
                     _ = stop.wait() => break,
@@ -424,17 +445,23 @@ impl Fleet {
                 match ev {
                     Ok(Event::Incoming(Packet::ConnAck(_))) => {
                         backoff = cfg.reconnect_min;
+                        warned = None;
+                        // Connected first, then the filters: a filter added meanwhile
+                        // (`ensure_subscribed`: insert, then look at `connected`) is either
+                        // in this list or subscribed by its adder, never lost. (The other
+                        // order lost the connection/factsheet topics of a vehicle tracked
+                        // while the first connect came in: no last will, no ONLINE.)
+                        l.status.send_modify(|s| {
+                            s.connected = true;
+                            s.connects += 1;
+                            s.connected_at = Some(Instant::now());
+                        });
                         let filters: Vec<String> = lock(&l.filters).iter().cloned().collect();
                         for f in &filters {
                             if let Err(e) = l.client.try_subscribe(f.clone(), QoS::AtLeastOnce) {
                                 tracing::warn!(broker = %l.url, topic = %f, "subscribing: {e}");
                             }
                         }
-                        l.status.send_modify(|s| {
-                            s.connected = true;
-                            s.connects += 1;
-                            s.connected_at = Some(Instant::now());
-                        });
                         tracing::info!(broker = %l.url, connects = l.status().connects, subscriptions = filters.len(), "connected to the MQTT broker");
                     }
                     Ok(Event::Incoming(Packet::Publish(p))) => {
@@ -445,6 +472,9 @@ impl Fleet {
                     Err(e) => {
                         if l.status().connected {
                             tracing::warn!(broker = %l.url, "lost the MQTT broker: {e}; reconnecting");
+                        } else if warned.is_none_or(|t| t.elapsed() > Duration::from_secs(30)) {
+                            warned = Some(Instant::now());
+                            tracing::warn!(broker = %l.url, "cannot connect to the MQTT broker: {e}; retrying with back-off");
                         } else {
                             tracing::debug!(broker = %l.url, backoff_ms = backoff.as_millis() as u64, "MQTT connect failed: {e}");
                         }

@@ -54,6 +54,12 @@ pub struct VdaConfig {
     pub client_id: Option<String>,
     /// Names the adapter process in its liveliness token; random when absent.
     pub instance: Option<String>,
+    /// MQTT user name of master control (the broker's ACL grants it the vehicles' order
+    /// and instantActions topics); none: anonymous.
+    pub username: Option<String>,
+    /// A file whose first line is the MQTT password of `username` (e.g. a systemd
+    /// credential), so no password sits in the config.
+    pub password_file: Option<std::path::PathBuf>,
     /// MQTT keep-alive towards the broker (s, ≥ 1).
     pub keep_alive_s: u64,
     /// First and longest wait between reconnection attempts.
@@ -83,6 +89,8 @@ impl Default for VdaConfig {
             broker: "mqtt://127.0.0.1:1883".into(),
             client_id: None,
             instance: None,
+            username: None,
+            password_file: None,
             keep_alive_s: 15,
             reconnect_min_ms: 100,
             reconnect_max_ms: 5000,
@@ -132,7 +140,29 @@ impl VdaConfig {
         if self.state_timeout_ms == 0 {
             anyhow::bail!("vda5050 config: `state_timeout_ms` must be positive");
         }
+        if self.password_file.is_some() && self.username.is_none() {
+            anyhow::bail!("vda5050 config: `password_file` needs a `username`");
+        }
         Ok(())
+    }
+
+    /// User name and password for the broker (the password read from `password_file`).
+    pub fn credentials(&self) -> anyhow::Result<Option<(String, String)>> {
+        let Some(user) = &self.username else {
+            return Ok(None);
+        };
+        let password = match &self.password_file {
+            Some(p) => std::fs::read_to_string(p)
+                .map_err(|e| {
+                    anyhow::anyhow!("vda5050 config: `password_file` {}: {e}", p.display())
+                })?
+                .lines()
+                .next()
+                .unwrap_or_default()
+                .to_string(),
+            None => String::new(),
+        };
+        Ok(Some((user.clone(), password)))
     }
 }
 
@@ -143,6 +173,7 @@ pub async fn run(
     shutdown: impl Future<Output = ()>,
 ) -> anyhow::Result<()> {
     config.validate()?;
+    let credentials = config.credentials()?;
     let mut ac = AdapterConfig::new(&config.robot_type);
     if let Some(i) = &config.instance {
         ac.instance = i.clone();
@@ -157,6 +188,7 @@ pub async fn run(
         keep_alive: Duration::from_secs(config.keep_alive_s),
         reconnect_min: Duration::from_millis(config.reconnect_min_ms.max(10)),
         reconnect_max: Duration::from_millis(config.reconnect_max_ms.max(config.reconnect_min_ms)),
+        credentials,
     });
     let adapter = Adapter::start(
         bus.clone(),
@@ -453,5 +485,44 @@ mod tests {
             ..VdaConfig::default()
         };
         assert!(bad.validate().unwrap_err().to_string().contains("broker"));
+    }
+
+    #[test]
+    fn credentials_come_from_the_user_name_and_the_password_file() {
+        let dir = std::env::temp_dir().join(format!("vda-cred-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let pw = dir.join("pw");
+        std::fs::write(&pw, "s3cret\n").unwrap();
+        let c: VdaConfig = serde_json::from_str(&format!(
+            r#"{{"username": "skillmesh-vda5050", "password_file": "{}"}}"#,
+            pw.display()
+        ))
+        .unwrap();
+        c.validate().unwrap();
+        assert_eq!(
+            c.credentials().unwrap(),
+            Some(("skillmesh-vda5050".into(), "s3cret".into()))
+        );
+        assert_eq!(VdaConfig::default().credentials().unwrap(), None);
+        let no_user = VdaConfig {
+            password_file: Some(pw.clone()),
+            ..VdaConfig::default()
+        };
+        assert!(no_user
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("username"));
+        let missing = VdaConfig {
+            username: Some("u".into()),
+            password_file: Some(dir.join("absent")),
+            ..VdaConfig::default()
+        };
+        assert!(missing
+            .credentials()
+            .unwrap_err()
+            .to_string()
+            .contains("absent"));
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

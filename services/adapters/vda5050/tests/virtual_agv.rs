@@ -297,6 +297,18 @@ async fn a_move_order_reaches_the_vehicle_and_pick_and_drop_complete() {
     let grab = command("amr_1", with_pallet(action("grab", "shipping")));
     let o = run(&m.client, &grab, Duration::from_secs(20)).await;
     assert_eq!(o.outcome, "success", "{:?}", o.message);
+    // `store` of the pallet the KB now has on amr_1 (a task's grab + store): the vehicle
+    // already picked it, so no second `pick` (which it would fail: "load already picked").
+    let mut on_robot = with_pallet(action("store", "shipping"));
+    on_robot
+        .objects
+        .get_mut("pallet_1")
+        .unwrap()
+        .insert("LocationEntity.location".into(), json!("amr_1"));
+    let store = command("amr_1", on_robot);
+    let o = run(&m.client, &store, Duration::from_secs(20)).await;
+    assert_eq!(o.outcome, "success", "{:?}", o.message);
+    assert_eq!(agv.orders_received(&store.command_id.to_string()), 0);
     let place = command("amr_1", with_pallet(action("place", "storage")));
     let o = run(&m.client, &place, Duration::from_secs(20)).await;
     assert_eq!(o.outcome, "success", "{:?}", o.message);

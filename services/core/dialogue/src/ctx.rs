@@ -55,6 +55,10 @@ pub struct WorkGrid {
 pub trait DialogueContext {
     /// A callable task by id (the NLU intent names a task).
     fn task(&self, id: &str) -> Option<TaskSpec>;
+    /// The names of the properties an instance has of its own (not inherited).
+    fn own_properties(&self, _id: &str) -> Vec<String> {
+        vec![]
+    }
     /// Ids of the tasks a worker may call (for "what can you do?").
     fn callable_tasks(&self) -> Vec<String> {
         vec![]

@@ -138,6 +138,18 @@ const FOLLOW_UP: [&str; 17] = [
     " dasselbe nochmal mit ",
     " und jetzt ",
 ];
+/// "Another one" (padded, lower case): the last task again with a fresh thing of its kind.
+const ANOTHER: [&str; 9] = [
+    " another one ",
+    " one more ",
+    " another ",
+    " noch eine ",
+    " noch einer ",
+    " noch eins ",
+    " noch ein ",
+    " the same again ",
+    " dasselbe nochmal ",
+];
 const THANKS: [&str; 12] = [
     "thanks",
     "thank you",
@@ -550,7 +562,8 @@ impl Session {
         ctx: &dyn DialogueContext,
     ) -> Option<Vec<Action>> {
         let p = padded(text);
-        if !FOLLOW_UP.iter().any(|w| p.starts_with(w)) || !parse.unknown.is_empty() {
+        let another = ANOTHER.iter().any(|w| p.contains(w));
+        if !(another || FOLLOW_UP.iter().any(|w| p.starts_with(w))) || !parse.unknown.is_empty() {
             return None;
         }
         let last = self.jobs.all().last()?.clone();
@@ -581,8 +594,35 @@ impl Session {
                 raw.insert(p.name.clone(), (e.value.clone(), said(e)));
             }
         }
-        if raw.is_empty() {
+        if raw.is_empty() && !another {
             return None;
+        }
+        // "Another one": the first thing of the last job, replaced by another of its kind
+        // that no job of this session has used.
+        if another {
+            let used: BTreeSet<String> = self
+                .jobs
+                .all()
+                .iter()
+                .flat_map(|j| j.args.values())
+                .filter_map(|v| v.as_str().map(str::to_string))
+                .collect();
+            let first = spec
+                .parameters
+                .iter()
+                .find(|p| p.kind == ParamKind::Instance && !raw.contains_key(&p.name));
+            if let Some(p) = first {
+                let prev = last.args.get(&p.name).and_then(|v| v.as_str());
+                let kind = prev.and_then(|id| ctx.concepts_of(id).into_iter().next());
+                let fresh = kind.and_then(|k| {
+                    ctx.instances_of(&k).into_iter().find(|id| {
+                        !used.contains(id) && g.is_free(id) && g.check_instance(p, id).is_ok()
+                    })
+                });
+                if let Some(id) = fresh {
+                    raw.insert(p.name.clone(), (id.clone(), id));
+                }
+            }
         }
         for p in &spec.parameters {
             if raw.contains_key(&p.name) || p.kind == ParamKind::Number {

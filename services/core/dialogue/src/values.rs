@@ -13,7 +13,7 @@ use skillmesh_proto::nlu::ParseReply;
 use skillmesh_proto::task::{ParamKind, ParameterDef};
 use std::collections::BTreeSet;
 
-/// Reference value for "it" (the NLU's convention, see `skillmesh-nlu-engine::spec`).
+/// Reference value for "it" (the NLU's convention, see `skillmesh-nlu::spec`).
 pub const REF_IT: &str = "@it";
 /// Reference value for "my current workpiece".
 pub const REF_WORKPIECE: &str = "@workpiece";
@@ -25,6 +25,27 @@ const LOCATION_CONCEPTS: [&str; 1] = ["Location"];
 const PRONOUNS_ANYWHERE: [&str; 6] = ["it", "es", "ihn", "sie", "them", "ihm"];
 /// Pronouns that are also articles or demonstratives; only taken at the end of a request.
 const PRONOUNS_FINAL: [&str; 6] = ["that", "this", "das", "dies", "dieses", "diesen"];
+/// What makes two things alike: their concepts and their own properties (name, value).
+type Likeness = (Vec<String>, Vec<(String, String)>);
+
+/// Properties that say where a thing is or what became of it, not what it is.
+const STATE_PROPERTIES: [&str; 9] = [
+    "location",
+    "attached_to",
+    "joined_to",
+    "joined_by",
+    "grid_x",
+    "grid_y",
+    "cell",
+    "last_added",
+    "number",
+];
+const DEMONSTRATIVES: [&str; 5] = ["den", "die", "dem", "der", "das"];
+/// Words after which a demonstrative is no article: directions and particles.
+const NO_NOUN_AFTER: [&str; 22] = [
+    "oben", "unten", "links", "rechts", "drauf", "dran", "darauf", "daran", "darunter", "an",
+    "auf", "hin", "mit", "mal", "bitte", "jetzt", "auch", "nochmal", "noch", "her", "rüber", "weg",
+];
 const FILLERS: [&str; 8] = [
     "please", "bitte", "too", "auch", "mal", "here", "hier", "now",
 ];
@@ -164,6 +185,9 @@ impl Grounder<'_> {
     /// Checks a KB instance against an instance or location parameter.
     pub fn check_instance(&self, p: &ParameterDef, id: &str) -> Result<Value, Problem> {
         let label = self.label(id);
+        // An instance is everything its concepts make it: a ceiling light that is a place
+        // and a switchable device fits a `device` parameter as well as a destination.
+        let fits_concepts = !p.concepts.is_empty() && p.concepts.iter().all(|c| self.isa(id, c));
         if p.kind == ParamKind::Location && !self.is_location(id) {
             let msg = phrases::wrong_kind(
                 self.lang,
@@ -175,6 +199,7 @@ impl Grounder<'_> {
         }
         if p.kind == ParamKind::Instance
             && self.is_location(id)
+            && !fits_concepts
             && !p.concepts.iter().any(|c| self.is_location_concept(c))
         {
             let msg = phrases::wrong_kind(
@@ -350,15 +375,30 @@ impl Grounder<'_> {
         let all = self.ctx.instances_of(concept);
         let fitting = all.iter().filter(|id| fits(id)).count();
         let free = |id: &&String| self.is_free(id);
-        // Things of different kinds ("a housing": three models) are no stock to pick from:
-        // a colleague would ask which one. Things of one kind (the study's balls) are.
+        // Things of different kinds ("a housing": three models; "a cover glass": 40 and
+        // 45 mm) are no stock to pick from: a colleague would ask which one. Things alike
+        // in everything but where they are (the study's black balls) are.
         let candidates: Vec<&String> = all.iter().filter(free).filter(|id| fits(id)).collect();
-        let kinds: BTreeSet<Vec<String>> = candidates
+        let kinds: BTreeSet<Likeness> = candidates
             .iter()
             .map(|id| {
                 let mut c = self.ctx.concepts_of(id);
                 c.sort();
-                c
+                let props = self
+                    .ctx
+                    .own_properties(id)
+                    .into_iter()
+                    .filter(|p| !STATE_PROPERTIES.contains(&p.as_str()))
+                    .map(|p| {
+                        let v = self
+                            .ctx
+                            .property(id, &p)
+                            .map(|v| v.to_string())
+                            .unwrap_or_default();
+                        (p, v)
+                    })
+                    .collect();
+                (c, props)
             })
             .collect();
         if any_stock && kinds.len() > 1 {
@@ -384,7 +424,7 @@ impl Grounder<'_> {
 
     /// Not part of something already: not joined or attached (KB or this session), and lying
     /// at a location rather than travelling with another object.
-    fn is_free(&self, id: &str) -> bool {
+    pub fn is_free(&self, id: &str) -> bool {
         let joined = self.ctx.property(id, "attached_to").is_some()
             || self.ctx.property(id, "joined_to").is_some()
             || self.memory.joined.iter().any(|(p, _)| p == id)
@@ -436,6 +476,17 @@ impl Grounder<'_> {
         let ws = words(said);
         if let Some(w) = ws.iter().find(|w| PRONOUNS_ANYWHERE.contains(&w.as_str())) {
             return Some(w.clone());
+        }
+        // German demonstratives stand for the thing when no noun follows: "schraub den oben
+        // drauf", "kleb die links dran".
+        for (i, w) in ws.iter().enumerate() {
+            let next = ws.get(i + 1).map(String::as_str);
+            if DEMONSTRATIVES.contains(&w.as_str())
+                && next.is_none_or(|n| NO_NOUN_AFTER.contains(&n))
+                && i > 0
+            {
+                return Some(w.clone());
+            }
         }
         let content: Vec<&String> = ws
             .iter()

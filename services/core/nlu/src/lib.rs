@@ -1,4 +1,4 @@
-//! skillmesh-nlu-engine: an embedded NLU (intent classification + entity extraction) for
+//! skillmesh-nlu: an embedded NLU (intent classification + entity extraction) for
 //! English and German, trained from sentences generated out of task templates and knowledge
 //! base values (thesis §5.1), with exports for Rasa, Cerence Mix and JSGF speech grammars.
 //!

@@ -102,6 +102,8 @@ pub struct Answers {
     pub checks: HashMap<RobotItem, Result<(), String>>,
     /// Seconds for a segment's actions, from where the robot is now.
     pub estimates: HashMap<RobotItem, f64>,
+    /// Why a robot gave no estimate for a segment, in its own words.
+    pub estimate_errors: HashMap<RobotItem, String>,
 }
 
 /// Can `r` (in service) use every action's skill at its location?
@@ -116,7 +118,7 @@ pub fn can_do_all<'a>(r: &Robot, mut actions: impl Iterator<Item = &'a WireActio
 
 /// Why a robot cannot serve a requirement on a path (see [`Oracle::first_failure`]).
 enum Failure<'a> {
-    NoEstimate,
+    NoEstimate(Option<&'a str>),
     Declined(&'a WireAction, &'a str),
     NoCheck(&'a WireAction),
 }
@@ -179,7 +181,8 @@ impl<'a> Oracle<'a> {
         for &j in &self.same[index] {
             let seg = self.segments[trace][j];
             if !self.answers.estimates.contains_key(&(robot, seg)) {
-                return Some(Failure::NoEstimate);
+                let why = self.answers.estimate_errors.get(&(robot, seg));
+                return Some(Failure::NoEstimate(why.map(String::as_str)));
             }
             for (&a, action) in self.table.segments[seg as usize]
                 .iter()
@@ -204,9 +207,12 @@ impl<'a> Oracle<'a> {
     ) -> Result<(), String> {
         match self.first_failure(robot, trace, index) {
             None => Ok(()),
-            Some(Failure::NoEstimate) => {
+            Some(Failure::NoEstimate(None)) => {
                 Err(format!("{robot_id} did not answer how long it would take"))
             }
+            Some(Failure::NoEstimate(Some(why))) => Err(format!(
+                "{robot_id} cannot say how long it would take: {why}"
+            )),
             Some(Failure::Declined(action, reason)) => Err(format!(
                 "{robot_id} cannot {} at {}: {reason}",
                 action.skill, action.location
@@ -269,6 +275,20 @@ impl RuntimeEstimator for Oracle<'_> {
         } else {
             f64::INFINITY
         }
+    }
+
+    /// The robot's own reason for a missing estimate on a trace the binding selects.
+    fn why_not(&self, q: &Query<'_>) -> Option<String> {
+        let &r = self.robot_ix.get(&q.robot.id)?;
+        self.agreeing(q).find_map(|t| {
+            self.same[q.index].iter().find_map(|&j| {
+                let seg = self.segments[t][j];
+                self.answers
+                    .estimate_errors
+                    .get(&(r, seg))
+                    .map(|e| format!("{} cannot say how long it would take: {e}", q.robot.id))
+            })
+        })
     }
 
     /// The smallest per-trace estimate: never above any estimate.

@@ -50,6 +50,11 @@ impl<'a> Query<'a> {
 pub trait RuntimeEstimator {
     fn estimate(&self, query: &Query<'_>) -> f64;
 
+    /// Why there is no finite estimate for the query (the robot's own words), when known.
+    fn why_not(&self, _query: &Query<'_>) -> Option<String> {
+        None
+    }
+
     /// A lower bound of `estimate` over every binding of the requirement's variables; the
     /// search prunes with it before variables are bound. Must never exceed an estimate.
     fn lower_bound(&self, _robot: &Robot, _index: usize, _requirement: &RobotRequirement) -> f64 {

@@ -774,9 +774,41 @@ fn check_reads(cx: &mut Cx, g: &Graph, ins: &BTreeMap<String, BTreeSet<String>>)
     }
 }
 
-/// Slot names of a sentence template, parsed by the NLU engine's template parser.
+/// Slot names of a sentence template, parsed by the project's one template parser.
 pub fn nlu_template_slots(template: &str) -> Result<Vec<String>, String> {
+    if let Some(at) = glued_group(template) {
+        return Err(format!(
+            "a group is glued to a word at column {at}: groups are whole words, so `gern[e]` \
+             expands to \"gern e\"; write `(gern|gerne)`"
+        ));
+    }
     skillmesh_proto::template::parse(template)
         .map(|t| t.slots())
         .map_err(|e| e.to_string())
+}
+
+/// The 1-based column of a `[`/`(` right after a letter or a `]`/`)` right before one.
+fn glued_group(template: &str) -> Option<usize> {
+    let cs: Vec<char> = template.chars().collect();
+    (0..cs.len()).find_map(|i| {
+        let glued = match cs[i] {
+            '[' | '(' => i > 0 && cs[i - 1].is_alphanumeric(),
+            ']' | ')' => cs.get(i + 1).is_some_and(|c| c.is_alphanumeric()),
+            _ => false,
+        };
+        glued.then_some(i + 1)
+    })
+}
+
+#[cfg(test)]
+mod template_tests {
+    use super::*;
+
+    #[test]
+    fn a_group_glued_to_a_word_is_refused_with_its_column() {
+        let e = nlu_template_slots("bring das gern[e] {object}").unwrap_err();
+        assert!(e.contains("column 15"), "{e}");
+        assert!(nlu_template_slots("zu[m|r] {object}").is_err());
+        assert!(nlu_template_slots("(bring|hol) [mir] {object}").is_ok());
+    }
 }

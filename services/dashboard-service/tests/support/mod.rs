@@ -20,11 +20,12 @@ pub struct Reply {
 
 impl Reply {
     pub fn json(&self) -> Value {
-        serde_json::from_str(&self.body)
-            .unwrap_or_else(|e| panic!("not JSON ({e}): {}", self.body))
+        serde_json::from_str(&self.body).unwrap_or_else(|e| panic!("not JSON ({e}): {}", self.body))
     }
     pub fn header(&self, name: &str) -> Option<&str> {
-        self.headers.get(&name.to_ascii_lowercase()).map(String::as_str)
+        self.headers
+            .get(&name.to_ascii_lowercase())
+            .map(String::as_str)
     }
 }
 
@@ -55,12 +56,38 @@ pub async fn http(
         req.push_str(b);
     }
     s.write_all(req.as_bytes()).await.unwrap();
-    let mut raw = Vec::new();
-    tokio::time::timeout(Duration::from_secs(120), s.read_to_end(&mut raw))
+    let raw = tokio::time::timeout(Duration::from_secs(120), read_response(&mut s))
         .await
-        .unwrap_or_else(|_| panic!("{method} {} timed out", &target[..target.len().min(80)]))
-        .unwrap();
+        .unwrap_or_else(|_| panic!("{method} {} timed out", &target[..target.len().min(80)]));
     parse(&raw)
+}
+
+/// Reads one response: by its `Content-Length`, to the end of its chunks, or to EOF
+/// (chromedriver keeps connections open despite `Connection: close`).
+async fn read_response(s: &mut TcpStream) -> Vec<u8> {
+    let mut raw = Vec::new();
+    let mut buf = [0u8; 16384];
+    loop {
+        if let Some(split) = raw.windows(4).position(|w| w == b"\r\n\r\n") {
+            let head = String::from_utf8_lossy(&raw[..split]).to_ascii_lowercase();
+            let body = raw.len() - split - 4;
+            let length = head
+                .lines()
+                .find_map(|l| l.strip_prefix("content-length:"))
+                .and_then(|v| v.trim().parse::<usize>().ok());
+            if let Some(n) = length {
+                if body >= n {
+                    return raw;
+                }
+            } else if head.contains("transfer-encoding: chunked") && raw.ends_with(b"0\r\n\r\n") {
+                return raw;
+            }
+        }
+        match s.read(&mut buf).await {
+            Ok(0) | Err(_) => return raw,
+            Ok(n) => raw.extend_from_slice(&buf[..n]),
+        }
+    }
 }
 
 fn parse(raw: &[u8]) -> Reply {
@@ -95,12 +122,10 @@ fn parse(raw: &[u8]) -> Reply {
 
 fn unchunk(mut b: &[u8]) -> Vec<u8> {
     let mut out = Vec::new();
-    loop {
-        let Some(eol) = b.windows(2).position(|w| w == b"\r\n") else {
-            break;
-        };
+    while let Some(eol) = b.windows(2).position(|w| w == b"\r\n") {
         let size_text = String::from_utf8_lossy(&b[..eol]);
-        let size = usize::from_str_radix(size_text.split(';').next().unwrap().trim(), 16).unwrap_or(0);
+        let size =
+            usize::from_str_radix(size_text.split(';').next().unwrap().trim(), 16).unwrap_or(0);
         if size == 0 {
             break;
         }
@@ -114,6 +139,16 @@ fn unchunk(mut b: &[u8]) -> Vec<u8> {
 
 /// Reads from an open stream until `needle` appeared (an SSE event), or panics.
 pub async fn read_until(addr: &str, target: &str, needle: &str, within: Duration) -> String {
+    open_until(addr, target, needle, within).await.1
+}
+
+/// Like [`read_until`], and keeps the connection open for the caller.
+pub async fn open_until(
+    addr: &str,
+    target: &str,
+    needle: &str,
+    within: Duration,
+) -> (TcpStream, String) {
     let mut s = TcpStream::connect(addr).await.unwrap();
     let req = format!("GET {target} HTTP/1.1\r\nHost: {addr}\r\nAccept: text/event-stream\r\n\r\n");
     s.write_all(req.as_bytes()).await.unwrap();
@@ -132,7 +167,8 @@ pub async fn read_until(addr: &str, target: &str, needle: &str, within: Duration
         }
         let text = String::from_utf8_lossy(&got);
         if text.contains(needle) {
-            return text.into_owned();
+            let text = text.into_owned();
+            return (s, text);
         }
     }
 }
@@ -184,14 +220,30 @@ pub struct Browser {
 }
 
 impl Drop for Browser {
+    /// Ends the browser session (so no Chromium outlives a failed test), then the driver.
     fn drop(&mut self) {
+        use std::io::{Read, Write};
+        if !self.session.is_empty() {
+            if let Ok(mut c) = std::net::TcpStream::connect(&self.addr) {
+                let _ = c.set_read_timeout(Some(Duration::from_secs(10)));
+                let req = format!(
+                    "DELETE /session/{} HTTP/1.1\r\nHost: {}\r\nContent-Length: 0\r\nConnection: close\r\n\r\n",
+                    self.session, self.addr
+                );
+                if c.write_all(req.as_bytes()).is_ok() {
+                    let mut buf = [0u8; 1024];
+                    let _ = c.read(&mut buf);
+                }
+            }
+        }
         let _ = self.driver.kill();
         let _ = self.driver.wait();
     }
 }
 
 impl Browser {
-    pub async fn start(chromium: &Path, chromedriver: &Path) -> Browser {
+    /// A headless Chromium whose UI language is `lang` (`en-US`, `de-DE`).
+    pub async fn start(chromium: &Path, chromedriver: &Path, lang: &str) -> Browser {
         let port = std::net::TcpListener::bind("127.0.0.1:0")
             .unwrap()
             .local_addr()
@@ -204,6 +256,12 @@ impl Browser {
             .spawn()
             .unwrap_or_else(|e| panic!("starting {}: {e}", chromedriver.display()));
         let addr = format!("127.0.0.1:{port}");
+        // Owned from here on, so a failure below still stops the driver.
+        let mut browser = Browser {
+            driver,
+            addr: addr.clone(),
+            session: String::new(),
+        };
         let start = Instant::now();
         loop {
             if let Ok(Ok(_)) =
@@ -225,20 +283,17 @@ impl Browser {
             "goog:chromeOptions": {
                 "binary": chromium.to_string_lossy(),
                 "args": ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                         "--window-size=1400,1000", "--lang=en-US", "--no-first-run"]
+                         "--window-size=1400,1000", format!("--lang={lang}"), "--no-first-run"],
+                "prefs": {"intl.accept_languages": lang}
             }
         }}});
         let r = http(&addr, "POST", "/session", &[], Some(&caps.to_string())).await;
         assert_eq!(r.status, 200, "new WebDriver session: {}", r.body);
-        let session = r.json()["value"]["sessionId"]
+        browser.session = r.json()["value"]["sessionId"]
             .as_str()
             .expect("a session id")
             .to_string();
-        Browser {
-            driver,
-            addr,
-            session,
-        }
+        browser
     }
 
     async fn call(&self, method: &str, path: &str, body: Option<Value>) -> Value {
@@ -269,9 +324,8 @@ impl Browser {
         let start = Instant::now();
         loop {
             let v = self.eval(script).await;
-            let truthy = !matches!(&v, Value::Null | Value::Bool(false))
-                && v != json!(0)
-                && v != json!("");
+            let truthy =
+                !matches!(&v, Value::Null | Value::Bool(false)) && v != json!(0) && v != json!("");
             if truthy {
                 return v;
             }
@@ -310,9 +364,10 @@ impl Browser {
         std::fs::write(file, png).unwrap();
     }
 
-    pub async fn close(self) {
+    pub async fn close(mut self) {
         let target = format!("/session/{}", self.session);
         let _ = http(&self.addr, "DELETE", &target, &[], None).await;
+        self.session.clear();
     }
 }
 

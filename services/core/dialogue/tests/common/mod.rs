@@ -218,6 +218,15 @@ impl DialogueContext for World {
     fn task(&self, id: &str) -> Option<TaskSpec> {
         self.tasks.get(id).cloned()
     }
+    fn own_properties(&self, id: &str) -> Vec<String> {
+        self.instances
+            .get(id)
+            .map(|i| i.properties.keys().cloned().collect())
+            .unwrap_or_default()
+    }
+    fn callable_tasks(&self) -> Vec<String> {
+        self.tasks.keys().cloned().collect()
+    }
     fn label(&self, id: &str, lang: Lang) -> Option<String> {
         let labels = self
             .instances
@@ -446,6 +455,9 @@ pub struct ScriptParse {
     pub lang: Option<String>,
     #[serde(default)]
     pub entities: Vec<ScriptEntity>,
+    /// slot → words the NLU reported as naming nothing it knows.
+    #[serde(default)]
+    pub unknown: BTreeMap<String, String>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -636,9 +648,20 @@ impl Runner {
                         )
                     })
                     .collect();
+                let mut parse = parse(text, &p.intent, p.confidence, &lang, entities);
+                parse.unknown = p
+                    .unknown
+                    .iter()
+                    .map(|(slot, words)| skillmesh_proto::nlu::UnknownMention {
+                        slot: slot.clone(),
+                        text: words.clone(),
+                        start: 0,
+                        end: words.chars().count(),
+                    })
+                    .collect();
                 Some(Event::UserSaid {
                     text: text.clone(),
-                    parse: parse(text, &p.intent, p.confidence, &lang, entities),
+                    parse,
                     asr_confidence: step.asr,
                 })
             } else if let Some(actions) = &step.planned {

@@ -146,7 +146,9 @@ impl<'m, 't> Oracle<'m, 't> {
         let r = if s.is_finite() && s >= 0.0 {
             Ok(s)
         } else {
-            let reason = format!("runtime estimate {s} is not a finite number >= 0");
+            let reason = self
+                .with_query(robot, rr, values, |q| self.m.estimator.why_not(q))
+                .unwrap_or_else(|| format!("runtime estimate {s} is not a finite number >= 0"));
             self.reject(robot, rr, values, reason.clone());
             Err(reason)
         };
