@@ -116,12 +116,7 @@ enum Heard {
 }
 
 fn scripts(dir: &Path) -> anyhow::Result<Vec<(String, Script)>> {
-    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", dir.display()))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
-        .collect();
-    files.sort();
+    let files = crate::bench_mesh::yaml_files(dir)?;
     files
         .into_iter()
         .map(|f| {

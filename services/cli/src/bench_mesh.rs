@@ -1,4 +1,4 @@
-//! What the benchmarks share: the checkout they read worlds from, and a whole mesh of
+//! What the benchmarks share: the checkout they read worlds from, its YAML files, and a whole mesh of
 //! processes (`skillmesh up --detach` on a free loopback port) that stops when dropped.
 
 use std::path::{Path, PathBuf};
@@ -14,6 +14,17 @@ pub fn checkout_root(root: Option<&PathBuf>) -> PathBuf {
     } else {
         PathBuf::from(".")
     }
+}
+
+/// The `*.yaml` files directly in `dir`, sorted.
+pub fn yaml_files(dir: &Path) -> anyhow::Result<Vec<PathBuf>> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
+        .collect();
+    files.sort();
+    Ok(files)
 }
 
 /// A mesh a benchmark started; stopped (`skillmesh down`) and its state removed on drop.

@@ -91,12 +91,7 @@ struct EvalSet {
 }
 
 fn eval_sets(dir: &Path) -> anyhow::Result<Vec<EvalSet>> {
-    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", dir.display()))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
-        .collect();
-    files.sort();
+    let files = crate::bench_mesh::yaml_files(dir)?;
     let mut sets = vec![];
     for f in files {
         let text = std::fs::read_to_string(&f)?;

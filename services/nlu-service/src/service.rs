@@ -58,16 +58,7 @@ pub fn to_reply(p: Parse, version: u64) -> ParseReply {
             })
             .collect(),
         model_version: version,
-        unknown: p
-            .unknown
-            .into_iter()
-            .map(|u| skillmesh_proto::nlu::UnknownMention {
-                slot: u.slot,
-                text: u.text,
-                start: u.start,
-                end: u.end,
-            })
-            .collect(),
+        unknown: p.unknown,
     }
 }
 

@@ -63,6 +63,14 @@ pub fn unknown_thing(lang: Lang, said: &str) -> String {
     }
 }
 
+/// A correction of a job that already started: it is stopped first.
+pub fn correcting(lang: Lang, phrase: &str) -> String {
+    match lang {
+        Lang::En => format!("Okay, I am stopping: {phrase}."),
+        Lang::De => format!("In Ordnung, ich breche ab: {phrase}."),
+    }
+}
+
 pub fn welcome(lang: Lang) -> String {
     lang.pick("You're welcome.", "Gern geschehen.").into()
 }

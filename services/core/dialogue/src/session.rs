@@ -138,6 +138,16 @@ const FOLLOW_UP: [&str; 17] = [
     " dasselbe nochmal mit ",
     " und jetzt ",
 ];
+/// How a correction of the last request opens (padded, lower case).
+const CORRECTION: [&str; 7] = [
+    " no ",
+    " not that ",
+    " actually ",
+    " nein ",
+    " nicht das ",
+    " doch lieber ",
+    " lieber ",
+];
 /// "Another one" (padded, lower case): the last task again with a fresh thing of its kind.
 const ANOTHER: [&str; 9] = [
     " another one ",
@@ -563,7 +573,10 @@ impl Session {
     ) -> Option<Vec<Action>> {
         let p = padded(text);
         let another = ANOTHER.iter().any(|w| p.contains(w));
-        if !(another || FOLLOW_UP.iter().any(|w| p.starts_with(w))) || !parse.unknown.is_empty() {
+        let correction = CORRECTION.iter().any(|w| p.starts_with(w));
+        if !(another || correction || FOLLOW_UP.iter().any(|w| p.starts_with(w)))
+            || !parse.unknown.is_empty()
+        {
             return None;
         }
         let last = self.jobs.all().last()?.clone();
@@ -645,7 +658,25 @@ impl Session {
             pronoun_used: false,
             attach: None,
         };
-        Some(self.advance(draft, ctx))
+        // "No, the Precise Clock B2": the job just started is the wrong one; stop it and
+        // run the corrected one.
+        let mut actions = vec![];
+        if correction {
+            if let Some(j) = self
+                .jobs
+                .latest_active()
+                .filter(|j| j.job_id == last.job_id)
+            {
+                actions.push(self.say_job(
+                    phrases::correcting(self.lang, &j.phrase),
+                    SystemKind::Info,
+                    j.job_id,
+                ));
+                actions.push(Action::CancelJob(j.job_id));
+            }
+        }
+        actions.extend(self.advance(draft, ctx));
+        Some(actions)
     }
 
     /// Entities to parameters: by the NLU's slot, else to the first free parameter the value

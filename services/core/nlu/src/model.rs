@@ -138,15 +138,8 @@ pub struct Parse {
     pub unknown: Vec<UnknownMention>,
 }
 
-/// A phrase that would fill `slot` but matches no value.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
-pub struct UnknownMention {
-    pub slot: String,
-    /// The words as written in the utterance.
-    pub text: String,
-    pub start: usize,
-    pub end: usize,
-}
+/// A phrase that would fill a slot but matches no value (the wire type itself).
+pub use skillmesh_proto::nlu::UnknownMention;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct IntentScore {

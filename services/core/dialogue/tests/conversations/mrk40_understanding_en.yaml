@@ -50,8 +50,12 @@ steps:
       - {robot: mobipick_1, skill: move, location: kuka_cell, inputs: {object: precise_clock_a3}}
     expect: [{say: announce}, {submit: true}]
   - submitted: move_clock
-  - job: {id: move_clock, state: succeeded}
-    expect: [{say: done}]
+  # "No, the B2": the job just started is the wrong one: stopped, and the corrected one asked for.
+  - user: "no, the Precise Clock B2"
+    parse: {intent: deny, confidence: 0.6, entities: [{slot: object, value: precise_clock_b2, text: "Precise Clock B2"}]}
+    expect: [{say: info, contains: ["I am stopping: move the Precise Clock A3"]}, {cancel: move_clock}, {plan: "move_object(object=precise_clock_b2, destination=kuka_cell)"}]
+  - job: {id: move_clock, state: cancelled}
+    expect: [{say: info}]
   - user: "thanks!"
     parse: {intent: affirm, confidence: 0.7}
     expect: [{say: info, contains: ["welcome"]}]
