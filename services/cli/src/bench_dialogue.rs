@@ -45,6 +45,10 @@ pub struct Args {
     /// find them running.
     #[arg(long, default_value_t = 20.0)]
     pub sim_speed: f64,
+    /// Run the mesh of another `skillmesh` binary (e.g. an older build) on the same
+    /// sessions, to compare dialogue managers.
+    #[arg(long)]
+    pub up_bin: Option<PathBuf>,
 }
 
 #[derive(Deserialize)]
@@ -431,7 +435,12 @@ pub async fn run(a: Args) -> anyhow::Result<Value> {
             );
             // Every script starts on the world as the KB files describe it: its own mesh
             // (a KB reload keeps acknowledged changes, as it must).
-            let mesh = crate::bench_mesh::OwnMesh::start(&root, &world, a.sim_speed)?;
+            let mesh = match &a.up_bin {
+                Some(bin) => {
+                    crate::bench_mesh::OwnMesh::start_with(bin, &root, &world, a.sim_speed)?
+                }
+                None => crate::bench_mesh::OwnMesh::start(&root, &world, a.sim_speed)?,
+            };
             let bus = Bus::open(&BusConfig::client(&mesh.endpoint)).await?;
             for s in ["dialogue", "nlu", "planner", "executor", "kb"] {
                 bus.wait_alive(&keys::service_alive(s, "*"), Duration::from_secs(90))

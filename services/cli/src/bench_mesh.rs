@@ -31,17 +31,29 @@ pub fn yaml_files(dir: &Path) -> anyhow::Result<Vec<PathBuf>> {
 pub struct OwnMesh {
     pub endpoint: String,
     state_dir: PathBuf,
+    /// The binary that started it (and stops it).
+    bin: PathBuf,
 }
 
 impl OwnMesh {
     /// Starts every service and one simulated adapter per robot type of `scenario`, run in
     /// `dir` (where `kb/` and `tasks/` are), robots `sim_speed` times faster than real time.
     pub fn start(dir: &Path, scenario: &str, sim_speed: f64) -> anyhow::Result<OwnMesh> {
+        OwnMesh::start_with(&std::env::current_exe()?, dir, scenario, sim_speed)
+    }
+
+    /// [`OwnMesh::start`] with another `skillmesh` binary (an older build, to compare).
+    pub fn start_with(
+        bin: &Path,
+        dir: &Path,
+        scenario: &str,
+        sim_speed: f64,
+    ) -> anyhow::Result<OwnMesh> {
         let endpoint = skillmesh_bus::free_tcp_endpoint();
         let state_dir =
             std::env::temp_dir().join(format!("skillmesh-bench-{}-{scenario}", std::process::id()));
         let _ = std::fs::remove_dir_all(&state_dir);
-        let out = std::process::Command::new(std::env::current_exe()?)
+        let out = std::process::Command::new(bin)
             .current_dir(dir)
             .args([
                 "up",
@@ -60,6 +72,7 @@ impl OwnMesh {
         let mesh = OwnMesh {
             endpoint,
             state_dir,
+            bin: bin.to_path_buf(),
         };
         anyhow::ensure!(
             out.status.success(),
@@ -73,13 +86,11 @@ impl OwnMesh {
 
 impl Drop for OwnMesh {
     fn drop(&mut self) {
-        if let Ok(exe) = std::env::current_exe() {
-            let _ = std::process::Command::new(exe)
-                .arg("down")
-                .arg("--state-dir")
-                .arg(&self.state_dir)
-                .output();
-        }
+        let _ = std::process::Command::new(&self.bin)
+            .arg("down")
+            .arg("--state-dir")
+            .arg(&self.state_dir)
+            .output();
         let _ = std::fs::remove_dir_all(&self.state_dir);
     }
 }
