@@ -350,6 +350,29 @@ impl Template {
         out
     }
 
+    /// Every literal word of the template, in every alternative, in order of first
+    /// appearance, each once (without expanding).
+    pub fn words(&self) -> Vec<&str> {
+        fn walk<'a>(seqs: &'a [Sequence], out: &mut Vec<&'a str>) {
+            for seq in seqs {
+                for e in seq {
+                    match e {
+                        Element::Word(w) => {
+                            if !out.contains(&w.as_str()) {
+                                out.push(w);
+                            }
+                        }
+                        Element::Optional(a) | Element::Alternatives(a) => walk(a, out),
+                        Element::Slot(_) => {}
+                    }
+                }
+            }
+        }
+        let mut out = vec![];
+        walk(&self.root, &mut out);
+        out
+    }
+
     /// Number of distinct expansions (saturating), without expanding.
     pub fn expansion_count(&self) -> u128 {
         fn seq(s: &Sequence) -> u128 {

@@ -17,6 +17,7 @@ use serde_json::{json, Value};
 use skillmesh_bus::{Bus, BusConfig};
 use skillmesh_proto::dialogue::{SystemKind, SystemUtterance, UserUtterance};
 use skillmesh_proto::executor::{JobEvent, JobEventKind, JobState, JobView};
+use skillmesh_proto::kb::InstanceView;
 use skillmesh_proto::{keys, Empty, TaskCall};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -307,61 +308,39 @@ async fn job_matches(bus: &Bus, e: &Expect, job: &Option<TaskCall>) -> bool {
             return false;
         };
         let want = value_text(v);
-        if got != want
-            && !concepts_of(bus, &got)
-                .await
+        if got == want {
+            continue;
+        }
+        let of_kind = instance(bus, &got).await.is_some_and(|v| {
+            v.ancestors
                 .iter()
-                .any(|c| snake(c) == want)
-        {
+                .any(|c| skillmesh_world::concept_value_id(c) == want)
+        });
+        if !of_kind {
             return false;
         }
     }
     true
 }
 
-/// `FinishedWristwatch` → `finished_wristwatch`.
-fn snake(concept: &str) -> String {
-    let mut out = String::new();
-    for (i, c) in concept.chars().enumerate() {
-        if c.is_uppercase() && i > 0 {
-            out.push('_');
-        }
-        out.extend(c.to_lowercase());
-    }
-    out
+/// The KB service's view of an instance (`None` when it has none by that id).
+async fn instance(bus: &Bus, id: &str) -> Option<InstanceView> {
+    bus.query(&keys::kb_instance(id), &Empty {}, Duration::from_secs(5))
+        .await
+        .ok()
 }
 
-async fn concepts_of(bus: &Bus, id: &str) -> Vec<String> {
-    let r: Result<Value, _> = bus
-        .query(&keys::kb_instance(id), &Empty {}, Duration::from_secs(5))
-        .await;
-    r.ok()
-        .and_then(|v| {
-            v.pointer("/ancestors").and_then(|c| c.as_array()).map(|a| {
-                a.iter()
-                    .filter_map(|x| x.as_str().map(str::to_string))
-                    .collect()
-            })
-        })
-        .unwrap_or_default()
-}
-
+/// The id and every label (lower case) an answer may name the instance by.
 async fn label_of(bus: &Bus, id: &str, lang: &str) -> Vec<String> {
-    let r: Result<Value, _> = bus
-        .query(&keys::kb_instance(id), &Empty {}, Duration::from_secs(5))
-        .await;
-    let Ok(v) = r else {
-        return vec![id.to_string()];
-    };
     let mut out = vec![id.to_string()];
-    for l in [lang, "en", "de"] {
-        if let Some(list) = v
-            .pointer(&format!("/labels/{l}"))
-            .and_then(|x| x.as_array())
-        {
+    if let Some(v) = instance(bus, id).await {
+        for l in [lang, "en", "de"] {
             out.extend(
-                list.iter()
-                    .filter_map(|x| x.as_str().map(str::to_lowercase)),
+                v.labels
+                    .get(l)
+                    .into_iter()
+                    .flatten()
+                    .map(|x| x.to_lowercase()),
             );
         }
     }

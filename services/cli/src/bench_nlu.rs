@@ -119,10 +119,14 @@ fn held_out(dir: &Path) -> anyhow::Result<Vec<EvalCase>> {
     Ok(eval_sets(dir)?.into_iter().flat_map(|s| s.cases).collect())
 }
 
-/// The figures of one parser on one set, overall and per language.
+/// The figures of one parser on one set, overall and per language (each sentence parsed once).
 fn figures(cases: &[EvalCase], parse: &mut dyn FnMut(&str) -> Prediction) -> serde_json::Value {
-    let one = |cases: &[EvalCase], parse: &mut dyn FnMut(&str) -> Prediction| {
-        let r = evaluate(cases, |t| parse(t));
+    let said: std::collections::HashMap<&str, Prediction> = cases
+        .iter()
+        .map(|c| (c.text.as_str(), parse(&c.text)))
+        .collect();
+    let one = |cases: &[EvalCase]| {
+        let r = evaluate(cases, |t| said[t].clone());
         json!({
             "sentences": r.total,
             "intent_accuracy": round3(r.intent_accuracy),
@@ -134,15 +138,15 @@ fn figures(cases: &[EvalCase], parse: &mut dyn FnMut(&str) -> Prediction) -> ser
             "ece": round3(r.ece),
         })
     };
-    let mut out = one(cases, parse);
-    for lang in [Lang::En, Lang::De] {
+    let mut out = one(cases);
+    for lang in Lang::ALL {
         let part: Vec<EvalCase> = cases
             .iter()
             .filter(|c| c.lang == Some(lang))
             .cloned()
             .collect();
         if !part.is_empty() {
-            out[lang.code()] = one(&part, parse);
+            out[lang.code()] = one(&part);
         }
     }
     out

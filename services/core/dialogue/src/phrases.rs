@@ -75,39 +75,33 @@ pub fn welcome(lang: Lang) -> String {
     lang.pick("You're welcome.", "Gern geschehen.").into()
 }
 
-/// A command none of the tasks does.
-pub fn no_task(lang: Lang, tasks: &[String]) -> String {
-    let list: Vec<String> = tasks.iter().map(|t| t.replace('_', " ")).collect();
-    match (lang, list.is_empty()) {
-        (Lang::En, true) => "I cannot do that: none of my tasks does it.".into(),
-        (Lang::De, true) => "Das kann ich nicht: keine meiner Aufgaben macht das.".into(),
-        (Lang::En, false) => format!(
-            "I cannot do that: none of my tasks does it. I can: {}.",
-            list.join(", ")
-        ),
-        (Lang::De, false) => format!(
-            "Das kann ich nicht: keine meiner Aufgaben macht das. Ich kann: {}.",
-            list.join(", ")
-        ),
-    }
+/// Task ids as the worker hears them: "bring object, move object".
+pub fn task_names(tasks: &[String]) -> String {
+    tasks
+        .iter()
+        .map(|t| t.replace('_', " "))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
-/// A command about a known thing that none of the tasks does.
-pub fn no_task_for(lang: Lang, thing: &str, tasks: &[String]) -> String {
-    let list: Vec<String> = tasks.iter().map(|t| t.replace('_', " ")).collect();
-    match (lang, list.is_empty()) {
-        (Lang::En, true) => format!("I cannot do that with the {thing}: none of my tasks does it."),
-        (Lang::De, true) => {
-            format!("Das kann ich mit {thing} nicht: keine meiner Aufgaben macht das.")
+/// A command none of the tasks does, about a known `thing` if it names one, with what is
+/// possible.
+pub fn no_task(lang: Lang, thing: Option<&str>, tasks: &[String]) -> String {
+    let head = match (lang, thing) {
+        (Lang::En, Some(t)) => format!("I cannot do that with the {t}: none of my tasks does it."),
+        (Lang::En, None) => "I cannot do that: none of my tasks does it.".to_string(),
+        (Lang::De, Some(t)) => {
+            format!("Das kann ich mit {t} nicht: keine meiner Aufgaben macht das.")
         }
-        (Lang::En, false) => format!(
-            "I cannot do that with the {thing}: none of my tasks does it. I can: {}.",
-            list.join(", ")
-        ),
-        (Lang::De, false) => format!(
-            "Das kann ich mit {thing} nicht: keine meiner Aufgaben macht das. Ich kann: {}.",
-            list.join(", ")
-        ),
+        (Lang::De, None) => "Das kann ich nicht: keine meiner Aufgaben macht das.".to_string(),
+    };
+    if tasks.is_empty() {
+        return head;
+    }
+    let names = task_names(tasks);
+    match lang {
+        Lang::En => format!("{head} I can: {names}."),
+        Lang::De => format!("{head} Ich kann: {names}."),
     }
 }
 
@@ -236,13 +230,7 @@ pub fn unknown_value(lang: Lang, said: &str) -> String {
 
 /// "There are several: the EdelGold A+, the Berger Classic or the SilverLine C2."
 pub fn which_one(lang: Lang, said: &str, names: &[String]) -> String {
-    let list = match names.split_last() {
-        Some((last, rest)) if !rest.is_empty() => match lang {
-            Lang::En => format!("{} or {last}", rest.join(", ")),
-            Lang::De => format!("{} oder {last}", rest.join(", ")),
-        },
-        _ => names.join(""),
-    };
+    let list = or_list(lang, names);
     match lang {
         Lang::En => format!("There are several kinds of \"{said}\": {list}."),
         Lang::De => format!("Für „{said}“ gibt es mehrere: {list}."),

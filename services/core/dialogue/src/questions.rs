@@ -3,7 +3,7 @@
 
 use crate::ctx::DialogueContext;
 use crate::lang::Lang;
-use crate::text::padded;
+use crate::text::{has_phrase, padded};
 use skillmesh_proto::nlu::ParseReply;
 
 /// A recognised question.
@@ -18,43 +18,39 @@ pub enum Question {
 }
 
 const WHERE: &[&str] = &[
-    " where is ",
-    " where are ",
-    " where's ",
-    " where can i find ",
-    " do you know where ",
-    " wo ist ",
-    " wo sind ",
-    " wo liegt ",
-    " wo liegen ",
-    " wo finde ich ",
-    " wo befindet sich ",
-    " weisst du wo ",
-    " weißt du wo ",
+    "where is",
+    "where are",
+    "where's",
+    "where can i find",
+    "do you know where",
+    "wo ist",
+    "wo sind",
+    "wo liegt",
+    "wo liegen",
+    "wo finde ich",
+    "wo befindet sich",
+    "weisst du wo",
+    "weißt du wo",
 ];
 const CAPABILITIES: &[&str] = &[
-    " what can you do ",
-    " what are you able to do ",
-    " what can i ask ",
-    " what do you do ",
-    " what tasks ",
-    " which tasks ",
-    " help me ",
-    " was kannst du ",
-    " was kannst du alles ",
-    " welche aufgaben ",
-    " was machst du alles ",
-    " wobei kannst du helfen ",
+    "what can you do",
+    "what are you able to do",
+    "what can i ask",
+    "what do you do",
+    "what tasks",
+    "which tasks",
+    "help me",
+    "was kannst du",
+    "was kannst du alles",
+    "welche aufgaben",
+    "was machst du alles",
+    "wobei kannst du helfen",
 ];
-
-fn says(text: &str, list: &[&str]) -> bool {
-    let p = padded(text);
-    list.iter().any(|w| p.contains(w))
-}
 
 /// The question in `text`, if it is one.
 pub fn recognise(text: &str, parse: &ParseReply, ctx: &dyn DialogueContext) -> Option<Question> {
-    if says(text, WHERE) {
+    let p = padded(text);
+    if has_phrase(&p, WHERE) {
         if let Some(e) = parse.entities.iter().find(|e| ctx.is_instance(&e.value)) {
             return Some(Question::Where(e.value.clone()));
         }
@@ -65,8 +61,7 @@ pub fn recognise(text: &str, parse: &ParseReply, ctx: &dyn DialogueContext) -> O
             .unwrap_or_else(|| text.trim().trim_end_matches('?').to_string());
         return Some(Question::WhereUnknown(said));
     }
-    let p = padded(text);
-    if says(text, CAPABILITIES) || p.trim() == "help" || p.trim() == "hilfe" {
+    if has_phrase(&p, CAPABILITIES) || p.trim() == "help" || p.trim() == "hilfe" {
         return Some(Question::Capabilities);
     }
     None
@@ -92,21 +87,16 @@ pub fn answer(q: &Question, ctx: &dyn DialogueContext, lang: Lang) -> String {
             Lang::De => format!("Ich kenne nichts, das „{said}“ heißt."),
         },
         Question::Capabilities => {
-            let tasks: Vec<String> = ctx
-                .callable_tasks()
-                .iter()
-                .map(|t| t.replace('_', " "))
-                .collect();
+            let tasks = ctx.callable_tasks();
+            let names = crate::phrases::task_names(&tasks);
             match lang {
                 Lang::En if tasks.is_empty() => "I have no tasks loaded right now.".into(),
                 Lang::De if tasks.is_empty() => "Ich habe gerade keine Aufgaben geladen.".into(),
                 Lang::En => format!(
-                    "I can do these tasks: {}. Tell me what you need, e.g. with the name of a part.",
-                    tasks.join(", ")
+                    "I can do these tasks: {names}. Tell me what you need, e.g. with the name of a part."
                 ),
                 Lang::De => format!(
-                    "Ich kann diese Aufgaben: {}. Sag mir, was du brauchst, z. B. mit dem Namen eines Teils.",
-                    tasks.join(", ")
+                    "Ich kann diese Aufgaben: {names}. Sag mir, was du brauchst, z. B. mit dem Namen eines Teils."
                 ),
             }
         }

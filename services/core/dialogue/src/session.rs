@@ -175,6 +175,15 @@ const THANKS: [&str; 12] = [
     "super danke",
 ];
 
+/// The words an entity was said with (its value when the NLU kept none).
+fn said(e: &skillmesh_proto::nlu::ParsedEntity) -> String {
+    if e.text.is_empty() {
+        e.value.clone()
+    } else {
+        e.text.clone()
+    }
+}
+
 /// A question rather than a command ("what time is it?", "wie spät ist es").
 fn is_question(text: &str) -> bool {
     const OPENERS: [&str; 22] = [
@@ -492,16 +501,11 @@ impl Session {
             let thing = parse
                 .entities
                 .iter()
-                .find(|e| ctx.is_instance(&e.value) || ctx.is_concept(&e.value));
-            if let Some(e) = thing {
+                .find(|e| ctx.is_instance(&e.value) || ctx.is_concept(&e.value))
+                .map(|e| e.text.as_str());
+            if thing.is_some() || (conf >= confidence::CONFIRM_FROM && !is_question(text)) {
                 return vec![self.say(
-                    phrases::no_task_for(self.lang, &e.text, &ctx.callable_tasks()),
-                    SystemKind::Failure,
-                )];
-            }
-            if conf >= confidence::CONFIRM_FROM && !is_question(text) {
-                return vec![self.say(
-                    phrases::no_task(self.lang, &ctx.callable_tasks()),
+                    phrases::no_task(self.lang, thing, &ctx.callable_tasks()),
                     SystemKind::Failure,
                 )];
             }
@@ -589,13 +593,6 @@ impl Session {
         }
         let spec = ctx.task(&last.task)?;
         let g = self.grounder(ctx);
-        let said = |e: &skillmesh_proto::nlu::ParsedEntity| {
-            if e.text.is_empty() {
-                e.value.clone()
-            } else {
-                e.text.clone()
-            }
-        };
         let mut raw: BTreeMap<String, (String, String)> = BTreeMap::new();
         for e in &parse.entities {
             let target = spec.parameters.iter().find(|p| {
@@ -682,13 +679,6 @@ impl Session {
     /// Entities to parameters: by the NLU's slot, else to the first free parameter the value
     /// fits.
     fn take_entities(&self, draft: &mut Draft, parse: &ParseReply, ctx: &dyn DialogueContext) {
-        let said = |e: &skillmesh_proto::nlu::ParsedEntity| {
-            if e.text.is_empty() {
-                e.value.clone()
-            } else {
-                e.text.clone()
-            }
-        };
         let mut loose = vec![];
         for e in &parse.entities {
             match e

@@ -133,30 +133,18 @@ impl Gazetteer {
                 }
             }
         }
-        let mut known_words = BTreeSet::new();
-        let mut add_words = |src: &str| {
-            if let Ok(t) = crate::template::parse(src) {
-                for e in t.expand_limited(2000) {
-                    for tok in &e.tokens {
-                        if let crate::template::Token::Word(w) = tok {
-                            known_words.extend(text::tokenize(w).into_iter().map(|t| t.norm));
-                        }
-                    }
-                }
-            }
-        };
-        for intent in &spec.intents {
-            for srcs in intent.templates.values() {
-                srcs.iter().for_each(|s| add_words(s));
-            }
-        }
-        for name in crate::spec::BUILTIN_INTENTS {
-            for lang in Lang::ALL {
-                builtin::builtin_templates(name, lang)
-                    .iter()
-                    .for_each(|s| add_words(s));
-            }
-        }
+        let builtin = crate::spec::BUILTIN_INTENTS
+            .iter()
+            .flat_map(|name| Lang::ALL.map(|lang| builtin::builtin_templates(name, lang)))
+            .flatten()
+            .copied();
+        let known_words = crate::spec::template_words(
+            spec.intents
+                .iter()
+                .flat_map(|i| i.templates.values().flatten())
+                .map(String::as_str)
+                .chain(builtin),
+        );
         let kinds = spec
             .intents
             .iter()
@@ -341,11 +329,6 @@ impl Gazetteer {
         out.retain(|(c, _)| c.chars().count() == longest);
         out.sort_by(|a, b| a.0.cmp(&b.0));
         out
-    }
-
-    /// Whether a normalised word occurs in a template (of a task or a built-in intent).
-    pub fn is_template_word(&self, norm: &str) -> bool {
-        self.known_words.contains(norm)
     }
 
     /// Whether a normalised word is part of some value's name.

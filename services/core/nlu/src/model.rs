@@ -521,7 +521,7 @@ impl Model {
                 .position(|e| e.start == m.start && e.end == m.end)?;
             entities.remove(ei).slot
         };
-        let free_slot = |entities: &[Entity], out: &[UnknownMention], choice_only: bool| {
+        let free_slot = |entities: &[Entity], out: &[UnknownMention], closed_list_only: bool| {
             let filled = |name: &str| {
                 entities.iter().any(|e| e.slot.as_deref() == Some(name))
                     || out.iter().any(|u| u.slot == name)
@@ -529,7 +529,7 @@ impl Model {
             slots
                 .iter()
                 .filter(|s| s.entity != NUMBER_ENTITY && !filled(&s.name))
-                .find(|s| !choice_only || !s.values.iter().any(|v| self.gazetteer.is_kind(v)))
+                .find(|s| !closed_list_only || !s.values.iter().any(|v| self.gazetteer.is_kind(v)))
                 .map(|s| s.name.clone())
         };
         let push = |out: &mut Vec<UnknownMention>, slot: String, a: usize, b: usize| {
@@ -540,6 +540,14 @@ impl Model {
                 start,
                 end,
             });
+        };
+        // A name matched only in part (or with a typo), not a kind, a reference or a number.
+        let partial_name = |m: &&Mention| {
+            let key = &m.candidates[0].entity_key;
+            m.candidates[0].score < 1.0
+                && !is_kind(m)
+                && key != REFERENCE_ENTITY
+                && key != NUMBER_ENTITY
         };
         let mut i = 0;
         while i < toks.len() {
@@ -554,13 +562,6 @@ impl Model {
             let mut b = i;
             let after_determiner = a > 0 && builtin::is_determiner(&toks[a - 1].norm);
             let before = mention_ending_at(a).map(|mi| &mentions[mi]);
-            let partial_name = |m: &&Mention| {
-                let key = &m.candidates[0].entity_key;
-                m.candidates[0].score < 1.0
-                    && !is_kind(m)
-                    && key != REFERENCE_ENTITY
-                    && key != NUMBER_ENTITY
-            };
             let slot = if let Some(m) = before.filter(partial_name) {
                 a = m.tok_start;
                 absorb(entities, m).or_else(|| free_slot(entities, &out, false))
@@ -735,21 +736,13 @@ type SpanInfo = (Option<usize>, usize, (usize, usize));
 
 /// Normalised plain words of an intent's templates (all languages).
 fn template_words(spec: &CorpusSpec, intent: &str) -> BTreeSet<String> {
-    let mut out = BTreeSet::new();
-    for i in spec.intents.iter().filter(|i| i.name == intent) {
-        for src in i.templates.values().flatten() {
-            if let Ok(t) = crate::template::parse(src) {
-                for e in t.expand_limited(2000) {
-                    for tok in &e.tokens {
-                        if let crate::template::Token::Word(w) = tok {
-                            out.extend(text::tokenize(w).into_iter().map(|t| t.norm));
-                        }
-                    }
-                }
-            }
-        }
-    }
-    out
+    crate::spec::template_words(
+        spec.intents
+            .iter()
+            .filter(|i| i.name == intent)
+            .flat_map(|i| i.templates.values().flatten())
+            .map(String::as_str),
+    )
 }
 
 /// Masks a generated sentence: annotated entities by their placeholders, then whatever else

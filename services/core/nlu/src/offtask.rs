@@ -105,16 +105,6 @@ const DE: &[(&str, &str, &str)] = &[
     ("zerleg", "zerlegen", "zerlegt"),
 ];
 
-/// Every word of the corpus's task templates, normalised.
-fn template_words(spec: &CorpusSpec) -> BTreeSet<String> {
-    spec.intents
-        .iter()
-        .flat_map(|i| i.templates.values().flatten())
-        .flat_map(|t| text::tokenize(t))
-        .map(|t| t.norm)
-        .collect()
-}
-
 fn used(words: &BTreeSet<String>, forms: &[&str]) -> bool {
     forms
         .iter()
@@ -124,7 +114,12 @@ fn used(words: &BTreeSet<String>, forms: &[&str]) -> bool {
 
 /// About `per_lang` sentences per language (none when the corpus has no things to name).
 pub fn generate(spec: &CorpusSpec, per_lang: usize, rng: &mut Rng, out: &mut Vec<Sample>) {
-    let words = template_words(spec);
+    let words = crate::spec::template_words(
+        spec.intents
+            .iter()
+            .flat_map(|i| i.templates.values().flatten())
+            .map(String::as_str),
+    );
     for lang in Lang::ALL {
         let things: Vec<&str> = spec
             .intents

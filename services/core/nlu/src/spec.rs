@@ -249,3 +249,17 @@ impl EntityValue {
             .collect()
     }
 }
+
+/// The plain words of sentence templates, normalised (every alternative, slots left out);
+/// a template that does not parse contributes nothing (`check` reports it).
+pub fn template_words<'a>(templates: impl IntoIterator<Item = &'a str>) -> BTreeSet<String> {
+    let mut out = BTreeSet::new();
+    for src in templates {
+        if let Ok(t) = crate::template::parse(src) {
+            for w in t.words() {
+                out.extend(crate::text::tokenize(w).into_iter().map(|t| t.norm));
+            }
+        }
+    }
+    out
+}

@@ -36,24 +36,13 @@ pub fn concept_value_id(concept: &str) -> String {
 /// Words the task templates use as phrasing ("screws" in "hand me the right screws"): a kind
 /// named only by such words would mask the very words that tell the intents apart.
 pub fn template_words(lib: &TaskLibrary) -> BTreeSet<String> {
-    let mut out = BTreeSet::new();
-    for task in lib.tasks.values().filter(|t| t.callable) {
-        for ts in task.templates.values() {
-            for t in ts {
-                let Ok(parsed) = skillmesh_nlu::template::parse(t) else {
-                    continue;
-                };
-                for e in parsed.expand_limited(2000) {
-                    for tok in &e.tokens {
-                        if let skillmesh_nlu::template::Token::Word(w) = tok {
-                            out.extend(tokenize(w).into_iter().map(|t| t.norm));
-                        }
-                    }
-                }
-            }
-        }
-    }
-    out
+    skillmesh_nlu::spec::template_words(
+        lib.tasks
+            .values()
+            .filter(|t| t.callable)
+            .flat_map(|t| t.templates.values().flatten())
+            .map(String::as_str),
+    )
 }
 
 fn is_phrasing(words: &BTreeSet<String>, label: &str) -> bool {
